@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.20)
+project(hodt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+set(_top OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_top ON)
+endif()
+option(HODT_BUILD_TESTS "Build the test suite" ${_top})
+option(HODT_BUILD_BENCH "Build the benchmarks" ${_top})
+option(HODT_BUILD_EXAMPLES "Build the examples" ${_top})
+option(HODT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(HODT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(hodt
+  src/error.cpp
+  src/predicates.cpp
+  src/delaunay.cpp
+  src/domain.cpp
+  src/order_k.cpp
+  src/io.cpp
+  src/triangulation.cpp
+)
+add_library(hodt::hodt ALIAS hodt)
+target_include_directories(hodt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_link_libraries(hodt PRIVATE CGAL::CGAL)
+target_compile_options(hodt PRIVATE -Wall -Wextra)
+# Internal invariants (HODT_ASSERT) are on in test builds and debug builds.
+if(HODT_BUILD_TESTS)
+  target_compile_definitions(hodt PUBLIC HODT_ENABLE_ASSERTS=1)
+endif()
+
+add_executable(hodt_cli cli/main.cpp cli/commands.cpp cli/output.cpp cli/triangulation_file.cpp)
+set_target_properties(hodt_cli PROPERTIES OUTPUT_NAME hodt)
+target_link_libraries(hodt_cli PRIVATE hodt::hodt CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(hodt_cli PRIVATE -Wall -Wextra)
+
+if(HODT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HODT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(HODT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()

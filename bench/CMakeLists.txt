@@ -1,0 +1,5 @@
+# Benchmarks: plain programs with fixed seeds, one configuration per process so that peak
+# memory (ru_maxrss) belongs to that configuration alone. bench/run.sh drives them and writes
+# the tables of bench/RESULTS.md.
+add_executable(hodt_bench_order_k order_k_bench.cpp)
+target_link_libraries(hodt_bench_order_k PRIVATE hodt::hodt)

@@ -1,0 +1,403 @@
+// The hodt command line: subcommands of the command-line contract, parsed with CLI11, each a
+// few lines over the library; errors mapped to exit codes here and nowhere else.
+#include "commands.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <climits>
+#include <exception>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "hodt/domain.hpp"
+#include "hodt/error.hpp"
+#include "hodt/io.hpp"
+#include "hodt/order_k.hpp"
+#include "hodt/triangulation.hpp"
+#include "output.hpp"
+#include "triangulation_file.hpp"
+
+namespace hodt::cli {
+
+namespace {
+
+constexpr const char* kVersion = "0.1.0";  // keep in step with project(hodt VERSION ...)
+
+/// A usage mistake (bad option value, unimplemented command): exit 2, message as is.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The value of --k: a non-negative integer or "inf".
+struct KArg {
+  bool inf = false;
+  int value = 0;
+  Json json() const { return inf ? Json("inf") : Json(value); }
+  /// The max_k to build OrderK with (OrderK clamps it to n - 3).
+  int build_k(std::size_t n) const {
+    return inf ? static_cast<int>(std::min<std::size_t>(n, INT_MAX)) : value;
+  }
+};
+
+KArg parse_k(const std::string& s) {
+  KArg k;
+  if (s == "inf") {
+    k.inf = true;
+    return k;
+  }
+  const bool digits =
+      !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits)
+    throw UsageError("--k: expected a non-negative integer or 'inf', got '" + s + "'");
+  if (s.size() > 9) throw UsageError("--k: " + s + " is too large (use 'inf' for no limit)");
+  k.value = std::stoi(s);
+  return k;
+}
+
+/// Options every computing subcommand takes.
+struct Common {
+  std::string input;
+  std::string input_format;
+  std::string output;
+  bool pretty = false;
+};
+
+const char* kFormatsHelp =
+    "Input (by extension; '-' reads stdin, then --input-format names the format):\n"
+    "  .poly .node   Triangle's formats (.poly: vertices, segments, holes; the first vertex\n"
+    "                attribute is the elevation z; a .poly without segments is a point set)\n"
+    "  .xyz .txt .csv  one point 'x y [z]' a line, white space or commas, '#' comments\n"
+    "Vertex indices in the output are 0-based, in input order.\n";
+
+void add_input(CLI::App* sub, Common& c) {
+  sub->add_option("INPUT", c.input, "Input file (.poly .node .xyz .txt .csv), '-' = stdin")
+      ->required()
+      ->type_name("");
+}
+
+void add_io_options(CLI::App* sub, Common& c) {
+  sub->add_option("--input-format", c.input_format,
+                  "poly|node|xyz|txt|csv: format of INPUT (for '-')")
+      ->type_name("NAME");
+  sub->add_option("-o,--output", c.output, "Write to OUT (whole or not at all), not stdout")
+      ->type_name("OUT");
+  sub->add_flag("--pretty", c.pretty, "Indent the JSON (default: compact, one line)");
+}
+
+void add_k(CLI::App* sub, std::string& k) {
+  sub->add_option("--k", k, "Order: a non-negative integer, or 'inf'")
+      ->required()
+      ->type_name("K");
+}
+
+Domain load(const Common& c) {
+  if (!c.input_format.empty()) {
+    static const char* kNames[] = {"poly", "node", "xyz", "txt", "csv"};
+    if (std::find(std::begin(kNames), std::end(kNames), c.input_format) == std::end(kNames))
+      throw UsageError("--input-format: unknown format '" + c.input_format +
+                       "' (expected poly, node, xyz, txt or csv)");
+  }
+  if (c.input == "-" && c.input_format.empty())
+    throw UsageError("INPUT: reading stdin ('-') needs --input-format NAME (poly, node, xyz, "
+                     "txt or csv)");
+  return read_domain(c.input, c.input_format);
+}
+
+Json pairs_json(const std::vector<std::array<int, 2>>& edges) {
+  Json a = Json::array();
+  for (auto [u, v] : edges) a.push_back({u, v});
+  return a;
+}
+
+// ---- hodt edges --------------------------------------------------------------------------
+
+struct EdgesCmd {
+  Common common;
+  std::string k;
+  bool fixed = false;
+  std::string format = "json";
+
+  void add(CLI::App& app) {
+    auto* sub = app.add_subcommand("edges", "The useful order-k edges (and the fixed ones)");
+    sub->group("Commands");
+    add_input(sub, common);
+    add_k(sub, k);
+    sub->add_flag("--fixed", fixed, "Also list the fixed edges");
+    sub->add_option("--format", format, "json (default) or svg (a picture)")->type_name("FORMAT");
+    add_io_options(sub, common);
+    sub->footer(std::string() +
+                "Computes every useful order-k edge: an edge of at least one order-k "
+                "triangulation\n(a triangulation whose triangles each have at most k input "
+                "points strictly inside\ntheir circumcircle).\n\n" + kFormatsHelp +
+                "Output (JSON): {\"k\":K,\"edges\":[[a,b],...]} with a < b, sorted; with "
+                "--fixed also\n\"fixed\":[[a,b],...]: the fixed edges, useful edges that no other useful edge "
+                "crosses\n(they are in every order-k triangulation). K = inf writes \"k\":\"inf\".\n"
+                "--format svg draws the points, the useful edges light and the fixed edges heavy.\n\n"
+                "Example:\n  hodt edges terrain.xyz --k 2 --fixed -o edges.json\n"
+                "  hodt edges terrain.xyz --k 2 --format svg -o edges.svg\n");
+    sub->callback([this] { run(); });
+  }
+
+  void run() const {
+    const KArg karg = parse_k(k);
+    if (format != "json" && format != "svg")
+      throw UsageError("--format: unknown format '" + format + "' (expected json or svg)");
+    const Domain domain = load(common);
+    const OrderK ok(domain.points(), karg.build_k(domain.size()));
+    const int q = std::min(karg.build_k(domain.size()), ok.max_k());
+    const auto edges = ok.useful_edges(q);
+    if (format == "svg") {
+      const auto fixed_edges = ok.fixed_edges(q);
+      const std::string kname = karg.inf ? "inf" : std::to_string(karg.value);
+      const std::string title = std::to_string(domain.size()) + " points, order k = " + kname +
+                                ": " + std::to_string(edges.size()) + " useful edges (light), " +
+                                std::to_string(fixed_edges.size()) + " fixed (heavy)";
+      write_output(edges_svg(domain.points(), edges, fixed_edges, title), common.output);
+      return;
+    }
+    Json j;
+    j["k"] = karg.json();
+    j["edges"] = pairs_json(edges);
+    if (fixed) j["fixed"] = pairs_json(ok.fixed_edges(q));
+    write_output(json_text(j, common.pretty), common.output);
+  }
+};
+
+// ---- hodt triangles ----------------------------------------------------------------------
+
+struct TrianglesCmd {
+  Common common;
+  std::string k;
+
+  void add(CLI::App& app) {
+    auto* sub = app.add_subcommand("triangles", "The useful order-k triangles with their orders");
+    sub->group("Commands");
+    add_input(sub, common);
+    add_k(sub, k);
+    add_io_options(sub, common);
+    sub->footer(std::string() +
+                "Lists every empty triangle (no input point in the closed triangle but its "
+                "corners)\nwith at most k input points strictly inside its circumcircle whose "
+                "three edges are\nuseful order-k edges; its order is that number of points.\n\n" +
+                kFormatsHelp +
+                "Output (JSON): {\"k\":K,\"triangles\":[[a,b,c,order],...]} with a < b < c, "
+                "sorted.\n\nExample:\n  hodt triangles points.csv --k 1\n");
+    sub->callback([this] { run(); });
+  }
+
+  void run() const {
+    const KArg karg = parse_k(k);
+    const Domain domain = load(common);
+    const OrderK ok(domain.points(), karg.build_k(domain.size()));
+    const int q = std::min(karg.build_k(domain.size()), ok.max_k());
+    Json tris = Json::array();
+    for (const auto& t : ok.useful_triangles(q)) tris.push_back({t.a, t.b, t.c, t.order});
+    Json j;
+    j["k"] = karg.json();
+    j["triangles"] = std::move(tris);
+    write_output(json_text(j, common.pretty), common.output);
+  }
+};
+
+// ---- hodt order --------------------------------------------------------------------------
+
+struct OrderCmd {
+  Common common;
+  std::string triangulation;
+
+  void add(CLI::App& app) {
+    auto* sub = app.add_subcommand("order", "The order of each triangle of a given triangulation");
+    sub->group("Commands");
+    add_input(sub, common);
+    sub->add_option("--triangulation", triangulation, "The triangulation: .json or .ele")
+        ->required()
+        ->type_name("FILE");
+    add_io_options(sub, common);
+    sub->footer(std::string() +
+                "Checks that FILE is a triangulation of the input's domain (of the convex hull, "
+                "every\npoint a vertex, for a point set; of the polygon for a .poly with "
+                "segments) and gives\neach triangle's order: the number of input points "
+                "strictly inside its circumcircle\n(a point on the circle is not inside). "
+                "Clockwise triangles are turned counter-\nclockwise.\n\n" +
+                kFormatsHelp +
+                "Triangulation FILE: .json {\"triangles\":[[a,b,c],...]} (0-based), or .ele "
+                "(Triangle:\n'<#triangles> 3 0', then '<number> <a> <b> <c>' a line; numbered "
+                "from 0 or 1 like the\nvertices of the input).\n"
+                "Output (JSON): {\"triangles\":[[a,b,c],...],\"orders\":[...],\"max_order\":m}, "
+                "triangles\ncounter-clockwise, in the order of FILE.\n\nExample:\n"
+                "  hodt order mesh.node --triangulation mesh.ele\n");
+    sub->callback([this] { run(); });
+  }
+
+  void run() const {
+    const Domain domain = load(common);
+    TriangulationFile file = read_triangulation_file(triangulation);
+    orient_counter_clockwise(domain.points(), file.triangles);
+    validate_triangulation(domain, file.triangles, file.source);
+    const Triangulation t = make_triangulation(domain.points(), std::move(file.triangles));
+    Json tris = Json::array();
+    for (const auto& tri : t.triangles) tris.push_back({tri[0], tri[1], tri[2]});
+    Json j;
+    j["triangles"] = std::move(tris);
+    j["orders"] = t.orders;
+    j["max_order"] = t.max_order;
+    write_output(json_text(j, common.pretty), common.output);
+  }
+};
+
+// ---- hodt analyze ------------------------------------------------------------------------
+
+struct AnalyzeCmd {
+  Common common;
+  std::string k;
+  bool regions = false;
+
+  void add(CLI::App& app) {
+    auto* sub = app.add_subcommand("analyze", "Counts of the order-k structure of the input");
+    sub->group("Commands");
+    add_input(sub, common);
+    add_k(sub, k);
+    sub->add_flag("--regions", regions, "Regions of the fixed edges (not implemented yet)");
+    add_io_options(sub, common);
+    sub->footer(std::string() +
+                "Counts, for order k: the input points, the useful order-k edges, the useful "
+                "order-k\ntriangles (as listed by 'hodt triangles') and the fixed edges (useful "
+                "edges that no\nother useful edge crosses).\n\n" +
+                kFormatsHelp +
+                "Output (JSON): {\"k\":K,\"points\":n,\"useful_edges\":E,\"triangles\":T,"
+                "\"fixed_edges\":F}\n\nExample:\n  hodt analyze terrain.xyz --k 2 --pretty\n");
+    sub->callback([this] { run(); });
+  }
+
+  void run() const {
+    const KArg karg = parse_k(k);
+    if (regions) throw UsageError("--regions is not implemented yet");
+    const Domain domain = load(common);
+    const OrderK ok(domain.points(), karg.build_k(domain.size()));
+    const int q = std::min(karg.build_k(domain.size()), ok.max_k());
+    Json j;
+    j["k"] = karg.json();
+    j["points"] = domain.size();
+    j["useful_edges"] = ok.useful_edges(q).size();
+    j["triangles"] = ok.useful_triangles(q).size();
+    j["fixed_edges"] = ok.fixed_edges(q).size();
+    write_output(json_text(j, common.pretty), common.output);
+  }
+};
+
+// ---- commands of the contract not implemented yet -------------------------------------------
+
+void add_not_implemented(CLI::App& app, const std::string& name, const std::string& what,
+                         const std::string& usage) {
+  auto* sub = app.add_subcommand(name, what);
+  sub->allow_extras();
+  sub->group("Commands of the contract not implemented yet");
+  sub->footer("Usage (from the contract): " + usage + "\nNot implemented in this version.\n");
+  sub->callback([name] { throw UsageError("'" + name + "' is not implemented yet"); });
+}
+
+std::string one_line(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  std::replace(s.begin(), s.end(), '\r', ' ');
+  return s;
+}
+
+int fail(const std::string& message) {
+  std::cerr << "hodt: error: " << one_line(message) << std::endl;
+  return kExitBadInput;
+}
+
+/// CLI11 takes "--k -1" for an option "-1"; catch it first to say what is wrong.
+void check_negative_k(int argc, char** argv) {
+  for (int i = 1; i + 1 < argc; ++i) {
+    const std::string a = argv[i];
+    const std::string v = argv[i + 1];
+    if (a == "--") return;
+    if (a == "--k" && v.size() > 1 && v[0] == '-' && (std::isdigit(static_cast<unsigned char>(v[1])) || v[1] == '.'))
+      throw UsageError("--k: expected a non-negative integer or 'inf', got '" + v + "'");
+  }
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  CLI::App app{"hodt: optimal higher-order Delaunay triangulations.\n\n"
+               "A triangle has order k when k input points lie strictly inside its "
+               "circumcircle; an\norder-k triangulation uses only triangles of order at most "
+               "k (order 0: Delaunay).",
+               "hodt"};
+  app.set_version_flag("--version", std::string("hodt ") + kVersion);
+  app.get_formatter()->column_width(26);
+  app.get_formatter()->label("Subcommands", "Commands");
+  app.get_formatter()->label("SUBCOMMAND", "COMMAND");
+  app.require_subcommand(0, 1);
+  app.footer(
+      "Concepts:\n"
+      "  useful order-k edge  an edge of at least one order-k triangulation\n"
+      "  fixed edge           a useful edge that no other useful edge crosses (it is in every\n"
+      "                       order-k triangulation)\n"
+      "  K                    a non-negative integer, or 'inf' (no limit on the order)\n"
+      "Input: .poly/.node (Triangle), .xyz/.txt/.csv ('x y [z]' a line); '-' is stdin with\n"
+      "--input-format. Output: JSON on stdout (one line; --pretty indents) or -o OUT.\n"
+      "Exit codes: 0 ok, 1 internal error, 2 bad input or usage (one line 'hodt: error: ...'),\n"
+      "3 no order-k triangulation exists.\n"
+      "Run 'hodt COMMAND --help' for the details of a command.\n"
+      "Example: hodt edges terrain.xyz --k 2 --fixed\n");
+
+  EdgesCmd edges;
+  TrianglesCmd triangles;
+  OrderCmd order;
+  AnalyzeCmd analyze;
+  edges.add(app);
+  triangles.add(app);
+  order.add(app);
+  analyze.add(app);
+  add_not_implemented(app, "triangulate", "An optimal order-k triangulation for a measure",
+                      "hodt triangulate INPUT --k K --measure M [-o OUT] [--format "
+                      "json|off|ele|svg]");
+  add_not_implemented(app, "complete", "Complete a set of diagonals to a triangulation",
+                      "hodt complete INPUT --diagonals FILE");
+  add_not_implemented(app, "experiment", "The experiment of Section 6 of the paper",
+                      "hodt experiment [--n 1000,2000,3000,4000,5000] [--k 1-10] [--runs 200] "
+                      "[--seed S]");
+  add_not_implemented(app, "generate", "Random points, polygons or terrains",
+                      "hodt generate points|polygon|terrain --n N [--seed S] [-o OUT]");
+
+  try {
+    try {
+      check_negative_k(argc, argv);
+      app.parse(argc, argv);
+      if (app.get_subcommands().empty())
+        throw UsageError("a command is required: triangulate, edges, triangles, order, complete, "
+                         "analyze, experiment or generate (see 'hodt --help')");
+      return kExitOk;
+    } catch (const CLI::ParseError& e) {
+      if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+      if (app.get_subcommands().empty() && dynamic_cast<const CLI::ExtrasError*>(&e)) {
+        const auto extras = app.remaining();
+        if (!extras.empty() && !extras[0].empty() && extras[0][0] != '-')
+          return fail("unknown command '" + extras[0] + "' (see 'hodt --help')");
+      }
+      // Our own exceptions thrown from a callback arrive here unchanged; CLI11's own are
+      // usage errors.
+      return fail(e.what());
+    }
+  } catch (const UsageError& e) {
+    return fail(e.what());
+  } catch (const InputError& e) {
+    return fail(e.what());
+  } catch (const std::exception& e) {
+    std::cerr << "hodt: internal error: " << one_line(e.what()) << std::endl;
+    return kExitInternal;
+  } catch (...) {
+    std::cerr << "hodt: internal error: unknown exception" << std::endl;
+    return kExitInternal;
+  }
+}
+
+}  // namespace hodt::cli

@@ -1,0 +1,162 @@
+#include "output.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+
+#include "hodt/error.hpp"
+
+namespace hodt::cli {
+
+namespace {
+
+bool all_scalars(const Json& j) {
+  return std::all_of(j.begin(), j.end(), [](const Json& e) { return e.is_primitive(); });
+}
+
+void pretty(const Json& j, std::string& out, int indent) {
+  const std::string pad(static_cast<std::size_t>(indent + 2), ' ');
+  if (j.is_object() && !j.empty()) {
+    out += "{\n";
+    bool first = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (!first) out += ",\n";
+      first = false;
+      out += pad + Json(it.key()).dump() + ": ";
+      pretty(it.value(), out, indent + 2);
+    }
+    out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "}";
+  } else if (j.is_array() && !j.empty() && !all_scalars(j)) {
+    out += "[\n";
+    bool first = true;
+    for (const auto& e : j) {
+      if (!first) out += ",\n";
+      first = false;
+      out += pad;
+      pretty(e, out, indent + 2);
+    }
+    out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "]";
+  } else if (j.is_array()) {
+    out += "[";
+    bool first = true;
+    for (const auto& e : j) {
+      if (!first) out += ", ";
+      first = false;
+      out += e.dump();
+    }
+    out += "]";
+  } else {
+    out += j.dump();
+  }
+}
+
+std::string errno_text() { return std::strerror(errno); }
+
+}  // namespace
+
+std::string json_text(const Json& j, bool pretty_print) {
+  std::string out;
+  if (pretty_print)
+    pretty(j, out, 0);
+  else
+    out = j.dump();
+  out += '\n';
+  return out;
+}
+
+void write_output(const std::string& text, const std::string& path) {
+  if (path.empty() || path == "-") {
+    std::cout << text << std::flush;
+    if (!std::cout) throw InputError("cannot write to standard output", "-");
+    return;
+  }
+  std::string tmpl = path + ".tmp-XXXXXX";
+  const int fd = mkstemp(tmpl.data());
+  if (fd < 0) throw InputError("cannot create the output file: " + errno_text(), path);
+  // mkstemp creates the file with mode 0600; give it the mode a plain open would.
+  const mode_t mask = umask(0);
+  umask(mask);
+  fchmod(fd, 0666 & ~mask);
+  const char* p = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t w = ::write(fd, p, left);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      const std::string why = errno_text();
+      ::close(fd);
+      std::remove(tmpl.c_str());
+      throw InputError("cannot write the output file: " + why, path);
+    }
+    p += w;
+    left -= static_cast<std::size_t>(w);
+  }
+  if (::close(fd) != 0) {
+    const std::string why = errno_text();
+    std::remove(tmpl.c_str());
+    throw InputError("cannot write the output file: " + why, path);
+  }
+  if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
+    const std::string why = errno_text();
+    std::remove(tmpl.c_str());
+    throw InputError("cannot write the output file: " + why, path);
+  }
+}
+
+std::string edges_svg(const std::vector<Point2>& points,
+                      const std::vector<std::array<int, 2>>& light,
+                      const std::vector<std::array<int, 2>>& heavy, const std::string& title) {
+  double x0 = points[0].x, x1 = x0, y0 = points[0].y, y1 = y0;
+  for (const auto& p : points) {
+    x0 = std::min(x0, p.x);
+    x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y);
+    y1 = std::max(y1, p.y);
+  }
+  const double w = std::max(x1 - x0, 1e-300);
+  const double h = std::max(y1 - y0, 1e-300);
+  // Fit the drawing in 800 x 800 pixels (keeping the aspect ratio), 24 px margins, 36 px title.
+  const double scale = std::min(800.0 / w, 800.0 / h);
+  const double margin = 24;
+  const double top = 36;
+  const double width = w * scale + 2 * margin;
+  const double height = h * scale + 2 * margin + top;
+  auto px = [&](const Point2& p) { return margin + (p.x - x0) * scale; };
+  auto py = [&](const Point2& p) { return top + margin + (y1 - p.y) * scale; };  // y up
+  const double r = std::clamp(240.0 / std::sqrt(static_cast<double>(points.size())), 1.5, 4.0);
+
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(2);
+  s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+    << "\" viewBox=\"0 0 " << width << " " << height << "\">\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+    << "<text x=\"" << margin << "\" y=\"24\" font-family=\"sans-serif\" font-size=\"16\" "
+       "fill=\"#222\">"
+    << title << "</text>\n";
+  auto draw = [&](const std::vector<std::array<int, 2>>& edges, const char* style) {
+    s << "<g " << style << " stroke-linecap=\"round\" fill=\"none\">\n";
+    for (auto [a, b] : edges)
+      s << "<line x1=\"" << px(points[a]) << "\" y1=\"" << py(points[a]) << "\" x2=\""
+        << px(points[b]) << "\" y2=\"" << py(points[b]) << "\"/>\n";
+    s << "</g>\n";
+  };
+  draw(light, "stroke=\"#9db8d6\" stroke-width=\"1\"");
+  draw(heavy, "stroke=\"#1b2a49\" stroke-width=\"2.4\"");
+  s << "<g fill=\"#c0392b\">\n";
+  for (const auto& p : points)
+    s << "<circle cx=\"" << px(p) << "\" cy=\"" << py(p) << "\" r=\"" << r << "\"/>\n";
+  s << "</g>\n</svg>\n";
+  return s.str();
+}
+
+}  // namespace hodt::cli

@@ -1,0 +1,33 @@
+#pragma once
+/// \file output.hpp
+/// Writing results: JSON text (compact or pretty), SVG pictures, and files written whole or
+/// not at all.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hodt/predicates.hpp"
+
+namespace hodt::cli {
+
+using Json = nlohmann::ordered_json;  ///< keeps keys in the order of the contract
+
+/// JSON text with a final newline. Compact: one line, no spaces. Pretty: objects and arrays of
+/// arrays indented by two, arrays of numbers on one line.
+std::string json_text(const Json& j, bool pretty);
+
+/// Writes `text` to stdout when `path` is empty or "-", else to `path` through a temporary
+/// file in the same directory renamed over it (the file is complete or untouched).
+/// \throws hodt::InputError when the file cannot be written.
+void write_output(const std::string& text, const std::string& path);
+
+/// An SVG picture of a point set with two edge sets: `light` drawn thin and pale, `heavy`
+/// drawn thick and dark on top, and the points; `title` is written at the top.
+std::string edges_svg(const std::vector<Point2>& points,
+                      const std::vector<std::array<int, 2>>& light,
+                      const std::vector<std::array<int, 2>>& heavy, const std::string& title);
+
+}  // namespace hodt::cli

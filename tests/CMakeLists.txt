@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+include(GoogleTest)
+
+# Unit, property and reference tests: every tests/*_test.cpp and the brute-force references.
+file(GLOB HODT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB HODT_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
+add_executable(hodt_tests ${HODT_TEST_SOURCES} ${HODT_REFERENCE_SOURCES})
+target_include_directories(hodt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hodt_tests PRIVATE hodt::hodt GTest::gtest_main gmpxx gmp
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(hodt_tests PRIVATE
+  HODT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  HODT_CLI_PATH="$<TARGET_FILE:hodt_cli>")
+add_dependencies(hodt_tests hodt_cli)
+gtest_discover_tests(hodt_tests DISCOVERY_TIMEOUT 60)
