@@ -18,18 +18,16 @@
 //    walks through the Delaunay triangulation and marks the edges it crosses with its useful
 //    order.
 //
-// Locality (what makes it near-linear). order(a, w) is the least count(s) over the pencil of
-// (a, w); Z(a) = {w : order(a, w) <= K}.
-//  (i) If order(a, b) <= K then b is a Delaunay neighbour of a or of some z in Z(a): the points
-//      of the closed disk induce a connected subgraph of the Delaunay triangulation, and every
-//      point z of that disk has order(a, z) <= K (the circle through z tangent to the disk at a
-//      lies inside it and has z on it).
-// (ii) Counting over any local set L that contains Z(a) is exact whenever the local count is
-//      <= K: a missing inside point w of least tangent circle at a would have order(a, w) <=
-//      (local count) <= K, so w would be in Z(a), hence in L.
-// So for each a we grow L(a) = N[{a} u Z(a)] by a fixpoint, using lower bounds of order(a, z)
-// computed over the current L (a lower bound only makes L larger: safe), and then evaluate each
-// pair (a, b), b > a, exactly over L(a).
+// Locality (what makes it near-linear). Each pair (a, b) is evaluated by a best-first search
+// over the Delaunay triangulation from a and b, in increasing s on each side, that stops once
+// K + 1 points (and their possible ties) are expanded on each side: every point of a closed
+// disk of the pencil holding at most K points is among those, and the points of a closed disk
+// induce a connected subgraph of the Delaunay triangulation. The pairs themselves are found
+// from the circles the evaluations report: each circle through a, b, x holding at most K points
+// makes (a, x) and (b, x) pairs to evaluate. Seen from a, the circles through a holding at most
+// K points are the lines of the <= K levels of the plane inverted at a, and each level is a
+// connected chain of such moves, so starting from the Delaunay edges every pair of order <= K
+// is met. The work is O(K) expansions per pair, O(K n) pairs.
 //
 // Exactness. s is computed in double together with an error bound; whenever two intervals
 // overlap or an orientation is uncertain, CGAL's exact filtered predicates decide. No epsilon
@@ -131,166 +129,140 @@ namespace {
 struct Side {
   std::vector<PencilPoint> near;  // the K + 1 smallest keys and possible ties, sorted
   std::size_t total = 0;          // number of points on this side (with uncertain ones)
-  std::size_t certain = 0;        // number of points on this side with a known key
   double E = 0;                   // largest key error on this side
   std::vector<PencilPoint> uncertain;  // s unknown (nearly on the line ab): always exact
 };
 
-// The pencil of (a, b) over a local set: every local point's key, error and side.
+// The pencil of (a, b): the two sides, and every point met while evaluating it.
+struct Met {
+  int w;
+  int flag;  // 0 left, 1 right, 2 key unknown (decided exactly), 3 on the line ab
+};
 struct Pencil {
   Side side[2];  // 0 = left of a->b, 1 = right
-  std::vector<double> key, err;
-  std::vector<std::uint8_t> flag;  // 0 left, 1 right, 2 decide exactly
+  std::vector<Met> met;
 };
 
-// The local set of a point a, as coordinates for fast evaluation.
-struct LocalSet {
-  std::vector<int> w;
-  std::vector<double> x, y;
-  void clear() {
-    w.clear();
-    x.clear();
-    y.clear();
-  }
-  void push(int i, const Point2& p) {
-    w.push_back(i);
-    x.push_back(p.x);
-    y.push_back(p.y);
-  }
-  std::size_t size() const { return w.size(); }
-};
-
-inline bool key_less(const PencilPoint& p, const PencilPoint& q) { return p.s < q.s; }
 
 }  // namespace
 
-// Classifies the local set against the pencil of (a, b) and keeps, per side, the K + 1 smallest
-// keys and possible ties. Returns the number of points on the open segment ab: they are inside
-// every circle of the pencil, and no triangulation uses the edge when there are any.
-static int classify(const OrderK::Impl& I, int a, int b, const LocalSet& L, Pencil& pen, int K,
-                    bool with_ties) {
-  int on_segment = 0;
+// Evaluates the pencil of (a, b) by a best-first search over the Delaunay triangulation: on
+// each side, points are expanded in increasing key until K + 1 of them (and every point that
+// may tie with the last) are expanded. Every point of a closed disk of the pencil holding at
+// most K points has a key among those, and the disk's points induce a connected subgraph of
+// the Delaunay triangulation containing a and b; so the search meets all of them, and a count
+// over the expanded points that is <= K is exact (see PencilCounter). Points nearly on the
+// line ab (key unknown) and points on the open segment (inside every circle) are always
+// expanded. Returns the number of points on the open segment ab.
+struct Search {
+  std::vector<int> mark;  // mark[w] == stamp: met in the current pencil
+  int stamp = 0;
+  std::vector<PencilPoint> heap[2];
+  std::vector<int> stack;  // points to expand
+};
+
+static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, Pencil& pen) {
   const std::size_t keep = static_cast<std::size_t>(K) + 1;
   const Point2 &pa = I.P[a], &pb = I.P[b];
   const double bx = pb.x - pa.x, by = pb.y - pa.y;
   const double inf = std::numeric_limits<double>::infinity();
-  const std::size_t m = L.size();
-  pen.key.resize(m);
-  pen.err.resize(m);
-  pen.flag.resize(m);
-  double* key = pen.key.data();
-  double* err = pen.err.data();
-  std::uint8_t* flag = pen.flag.data();
-  const double* X = L.x.data();
-  const double* Y = L.y.data();
-  // key = ((w - a) . (w - b)) / |cross(b - a, w - a)|, i.e. s on the left and -s on the right.
-  for (std::size_t i = 0; i < m; ++i) {
-    const double wx = X[i] - pa.x, wy = Y[i] - pa.y;
+  int on_segment = 0;
+  if (++S.stamp == std::numeric_limits<int>::max()) {
+    std::fill(S.mark.begin(), S.mark.end(), 0);
+    S.stamp = 1;
+  }
+  const int stamp = S.stamp;
+  pen.met.clear();
+  for (int s = 0; s < 2; ++s) {
+    pen.side[s].near.clear();
+    pen.side[s].uncertain.clear();
+    pen.side[s].E = 0;
+    S.heap[s].clear();
+  }
+  S.stack.clear();
+  S.mark[a] = S.mark[b] = stamp;
+  auto heap_greater = [](const PencilPoint& p, const PencilPoint& q) { return p.s > q.s; };
+  auto meet = [&](int w) {
+    if (S.mark[w] == stamp) return;
+    S.mark[w] = stamp;
+    const Point2& pw = I.P[w];
+    const double wx = pw.x - pa.x, wy = pw.y - pa.y;
     const double t1 = bx * wy, t2 = by * wx;
     const double D = t1 - t2;
     const double eD = 6e-16 * (abs_(t1) + abs_(t2));
-    const double ux = X[i] - pb.x, uy = Y[i] - pb.y;
-    const double n1 = wx * ux, n2 = wy * uy;
-    const double N = n1 + n2;
-    const double eN = 6e-16 * (abs_(n1) + abs_(n2));
     const double aD = abs_(D);
-    const double v = N / aD;
-    key[i] = v;
-    err[i] = 2 * ((eN + abs_(v) * eD) / (aD - eD) + 4e-16 * abs_(v)) + 1e-300;
-    flag[i] = aD > 2 * eD ? (D > 0 ? 0 : 1) : 2;
-  }
-  for (int s = 0; s < 2; ++s) {
-    Side& sd = pen.side[s];
-    sd.near.clear();
-    sd.uncertain.clear();
-    sd.E = 0;
-    sd.certain = 0;
-  }
-  double thr[2] = {inf, inf};  // a key must be below this to enter `near` (once it is full)
-  double last_rejected[2] = {inf, inf};
-  for (std::size_t i = 0; i < m; ++i) {
-    const int w = L.w[i];
-    if (w == b) continue;
-    const int s = flag[i];
-    if (s == 2) {
-      const int o = I.orient_exact(a, b, w);
-      if (o == 0) {
-        // On the line ab: inside every circle of the pencil when strictly between a and b.
-        const Point2& pw = I.P[w];
-        const bool between = (pa.x != pb.x) ? ((pw.x > pa.x) != (pw.x > pb.x))
-                                            : ((pw.y > pa.y) != (pw.y > pb.y));
-        on_segment += between;
-        flag[i] = 3;
-        continue;
+    if (aD > 2 * eD) {
+      const double ux = pw.x - pb.x, uy = pw.y - pb.y;
+      const double n1 = wx * ux, n2 = wy * uy;
+      const double N = n1 + n2;
+      const double eN = 6e-16 * (abs_(n1) + abs_(n2));
+      const double inv = 1.0 / aD;
+      const double v = N * inv;
+      // |v - exact| <= (eN + |v| eD) / (aD - eD) + rounding, with aD - eD >= aD / 2; doubled.
+      const double e = 4 * (eN + abs_(v) * eD) * inv + 1e-15 * abs_(v) + 1e-300;
+      const int s = D > 0 ? 0 : 1;
+      pen.met.push_back({w, s});
+      S.heap[s].push_back({v, e, w});
+      std::push_heap(S.heap[s].begin(), S.heap[s].end(), heap_greater);
+      return;
+    }
+    const int o = I.orient_exact(a, b, w);
+    if (o == 0) {
+      // On the line ab: inside every circle of the pencil when strictly between a and b,
+      // else in none of them.
+      const bool between = (pa.x != pb.x) ? ((pw.x > pa.x) != (pw.x > pb.x))
+                                          : ((pw.y > pa.y) != (pw.y > pb.y));
+      pen.met.push_back({w, 3});
+      if (between) {
+        ++on_segment;
+        S.stack.push_back(w);
       }
-      flag[i] = 2;
-      pen.side[o > 0 ? 0 : 1].uncertain.push_back({0, inf, w});
-      continue;
+      return;
     }
-    Side& sd = pen.side[s];
-    ++sd.certain;
-    sd.E = std::max(sd.E, err[i]);
-    const double v = key[i];
-    if (v >= thr[s]) {
-      last_rejected[s] = std::min(last_rejected[s], v);
-      continue;
+    pen.met.push_back({w, 2});
+    pen.side[o > 0 ? 0 : 1].uncertain.push_back({0, inf, w});
+    S.stack.push_back(w);
+  };
+  auto expand = [&](int v) {
+    for (int q = I.adj_begin[v]; q < I.adj_begin[v + 1]; ++q) meet(I.adj[q]);
+  };
+  expand(a);
+  expand(b);
+  for (bool progress = true; progress;) {
+    progress = false;
+    while (!S.stack.empty()) {
+      const int v = S.stack.back();
+      S.stack.pop_back();
+      expand(v);
+      progress = true;
     }
-    auto& nr = sd.near;
-    if (nr.size() < keep) {
-      nr.push_back({v, err[i], w});
-    } else {
-      last_rejected[s] = std::min(last_rejected[s], nr.back().s);
-      nr.back() = {v, err[i], w};
+    for (int s = 0; s < 2; ++s) {
+      Side& sd = pen.side[s];
+      auto& h = S.heap[s];
+      while (!h.empty()) {
+        const PencilPoint top = h.front();
+        if (sd.near.size() >= keep && top.s > sd.near[keep - 1].s + 2 * sd.E) break;
+        std::pop_heap(h.begin(), h.end(), heap_greater);
+        h.pop_back();
+        // insert into `near`, sorted by key
+        sd.near.push_back(top);
+        for (std::size_t j = sd.near.size() - 1; j > 0 && sd.near[j].s < sd.near[j - 1].s; --j)
+          std::swap(sd.near[j], sd.near[j - 1]);
+        sd.E = std::max(sd.E, top.err);
+        expand(top.w);
+        progress = true;
+        if (!S.stack.empty()) break;  // uncertain or on-segment points first
+      }
     }
-    for (std::size_t j = nr.size() - 1; j > 0 && nr[j].s < nr[j - 1].s; --j)
-      std::swap(nr[j], nr[j - 1]);
-    if (nr.size() == keep) thr[s] = nr.back().s;
   }
   for (int s = 0; s < 2; ++s) {
     Side& sd = pen.side[s];
-    sd.total = sd.certain + sd.uncertain.size();
-    if (!with_ties || sd.near.size() < keep) continue;
-    // Points that may tie with the last kept one (within the error) are kept too.
-    const double last = sd.near.back().s, T = last + 2 * sd.E;
-    if (last_rejected[s] > T) continue;
-    const std::size_t before = sd.near.size();
-    for (std::size_t i = 0; i < m; ++i) {
-      if (flag[i] != s || L.w[i] == b || key[i] > T || key[i] < last) continue;
-      const int w = L.w[i];
-      if (std::none_of(sd.near.begin(), sd.near.begin() + static_cast<std::ptrdiff_t>(before),
-                       [&](const PencilPoint& q) { return q.w == w; }))
-        sd.near.push_back({key[i], err[i], w});
-    }
-    std::sort(sd.near.begin(), sd.near.end(), key_less);
+    // Every point of a side is met when it has at most K of them; otherwise "many".
+    sd.total = sd.near.size() < keep && S.heap[s].empty()
+                   ? sd.near.size() + sd.uncertain.size()
+                   : std::max(keep, sd.near.size() + sd.uncertain.size());
   }
   return on_segment;
-}
-
-// A lower bound of order(a, b) = min over the pencil of count(s), counting only points
-// certainly inside; any value > K means "more than K".
-static int order_lower_bound(const Pencil& pen, int K) {
-  int best = static_cast<int>(std::min(pen.side[0].total, pen.side[1].total));  // s -> +-inf
-  if (best == 0) return 0;
-  for (int s = 0; s < 2; ++s) {
-    const Side& me = pen.side[s];
-    const Side& ot = pen.side[1 - s];
-    const double E = me.E, Eo = ot.E + me.E;
-    for (std::size_t i = 0; i < me.near.size(); ++i) {
-      const double t = me.near[i].s;
-      // same side: certainly inside when key < t - 2E (a prefix of `near`)
-      const int ns = static_cast<int>(
-          std::lower_bound(me.near.begin(), me.near.end(), t - 2 * E,
-                           [](const PencilPoint& p, double v) { return p.s < v; }) -
-          me.near.begin());
-      if (ns > K || ns >= best) break;
-      const int no = static_cast<int>(
-          std::lower_bound(ot.near.begin(), ot.near.end(), -t - 2 * Eo,
-                           [](const PencilPoint& p, double v) { return p.s < v; }) -
-          ot.near.begin());
-      best = std::min(best, ns + no);
-    }
-  }
-  return best;
 }
 
 namespace {
@@ -299,7 +271,6 @@ namespace {
 struct PencilCounter {
   const OrderK::Impl& I;
   const Pencil& pen;
-  const LocalSet* L;
   int a, b;
 
   // Points of side s strictly inside C(a, b, x), where t is the threshold key (key(x) when x is
@@ -313,10 +284,8 @@ struct PencilCounter {
       if (want) want->push_back(w);
     };
     if (std::isinf(et)) {
-      for (std::size_t i = 0; i < pen.flag.size(); ++i)
-        if (pen.flag[i] == s && (*L).w[i] != x.w && (*L).w[i] != b &&
-            I.inside_exact(a, b, x.w, (*L).w[i]) > 0)
-          take((*L).w[i]);
+      for (const Met& p : pen.met)
+        if (p.flag == s && p.w != x.w && I.inside_exact(a, b, x.w, p.w) > 0) take(p.w);
     } else {
       const double E = sd.E + et;
       for (const auto& p : sd.near) {
@@ -456,95 +425,103 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
   const auto t1 = std::chrono::steady_clock::now();
   stats.delaunay_seconds = std::chrono::duration<double>(t1 - t0).count();
 
-  // Exact orders of the pairs (z, a), z < a, found while processing z: a singly linked pool
-  // per a, consumed when a is processed.
-  struct Known {
-    int z, order, next;
-  };
-  std::vector<Known> pool;
-  std::vector<int> pool_head(n, -1);
-  std::vector<int> known_stamp(n, -1), known_order(n, 0);
-
-  std::vector<int> stamp(n, -1);  // stamp[w] == a  <=>  w already met while processing a
-  LocalSet core;                  // members of order (or lower bound) <= K
-  std::vector<int> frontier, next_frontier, newcomers, pairs, inside;
+  // Partners of a (points b > a with order(a, b) <= K) met before a is processed: every
+  // evaluated pencil reports the circles through it holding at most K points, and each such
+  // circle through u, v makes v a partner of u. Seen from a, the circles through a holding at
+  // most K points are connected by moves along pencils (a, c) (in the plane inverted at a they
+  // are the lines of the <= K levels, and a level is a connected chain), so evaluating the
+  // pencils of a's partners, starting from its Delaunay neighbours, meets all of them.
+  std::vector<std::vector<int>> pending(n);
+  std::vector<int> seen(n, -1);  // seen[b] == a: b already a partner of a
+  std::vector<int> partners;
+  Search S;
+  S.mark.assign(n, 0);
   Pencil pen;
   struct SideTri {
     PencilPoint x;
     int order;
   };
   std::vector<SideTri> side_tris;
+  std::vector<int> inside, breaks;
+  // Results of a's pencils, buffered to be stored sorted by b.
+  struct PairResult {
+    int b;
+    std::uint8_t useful;
+    std::size_t left_begin, left_end, right_end;  // into pair_third
+  };
+  std::vector<PairResult> results;
+  std::vector<ThirdPoint> pair_third;
   edge_begin.assign(n + 1, 0);
   tri_begin.assign(1, 0);
 
-  for (int a = 0; a < n; ++a) {
-    for (int q = pool_head[a]; q >= 0; q = pool[q].next) {
-      known_stamp[pool[q].z] = a;
-      known_order[pool[q].z] = pool[q].order;
-    }
-    // ---- grow the core Z(a) (a superset of {w : order(a, w) <= K}) by a fixpoint ----
-    core.clear();
-    stamp[a] = a;
-    frontier.clear();
-    for (int q = adj_begin[a]; q < adj_begin[a + 1]; ++q) {  // Delaunay neighbours: order 0
-      const int w = adj[q];
-      stamp[w] = a;
-      core.push(w, P[w]);
-      frontier.push_back(w);
-    }
-    while (!frontier.empty()) {
-      newcomers.clear();
-      for (int v : frontier)
-        for (int q = adj_begin[v]; q < adj_begin[v + 1]; ++q) {
-          const int w = adj[q];
-          if (stamp[w] == a) continue;
-          stamp[w] = a;
-          newcomers.push_back(w);
-        }
-      next_frontier.clear();
-      // Known exact orders first (they enlarge the set the bounds are computed over).
-      for (int w : newcomers)
-        if (w < a && known_stamp[w] == a && known_order[w] <= K) {
-          core.push(w, P[w]);
-          next_frontier.push_back(w);
-        }
-      for (int w : newcomers) {
-        if (w < a) continue;  // not known: order(w, a) > K
-        const int c0 = classify(*this, a, w, core, pen, K, /*with_ties=*/false);
-        if (c0 + order_lower_bound(pen, K) <= K) next_frontier.push_back(w);
-      }
-      for (std::size_t i = 0; i < next_frontier.size(); ++i) {
-        const int w = next_frontier[i];
-        if (w > a) core.push(w, P[w]);
-      }
-      frontier.swap(next_frontier);
-    }
+  auto add_pending = [&](int u, int v) {  // v becomes a partner of u (u < v)
+    auto& p = pending[u];
+    if (std::find(p.begin(), p.end(), v) == p.end()) p.push_back(v);
+  };
 
-    // ---- exact evaluation of each pair (a, b), b > a, over the core ----
-    pairs.clear();
-    for (int w : core.w)
-      if (w > a) pairs.push_back(w);
-    std::sort(pairs.begin(), pairs.end());
-    for (int b : pairs) {
+  for (int a = 0; a < n; ++a) {
+    partners.clear();
+    seen[a] = a;
+    auto add_partner = [&](int b) {
+      if (seen[b] != a) {
+        seen[b] = a;
+        partners.push_back(b);
+      }
+    };
+    for (int q = adj_begin[a]; q < adj_begin[a + 1]; ++q)
+      if (adj[q] > a) add_partner(adj[q]);
+    for (int b : pending[a]) add_partner(b);
+    std::vector<int>().swap(pending[a]);
+    results.clear();
+    pair_third.clear();
+
+    for (std::size_t pi = 0; pi < partners.size(); ++pi) {
+      const int b = partners[pi];
       // Points on the open segment ab are inside every circle through a and b; the edge is
-      // then in no triangulation, but its order still decides membership in b's core.
-      const int c0 = classify(*this, a, b, core, pen, K, /*with_ties=*/true);
-      const PencilCounter pc{*this, pen, &core, a, b};
+      // then in no triangulation, but its circles still lead to other partners.
+      const int c0 = search_pencil(*this, a, b, K, S, pen);
+      const PencilCounter pc{*this, pen, a, b};
       int side_useful[2] = {0, 0};
-      int edge_order = c0 + static_cast<int>(std::min(pen.side[0].total, pen.side[1].total));
-      std::size_t left_end = 0;
+      breaks.clear();
+      PairResult r{b, kNone, pair_third.size(), 0, 0};
       for (int s = 0; s < 2; ++s) {
         const Side& sd = pen.side[s];
         int first_count = -1;  // count at the side's first touching point (Lemma 1)
+        const Side& ot = pen.side[1 - s];
+        const bool fast = sd.uncertain.empty() && ot.uncertain.empty();
+        const double Et = sd.E + ot.E;
+        std::size_t idx = 0;  // position of x in sd.near (fast path)
         auto visit = [&](const PencilPoint& x) {
           inside.clear();
-          const int ns = pc.count(s, x, x.s, x.err, &inside);
-          if (ns > K) return;
-          const int no = pc.count(1 - s, x, -x.s, x.err, nullptr);
-          const int order = ns + no;
+          int ns = -1, no = -1;
+          if (fast) {
+            // Keys well apart from x's: the counts are read off the sorted lists.
+            const auto& nr = sd.near;
+            const std::size_t i = idx;
+            if ((i == 0 || nr[i - 1].s < x.s - 2 * sd.E) &&
+                (i + 1 == nr.size() || nr[i + 1].s > x.s + 2 * sd.E)) {
+              ns = static_cast<int>(i);
+              for (std::size_t j = 0; j < i; ++j) inside.push_back(nr[j].w);
+            }
+            const auto& on = ot.near;
+            const double t = -x.s;
+            const std::size_t j = static_cast<std::size_t>(
+                std::lower_bound(on.begin(), on.end(), t - Et,
+                                 [](const PencilPoint& p, double v) { return p.s < v; }) -
+                on.begin());
+            if (j == on.size() || on[j].s > t + Et) no = static_cast<int>(j);
+          }
+          if (ns < 0) {
+            inside.clear();
+            ns = pc.count(s, x, x.s, x.err, &inside);
+          }
+          if (ns + c0 > K) return;
+          if (no < 0) no = pc.count(1 - s, x, -x.s, x.err, nullptr);
+          const int order = ns + no + c0;
           if (ns == 0 && first_count < 0) first_count = order;
-          edge_order = std::min(edge_order, order + c0);
-          if (order > K || c0 > 0) return;
+          if (order > K) return;
+          breaks.push_back(x.w);  // the circle through a, b, x holds at most K points
+          if (c0 > 0) return;
           // Empty: no same-side point inside the circle lies in the closed triangle.
           for (int w : inside)
             if (s == 0 ? (orient(b, x.w, w) >= 0 && orient(x.w, a, w) >= 0)
@@ -553,7 +530,7 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
           side_tris.push_back({x, order});
         };
         side_tris.clear();
-        for (const auto& x : sd.near) visit(x);
+        for (idx = 0; idx < sd.near.size(); ++idx) visit(sd.near[idx]);
         for (const auto& u : sd.uncertain) visit(u);
         // Sweep order, exactly: p before q when p is strictly inside C(a, b, q).
         std::sort(side_tris.begin(), side_tris.end(), [&](const SideTri& p, const SideTri& q) {
@@ -562,20 +539,30 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
             return x.s < y.s;
           return inside_exact(a, b, y.w, x.w) > 0;
         });
-        for (const auto& t : side_tris) third.push_back({to_input[t.x.w], t.order});
+        for (const auto& t : side_tris) pair_third.push_back({to_input[t.x.w], t.order});
         side_useful[s] = sd.total == 0 ? 0 : (first_count < 0 ? K + 1 : first_count);
-        if (s == 0) left_end = third.size();
+        if (s == 0) r.left_end = pair_third.size();
       }
-      if (edge_order <= K) {
-        pool.push_back({a, edge_order, pool_head[b]});
-        pool_head[b] = static_cast<int>(pool.size()) - 1;
+      r.right_end = pair_third.size();
+      for (int x : breaks) {
+        if (x > a) add_partner(x);
+        const int u = std::min(b, x), v = std::max(b, x);
+        if (u > a) add_pending(u, v);
       }
       const int uo = c0 > 0 ? K + 1 : std::max(side_useful[0], side_useful[1]);
-      if (uo > K && third.size() == tri_begin.back()) continue;  // no use for this edge
+      if (uo <= K) r.useful = static_cast<std::uint8_t>(uo);
+      if (uo > K && r.right_end == r.left_begin) continue;  // no use for this edge
+      results.push_back(r);
+    }
+    std::sort(results.begin(), results.end(),
+              [](const PairResult& p, const PairResult& q) { return p.b < q.b; });
+    for (const auto& r : results) {
       from.push_back(a);
-      to.push_back(b);
-      useful.push_back(uo > K ? kNone : static_cast<std::uint8_t>(uo));
-      tri_begin.push_back(left_end);
+      to.push_back(r.b);
+      useful.push_back(r.useful);
+      third.insert(third.end(), pair_third.begin() + static_cast<std::ptrdiff_t>(r.left_begin),
+                   pair_third.begin() + static_cast<std::ptrdiff_t>(r.right_end));
+      tri_begin.push_back(third.size() - (r.right_end - r.left_end));
       tri_begin.push_back(third.size());
     }
     edge_begin[a + 1] = from.size();
