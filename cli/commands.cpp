@@ -2,6 +2,7 @@
 // few lines over the library; errors mapped to exit codes here and nowhere else.
 #include "commands.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
 #include <climits>
@@ -9,8 +10,6 @@
 #include <iostream>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "hodt/domain.hpp"
 #include "hodt/error.hpp"
@@ -51,8 +50,7 @@ KArg parse_k(const std::string& s) {
   }
   const bool digits =
       !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-  if (!digits)
-    throw UsageError("--k: expected a non-negative integer or 'inf', got '" + s + "'");
+  if (!digits) throw UsageError("--k: expected a non-negative integer or 'inf', got '" + s + "'");
   if (s.size() > 9) throw UsageError("--k: " + s + " is too large (use 'inf' for no limit)");
   k.value = std::stoi(s);
   return k;
@@ -89,9 +87,7 @@ void add_io_options(CLI::App* sub, Common& c) {
 }
 
 void add_k(CLI::App* sub, std::string& k) {
-  sub->add_option("--k", k, "Order: a non-negative integer, or 'inf'")
-      ->required()
-      ->type_name("K");
+  sub->add_option("--k", k, "Order: a non-negative integer, or 'inf'")->required()->type_name("K");
 }
 
 Domain load(const Common& c) {
@@ -102,8 +98,9 @@ Domain load(const Common& c) {
                        "' (expected poly, node, xyz, txt or csv)");
   }
   if (c.input == "-" && c.input_format.empty())
-    throw UsageError("INPUT: reading stdin ('-') needs --input-format NAME (poly, node, xyz, "
-                     "txt or csv)");
+    throw UsageError(
+        "INPUT: reading stdin ('-') needs --input-format NAME (poly, node, xyz, "
+        "txt or csv)");
   return read_domain(c.input, c.input_format);
 }
 
@@ -129,16 +126,19 @@ struct EdgesCmd {
     sub->add_flag("--fixed", fixed, "Also list the fixed edges");
     sub->add_option("--format", format, "json (default) or svg (a picture)")->type_name("FORMAT");
     add_io_options(sub, common);
-    sub->footer(std::string() +
-                "Computes every useful order-k edge: an edge of at least one order-k "
-                "triangulation\n(a triangulation whose triangles each have at most k input "
-                "points strictly inside\ntheir circumcircle).\n\n" + kFormatsHelp +
-                "Output (JSON): {\"k\":K,\"edges\":[[a,b],...]} with a < b, sorted; with "
-                "--fixed also\n\"fixed\":[[a,b],...]: the fixed edges, useful edges that no other useful edge "
-                "crosses\n(they are in every order-k triangulation). K = inf writes \"k\":\"inf\".\n"
-                "--format svg draws the points, the useful edges light and the fixed edges heavy.\n\n"
-                "Example:\n  hodt edges terrain.xyz --k 2 --fixed -o edges.json\n"
-                "  hodt edges terrain.xyz --k 2 --format svg -o edges.svg\n");
+    sub->footer(
+        std::string() +
+        "Computes every useful order-k edge: an edge of at least one order-k "
+        "triangulation\n(a triangulation whose triangles each have at most k input "
+        "points strictly inside\ntheir circumcircle).\n\n" +
+        kFormatsHelp +
+        "Output (JSON): {\"k\":K,\"edges\":[[a,b],...]} with a < b, sorted; with "
+        "--fixed also\n\"fixed\":[[a,b],...]: the fixed edges, useful edges that no other useful "
+        "edge "
+        "crosses\n(they are in every order-k triangulation). K = inf writes \"k\":\"inf\".\n"
+        "--format svg draws the points, the useful edges light and the fixed edges heavy.\n\n"
+        "Example:\n  hodt edges terrain.xyz --k 2 --fixed -o edges.json\n"
+        "  hodt edges terrain.xyz --k 2 --format svg -o edges.svg\n");
     sub->callback([this] { run(); });
   }
 
@@ -318,7 +318,8 @@ void check_negative_k(int argc, char** argv) {
     const std::string a = argv[i];
     const std::string v = argv[i + 1];
     if (a == "--") return;
-    if (a == "--k" && v.size() > 1 && v[0] == '-' && (std::isdigit(static_cast<unsigned char>(v[1])) || v[1] == '.'))
+    if (a == "--k" && v.size() > 1 && v[0] == '-' &&
+        (std::isdigit(static_cast<unsigned char>(v[1])) || v[1] == '.'))
       throw UsageError("--k: expected a non-negative integer or 'inf', got '" + v + "'");
   }
 }
@@ -326,11 +327,12 @@ void check_negative_k(int argc, char** argv) {
 }  // namespace
 
 int run(int argc, char** argv) {
-  CLI::App app{"hodt: optimal higher-order Delaunay triangulations.\n\n"
-               "A triangle has order k when k input points lie strictly inside its "
-               "circumcircle; an\norder-k triangulation uses only triangles of order at most "
-               "k (order 0: Delaunay).",
-               "hodt"};
+  CLI::App app{
+      "hodt: optimal higher-order Delaunay triangulations.\n\n"
+      "A triangle has order k when k input points lie strictly inside its "
+      "circumcircle; an\norder-k triangulation uses only triangles of order at most "
+      "k (order 0: Delaunay).",
+      "hodt"};
   app.set_version_flag("--version", std::string("hodt ") + kVersion);
   app.get_formatter()->column_width(26);
   app.get_formatter()->label("Subcommands", "Commands");
@@ -373,8 +375,9 @@ int run(int argc, char** argv) {
       check_negative_k(argc, argv);
       app.parse(argc, argv);
       if (app.get_subcommands().empty())
-        throw UsageError("a command is required: triangulate, edges, triangles, order, complete, "
-                         "analyze, experiment or generate (see 'hodt --help')");
+        throw UsageError(
+            "a command is required: triangulate, edges, triangles, order, complete, "
+            "analyze, experiment or generate (see 'hodt --help')");
       return kExitOk;
     } catch (const CLI::ParseError& e) {
       if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version

@@ -12,8 +12,8 @@ namespace hodt::cli {
 /// Exit codes of the contract.
 enum ExitCode : int {
   kExitOk = 0,
-  kExitInternal = 1,     ///< any unexpected exception (a bug)
-  kExitBadInput = 2,     ///< bad input or usage; one line "hodt: error: ..." on stderr
+  kExitInternal = 1,         ///< any unexpected exception (a bug)
+  kExitBadInput = 2,         ///< bad input or usage; one line "hodt: error: ..." on stderr
   kExitNoTriangulation = 3,  ///< no order-k triangulation exists (later commands)
 };
 

@@ -58,7 +58,9 @@ void pretty(const Json& j, std::string& out, int indent) {
   }
 }
 
-std::string errno_text() { return std::strerror(errno); }
+std::string errno_text() {
+  return std::strerror(errno);
+}
 
 }  // namespace
 
@@ -140,7 +142,8 @@ std::string edges_svg(const std::vector<Point2>& points,
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
     << "\" viewBox=\"0 0 " << width << " " << height << "\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    << "<text x=\"" << margin << "\" y=\"24\" font-family=\"sans-serif\" font-size=\"16\" "
+    << "<text x=\"" << margin
+    << "\" y=\"24\" font-family=\"sans-serif\" font-size=\"16\" "
        "fill=\"#222\">"
     << title << "</text>\n";
   auto draw = [&](const std::vector<std::array<int, 2>>& edges, const char* style) {

@@ -4,10 +4,9 @@
 /// not at all.
 
 #include <array>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "hodt/predicates.hpp"
 

@@ -4,10 +4,10 @@
 #include <cctype>
 #include <charconv>
 #include <climits>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "hodt/error.hpp"
 
@@ -30,7 +30,8 @@ long line_count(const std::string& text) {
 
 long line_of_offset(const std::string& text, std::size_t offset) {
   offset = std::min(offset, text.size());
-  return 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
+  return 1 + static_cast<long>(
+                 std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
 }
 
 /// Lines of the '[' opening each element of the top-level "triangles" array of valid JSON.
@@ -38,7 +39,7 @@ std::vector<long> json_triangle_lines(const std::string& s) {
   std::vector<long> lines;
   long line = 1;
   int depth = 0;
-  std::string key;       // last key read at depth 1
+  std::string key;  // last key read at depth 1
   bool in_triangles = false;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const char c = s[i];
@@ -47,8 +48,10 @@ std::vector<long> json_triangle_lines(const std::string& s) {
     } else if (c == '"') {
       std::string str;
       for (++i; i < s.size() && s[i] != '"'; ++i) {
-        if (s[i] == '\\') ++i;  // skip the escaped character
-        else str += s[i];
+        if (s[i] == '\\')
+          ++i;  // skip the escaped character
+        else
+          str += s[i];
       }
       if (depth == 1) {
         std::size_t j = i + 1;
@@ -57,8 +60,10 @@ std::vector<long> json_triangle_lines(const std::string& s) {
       }
     } else if (c == '{' || c == '[') {
       ++depth;
-      if (c == '[' && depth == 2 && key == "triangles") in_triangles = true;
-      else if (in_triangles && depth == 3) lines.push_back(line);
+      if (c == '[' && depth == 2 && key == "triangles")
+        in_triangles = true;
+      else if (in_triangles && depth == 3)
+        lines.push_back(line);
     } else if (c == '}' || c == ']') {
       if (depth == 2) in_triangles = false;
       --depth;
@@ -83,9 +88,10 @@ TriangulationFile parse_json(const std::string& text, const std::string& name) {
     throw InputError("invalid JSON: " + msg, name, line);
   }
   if (!j.is_object() || !j.contains("triangles"))
-    throw InputError("expected a JSON object with a \"triangles\" array (as written by hodt "
-                     "triangulate)",
-                     name, 1);
+    throw InputError(
+        "expected a JSON object with a \"triangles\" array (as written by hodt "
+        "triangulate)",
+        name, 1);
   const auto& arr = j["triangles"];
   if (!arr.is_array()) throw InputError("\"triangles\" is not an array", name, 1);
   std::vector<long> lines = json_triangle_lines(text);
@@ -101,9 +107,9 @@ TriangulationFile parse_json(const std::string& text, const std::string& name) {
     for (int k = 0; k < 3; ++k) {
       const auto& v = t[static_cast<std::size_t>(k)];
       if (!v.is_number_integer() || v.get<long long>() < INT_MIN || v.get<long long>() > INT_MAX)
-        throw InputError("triangle " + std::to_string(i) + ": vertex " + v.dump() +
-                             " is not a vertex index",
-                         name, line);
+        throw InputError(
+            "triangle " + std::to_string(i) + ": vertex " + v.dump() + " is not a vertex index",
+            name, line);
       tri[static_cast<std::size_t>(k)] = static_cast<int>(v.get<long long>());
     }
     out.triangles.push_back(tri);
@@ -146,7 +152,8 @@ TriangulationFile parse_ele(const std::string& text, const std::string& name) {
   }
   if (lines.empty()) throw InputError("empty triangulation file", name, 1);
   const Line& head = lines[0];
-  const long long count = parse_integer(head.tokens[0], "(the number of triangles)", name, head.number);
+  const long long count =
+      parse_integer(head.tokens[0], "(the number of triangles)", name, head.number);
   if (count < 0)
     throw InputError("negative number of triangles " + std::to_string(count), name, head.number);
   long long corners = 3;
@@ -155,30 +162,33 @@ TriangulationFile parse_ele(const std::string& text, const std::string& name) {
   if (corners != 3 && corners != 6)
     throw InputError("nodes per triangle must be 3 or 6, got " + std::to_string(corners), name,
                      head.number);
-  if (head.tokens.size() > 2) parse_integer(head.tokens[2], "(the number of attributes)", name, head.number);
+  if (head.tokens.size() > 2)
+    parse_integer(head.tokens[2], "(the number of attributes)", name, head.number);
   if (head.tokens.size() > 3)
     throw InputError("the header line has more than 3 numbers", name, head.number);
   if (static_cast<long long>(lines.size()) - 1 < count)
-    throw InputError("the header announces " + std::to_string(count) + " triangles but the file "
-                     "has " + std::to_string(lines.size() - 1),
+    throw InputError("the header announces " + std::to_string(count) +
+                         " triangles but the file "
+                         "has " +
+                         std::to_string(lines.size() - 1),
                      name, out.source.end_line);
   if (static_cast<long long>(lines.size()) - 1 > count)
-    throw InputError("more lines than the " + std::to_string(count) +
-                         " triangles the header announces",
-                     name, lines[static_cast<std::size_t>(count) + 1].number);
+    throw InputError(
+        "more lines than the " + std::to_string(count) + " triangles the header announces", name,
+        lines[static_cast<std::size_t>(count) + 1].number);
   long long base = 0;
   for (long long i = 0; i < count; ++i) {
     const Line& l = lines[static_cast<std::size_t>(i) + 1];
     if (static_cast<long long>(l.tokens.size()) < 1 + corners)
-      throw InputError("expected a triangle number and " + std::to_string(corners) +
-                           " vertex numbers",
-                       name, l.number);
+      throw InputError(
+          "expected a triangle number and " + std::to_string(corners) + " vertex numbers", name,
+          l.number);
     const long long id = parse_integer(l.tokens[0], "(the triangle number)", name, l.number);
     if (i == 0) {
       if (id != 0 && id != 1)
-        throw InputError("the first triangle is numbered " + std::to_string(id) +
-                             ", expected 0 or 1",
-                         name, l.number);
+        throw InputError(
+            "the first triangle is numbered " + std::to_string(id) + ", expected 0 or 1", name,
+            l.number);
       base = id;
     } else if (id != base + i) {
       throw InputError("triangle number " + std::to_string(id) + " out of sequence, expected " +
@@ -187,8 +197,8 @@ TriangulationFile parse_ele(const std::string& text, const std::string& name) {
     }
     std::array<int, 3> tri{};
     for (int k = 0; k < 3; ++k) {
-      const long long v =
-          parse_integer(l.tokens[static_cast<std::size_t>(k) + 1], "(a vertex number)", name, l.number);
+      const long long v = parse_integer(l.tokens[static_cast<std::size_t>(k) + 1],
+                                        "(a vertex number)", name, l.number);
       if (v < base)
         throw InputError("vertex number " + std::to_string(v) + " below the file's first number " +
                              std::to_string(base),
@@ -217,6 +227,9 @@ TriangulationFile parse_triangulation(const std::string& text, const std::string
 }
 
 TriangulationFile read_triangulation_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError("is a directory, not a triangulation file", path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot open the triangulation file", path);
   std::ostringstream ss;

@@ -125,8 +125,7 @@ std::vector<int> convex_hull_with_collinear(const std::vector<Point2>& pts) {
     const std::size_t base = hull.size();
     for (auto it = first; it != last; ++it) {
       while (hull.size() >= base + 2 &&
-             orientation(pts[hull[hull.size() - 2]], pts[hull.back()], pts[*it]) ==
-                 Sign::Negative)
+             orientation(pts[hull[hull.size() - 2]], pts[hull.back()], pts[*it]) == Sign::Negative)
         hull.pop_back();
       hull.push_back(*it);
     }
@@ -245,9 +244,9 @@ void validate_triangulation(const Domain& domain, const std::vector<std::array<i
 
   std::size_t edge_count = 0;
   std::size_t boundary_found = 0;
-  std::vector<std::pair<int, int>> unpaired;      // directed, triangle on the left
-  std::vector<std::pair<int, int>> hole_edges;    // unpaired edges that are not outer boundary
-  std::vector<std::pair<int, int>> paired;        // lo < hi, used on both sides
+  std::vector<std::pair<int, int>> unpaired;    // directed, triangle on the left
+  std::vector<std::pair<int, int>> hole_edges;  // unpaired edges that are not outer boundary
+  std::vector<std::pair<int, int>> paired;      // lo < hi, used on both sides
   for (std::size_t g = 0; g < es.size();) {
     std::size_t h = g;
     while (h < es.size() && es[h].lo == es[g].lo && es[h].hi == es[g].hi) ++h;
@@ -257,8 +256,7 @@ void validate_triangulation(const Domain& domain, const std::vector<std::array<i
     const std::size_t count = h - g;
     if (count > 2) {
       std::string list;
-      for (std::size_t q = g; q < h; ++q)
-        list += (q > g ? ", " : "") + std::to_string(es[q].tri);
+      for (std::size_t q = g; q < h; ++q) list += (q > g ? ", " : "") + std::to_string(es[q].tri);
       rep.triangle(static_cast<std::size_t>(es[g + 2].tri),
                    "edge " + edge_name(lo, hi) + " is in " + std::to_string(count) +
                        " triangles (" + list + "), at most two may share an edge");
@@ -277,8 +275,7 @@ void validate_triangulation(const Domain& domain, const std::vector<std::array<i
         if (is_boundary(b, a))
           rep.triangle(static_cast<std::size_t>(e.tri),
                        tri_name(static_cast<std::size_t>(e.tri), tris[e.tri]) +
-                           " lies outside the domain, across its boundary edge " +
-                           edge_name(b, a));
+                           " lies outside the domain, across its boundary edge " + edge_name(b, a));
       }
       paired.emplace_back(lo, hi);
     } else if (count == 1) {
@@ -344,11 +341,12 @@ void validate_triangulation(const Domain& domain, const std::vector<std::array<i
     std::sort(paired.begin(), paired.end());
     for (auto [lo, hi] : segments)
       if (!std::binary_search(paired.begin(), paired.end(), std::pair{lo, hi}))
-        rep.whole("interior segment " + edge_name(lo, hi) + " of the domain is not an edge of "
+        rep.whole("interior segment " + edge_name(lo, hi) +
+                  " of the domain is not an edge of "
                   "the triangulation");
     // Euler's formula for a disk (implied by the checks above; kept as a cross-check).
-    const long euler = static_cast<long>(n) - static_cast<long>(edge_count) +
-                       static_cast<long>(tris.size());
+    const long euler =
+        static_cast<long>(n) - static_cast<long>(edge_count) + static_cast<long>(tris.size());
     if (euler != 1)
       rep.whole("the triangles do not form a disk: V - E + F = " + std::to_string(euler) +
                 ", expected 1");
@@ -371,8 +369,9 @@ void validate_triangulation(const Domain& domain, const std::vector<std::array<i
     for (auto e : hole_edges) pieces[find(e.first)].push_back(e);
     for (const auto& piece : pieces) {
       if (piece.empty()) continue;
-      const bool encloses = std::any_of(domain.holes().begin(), domain.holes().end(),
-                                        [&](const Point2& p) { return winding(pts, piece, p) != 0; });
+      const bool encloses =
+          std::any_of(domain.holes().begin(), domain.holes().end(),
+                      [&](const Point2& p) { return winding(pts, piece, p) != 0; });
       if (!encloses)
         rep.whole("the triangles leave a gap bounded by segment " +
                   edge_name(piece.front().second, piece.front().first) +

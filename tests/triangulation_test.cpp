@@ -112,9 +112,8 @@ TEST(TriangleOrders, MatchesScanOnRandomAndGridInputs) {
     const int grid = run % 3 == 0 ? 0 : (run % 3 == 1 ? 6 : 12);
     if (grid > 0 && n > grid * grid) continue;
     const auto pts = random_points(rng, n, grid);
-    if (std::all_of(pts.begin(), pts.end(), [&](const Point2& p) {
-          return orientation(pts[0], pts[1], p) == Sign::Zero;
-        }))
+    if (std::all_of(pts.begin(), pts.end(),
+                    [&](const Point2& p) { return orientation(pts[0], pts[1], p) == Sign::Zero; }))
       continue;
     Tris tris;
     while (tris.size() < 200) {
@@ -133,8 +132,7 @@ TEST(TriangleOrders, MatchesScanOnRandomAndGridInputs) {
     ASSERT_EQ(orders.size(), tris.size());
     for (std::size_t i = 0; i < tris.size(); ++i)
       ASSERT_EQ(orders[i], brute_order(pts, tris[i]))
-          << "run " << run << " triangle " << tris[i][0] << " " << tris[i][1] << " "
-          << tris[i][2];
+          << "run " << run << " triangle " << tris[i][0] << " " << tris[i][1] << " " << tris[i][2];
     for (std::size_t i = 0; i < dt.triangles.size(); ++i)
       ASSERT_EQ(orders[200 + i], 0);  // Delaunay triangles are empty circles
   }
@@ -155,9 +153,8 @@ TEST(ValidateTriangulation, AcceptsDelaunayAndFlippedTriangulations) {
   for (int run = 0; run < 40; ++run) {
     const int grid = run % 2 == 0 ? 0 : 7;
     const auto pts = random_points(rng, 4 + static_cast<int>(rng() % 40), grid);
-    if (std::all_of(pts.begin(), pts.end(), [&](const Point2& p) {
-          return orientation(pts[0], pts[1], p) == Sign::Zero;
-        }))
+    if (std::all_of(pts.begin(), pts.end(),
+                    [&](const Point2& p) { return orientation(pts[0], pts[1], p) == Sign::Zero; }))
       continue;
     const Domain d = Domain::point_set(pts);
     Tris tris = delaunay(pts).triangles;
@@ -178,9 +175,8 @@ TEST(ValidateTriangulation, RejectsEveryMutation) {
   int rejected = 0;
   for (int run = 0; run < 30; ++run) {
     const auto pts = random_points(rng, 5 + static_cast<int>(rng() % 25), run % 2 ? 6 : 0);
-    if (std::all_of(pts.begin(), pts.end(), [&](const Point2& p) {
-          return orientation(pts[0], pts[1], p) == Sign::Zero;
-        }))
+    if (std::all_of(pts.begin(), pts.end(),
+                    [&](const Point2& p) { return orientation(pts[0], pts[1], p) == Sign::Zero; }))
       continue;
     const Domain d = Domain::point_set(pts);
     Tris tris = delaunay(pts).triangles;
@@ -214,12 +210,15 @@ TEST(ValidateTriangulation, NamesWhatIsWrong) {
 
   auto err = [&](Tris t) { return validation_error(d, t); };
   EXPECT_TRUE(Contains(err({}), "no triangle"));
-  EXPECT_TRUE(Contains(err({{0, 1, 5}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}}), "triangle 0 (0, 1, 5): vertex "
-                                                                  "index 5 out of range"));
-  EXPECT_TRUE(Contains(err({{0, 1, 4}, {1, 2, 4}, {2, 2, 4}, {3, 0, 4}}), "triangle 2 (2, 2, 4): "
-                                                                  "repeated vertex"));
-  EXPECT_TRUE(Contains(err({{0, 1, 4}, {1, 4, 2}, {2, 3, 4}, {3, 0, 4}}), "triangle 1 (1, 4, 2): "
-                                                                  "clockwise"));
+  EXPECT_TRUE(Contains(err({{0, 1, 5}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}}),
+                       "triangle 0 (0, 1, 5): vertex "
+                       "index 5 out of range"));
+  EXPECT_TRUE(Contains(err({{0, 1, 4}, {1, 2, 4}, {2, 2, 4}, {3, 0, 4}}),
+                       "triangle 2 (2, 2, 4): "
+                       "repeated vertex"));
+  EXPECT_TRUE(Contains(err({{0, 1, 4}, {1, 4, 2}, {2, 3, 4}, {3, 0, 4}}),
+                       "triangle 1 (1, 4, 2): "
+                       "clockwise"));
   // A triangle missing: a gap next to its edges.
   EXPECT_TRUE(Contains(err({{0, 1, 4}, {1, 2, 4}, {2, 3, 4}}), "is in no other triangle"));
   // The corners alone: vertex 4 unused (the two triangles cover the square).
@@ -258,6 +257,40 @@ TEST(ValidateTriangulation, Polygon) {
   Tris good_rev;
   for (auto t : good) good_rev.push_back({5 - t[0], 5 - t[1], 5 - t[2]});
   EXPECT_EQ(validation_error(dr, good_rev), "");
+}
+
+// tests/data/polygon-with-hole.poly: the square 0..3 of side 4, a square hole 4..7 around
+// (2, 2), and the interior point 8 (0.5, 3.5), which lies on the line through 3 and 7.
+const std::vector<Point2> kHolePts = {{0, 0},     {4, 0},     {4, 4},     {0, 4},    {1.5, 1.5},
+                                      {2.5, 1.5}, {2.5, 2.5}, {1.5, 2.5}, {0.5, 3.5}};
+const Tris kAnnulus = {{0, 1, 5}, {0, 5, 4}, {1, 2, 6}, {1, 6, 5}, {2, 3, 8},
+                       {2, 8, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 8}, {4, 7, 8}};
+
+Domain hole_domain(bool with_hole) {
+  std::vector<std::pair<int, int>> segs = {{0, 1}, {1, 2}, {2, 3}, {3, 0},
+                                           {4, 5}, {5, 6}, {6, 7}, {7, 4}};
+  std::vector<Point2> holes;
+  if (with_hole) holes.push_back({2, 2});
+  return Domain::from_segments(kHolePts, {}, segs, holes);
+}
+
+TEST(ValidateTriangulation, PolygonWithHole) {
+  const Domain d = hole_domain(true);
+  EXPECT_EQ(validation_error(d, kAnnulus), "");
+  Tris filled = kAnnulus;
+  filled.push_back({4, 5, 6});
+  filled.push_back({4, 6, 7});
+  EXPECT_TRUE(Contains(validation_error(d, filled), "covers hole point 0"));
+  // Without the hole point the square hole must be triangulated, with its edges as edges.
+  const Domain no_hole = hole_domain(false);
+  EXPECT_TRUE(Contains(validation_error(no_hole, kAnnulus), "is in no other triangle"));
+  EXPECT_EQ(validation_error(no_hole, filled), "");
+  // Triangles that ignore the hole and the segments.
+  EXPECT_NE(validation_error(d, {{0, 1, 2}, {0, 2, 3}}), "");
+  // Dropping a triangle next to the hole leaves a gap.
+  Tris gap = kAnnulus;
+  gap.erase(gap.begin());
+  EXPECT_NE(validation_error(d, gap), "");
 }
 
 TEST(ValidateTriangulation, SourceLinesInMessages) {

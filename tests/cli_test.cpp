@@ -1,0 +1,585 @@
+// Tests of the `hodt` command line against the contract (/work/shared/CONTRACT.md): runs the
+// built binary (HODT_CLI_PATH) on files of tests/data (HODT_TEST_DATA_DIR) and checks exit
+// codes, the one-line error messages, that -o files appear whole or not at all, and the JSON.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hodt/domain.hpp"
+#include "hodt/io.hpp"
+#include "hodt/order_k.hpp"
+#include "hodt/triangulation.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kData = HODT_TEST_DATA_DIR;
+
+std::string data(const std::string& name) {
+  return kData + "/" + name;
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
+}
+
+struct CliRun {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string tmpl = (fs::temp_directory_path() / "hodt-cli-test-XXXXXX").string();
+    ASSERT_NE(mkdtemp(tmpl.data()), nullptr);
+    dir_ = tmpl;
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  /// Runs `hodt ARGS` (ARGS already quoted as needed), stdin from `stdin_path` or /dev/null.
+  CliRun run(const std::string& args, const std::string& stdin_path = "/dev/null") {
+    const fs::path out = dir_ / "stdout.txt";
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string cmd = quote(HODT_CLI_PATH) + " " + args + " <" + quote(stdin_path) + " >" +
+                            quote(out.string()) + " 2>" + quote(err.string());
+    const int rc = std::system(cmd.c_str());
+    CliRun r;
+    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+
+  /// Runs and parses stdout as JSON, expecting exit 0, empty stderr, one line of output.
+  json run_json(const std::string& args, const std::string& stdin_path = "/dev/null") {
+    const CliRun r = run(args, stdin_path);
+    EXPECT_EQ(r.status, 0) << args << "\n" << r.err;
+    EXPECT_EQ(r.err, "") << args;
+    EXPECT_EQ(lines_of(r.out).size(), 1u) << "compact JSON is one line: " << args;
+    EXPECT_TRUE(!r.out.empty() && r.out.back() == '\n') << "a newline at the end: " << args;
+    try {
+      return json::parse(r.out);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << args << ": not JSON: " << e.what() << "\n" << r.out;
+      return json();
+    }
+  }
+
+  /// Expects exit 2, nothing on stdout, exactly one stderr line starting with `prefix`, and
+  /// that the -o file `out` was not created. Returns the line.
+  std::string expect_error(const CliRun& r, const std::string& prefix, const std::string& what) {
+    EXPECT_EQ(r.status, 2) << what << "\n" << r.err;
+    EXPECT_EQ(r.out, "") << what;
+    const auto ls = lines_of(r.err);
+    EXPECT_EQ(ls.size(), 1u) << what << ": stderr is\n" << r.err;
+    EXPECT_TRUE(!r.err.empty() && r.err.back() == '\n') << what;
+    const std::string line = ls.empty() ? "" : ls[0];
+    EXPECT_EQ(line.rfind(prefix, 0), 0u)
+        << what << ": '" << line << "' does not start with '" << prefix << "'";
+    return line;
+  }
+
+  std::string out_path(const std::string& name = "out.json") const {
+    return (dir_ / name).string();
+  }
+
+  /// Files left in the scratch directory (to catch half-written or temporary files).
+  std::vector<std::string> scratch_files() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+// ---- help and version ---------------------------------------------------------------------
+
+TEST_F(Cli, HelpListsTheCommandsAndConcepts) {
+  const CliRun r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.err, "");
+  for (const char* word :
+       {"edges", "triangles", "order", "analyze", "triangulate", "complete", "experiment",
+        "generate", "useful order-k edge", "fixed edge", "inf", "Exit codes"})
+    EXPECT_TRUE(Contains(r.out, word));
+  for (const char* cmd : {"edges", "triangles", "order", "analyze"}) {
+    const CliRun h = run(std::string(cmd) + " --help");
+    EXPECT_EQ(h.status, 0) << cmd;
+    EXPECT_TRUE(Contains(h.out, "Example")) << cmd;
+    EXPECT_TRUE(Contains(h.out, "Output (JSON)")) << cmd;
+    EXPECT_TRUE(Contains(h.out, ".xyz")) << cmd;
+    EXPECT_TRUE(Contains(h.out, "hodt " + std::string(cmd) + " ")) << cmd;
+  }
+  const CliRun v = run("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out.rfind("hodt ", 0), 0u) << v.out;
+}
+
+// ---- bad input: exit 2, one line "hodt: error: FILE:LINE: ...", no OUT -------------------
+
+struct BadFile {
+  const char* file;
+  long line;         // expected line (0: no line, the message is "FILE: ...")
+  const char* part;  // a piece of the description
+};
+
+// One per kind of bad input in the contract (the files and lines are in tests/data/README.md).
+const BadFile kBadFiles[] = {
+    {"bad-duplicate.xyz", 5, "duplicate point"},
+    {"bad-too-few.xyz", 2, "at least 3 points"},
+    {"bad-collinear.xyz", 5, "collinear"},
+    {"bad-nan.xyz", 3, "not finite"},
+    {"bad-nan.node", 3, "not finite"},
+    {"bad-inf.xyz", 3, "not finite"},
+    {"bad-overflow.xyz", 2, "not finite"},
+    {"bad-malformed.xyz", 3, "expected a number"},
+    {"bad-empty.xyz", 1, "empty"},
+    {"bad-comments-only.xyz", 3, "no points"},
+    {"bad-selfintersect.poly", 10, "intersects itself"},
+    {"bad-two-cycles.poly", 16, "more than one boundary cycle"},
+    {"bad-open-chain.poly", 3, "not closed"},
+    {"bad-point-outside.poly", 7, "outside the boundary"},
+    {"bad-segments-cross.poly", 17, "crosses"},
+    {"bad-truncated.poly", 10, "ends after"},
+    {"unknown.ext", 0, "unknown input extension"},
+};
+
+TEST_F(Cli, BadInputsOfTheContract) {
+  for (const auto& b : kBadFiles) {
+    const std::string path = data(b.file);
+    const std::string where = b.line > 0 ? path + ":" + std::to_string(b.line) + ": " : path + ": ";
+    for (const char* cmd : {"edges %s --k 1", "triangles %s --k 2", "analyze %s --k inf",
+                            "order %s --triangulation " HODT_TEST_DATA_DIR "/cli-kite.ele"}) {
+      std::string args = cmd;
+      args.replace(args.find("%s"), 2, quote(path));
+      args += " -o " + quote(out_path());
+      const std::string line = expect_error(run(args), "hodt: error: " + where, args);
+      EXPECT_TRUE(Contains(line, b.part)) << args;
+      EXPECT_FALSE(fs::exists(out_path())) << args << ": -o file written on error";
+      EXPECT_TRUE(scratch_files().empty()) << args << ": left " << scratch_files().front();
+    }
+  }
+}
+
+TEST_F(Cli, EveryBadDataFileGivesOneLocatedLine) {
+  int seen = 0;
+  for (const auto& e : fs::directory_iterator(kData)) {
+    const std::string name = e.path().filename();
+    if (name.rfind("bad-", 0) != 0) continue;
+    ++seen;
+    const std::string path = e.path().string();
+    const std::string args = "edges " + quote(path) + " --k 1 -o " + quote(out_path());
+    const std::string line = expect_error(run(args), "hodt: error: " + path + ":", args);
+    // FILE:LINE: with a 1-based line number.
+    const std::string rest =
+        line.substr(std::min(line.size(), ("hodt: error: " + path + ":").size()));
+    std::size_t digits = 0;
+    while (digits < rest.size() && std::isdigit(static_cast<unsigned char>(rest[digits]))) ++digits;
+    EXPECT_GT(digits, 0u) << line;
+    EXPECT_EQ(rest.substr(digits, 2), ": ") << line;
+    EXPECT_FALSE(fs::exists(out_path())) << args;
+  }
+  EXPECT_GE(seen, 10);
+}
+
+// tests/data/README.md lists each bad file with its line and description: the CLI prints
+// exactly "hodt: error: FILE:LINE: description".
+TEST_F(Cli, EveryBadFileOfTheReadmeGivesItsExactLine) {
+  std::ifstream readme(data("README.md"));
+  ASSERT_TRUE(readme) << "tests/data/README.md";
+  int rows = 0;
+  for (std::string row; std::getline(readme, row);) {
+    // | `bad-x.xyz` | 5 | `description` (remarks) |
+    if (row.rfind("| `", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(row.substr(1));
+    for (std::string c; std::getline(ss, c, '|');) cells.push_back(c);
+    if (cells.size() < 3) continue;
+    auto ticked = [](const std::string& cell) {
+      const auto a = cell.find('`');
+      const auto b = cell.find('`', a + 1);
+      return a == std::string::npos || b == std::string::npos ? std::string()
+                                                              : cell.substr(a + 1, b - a - 1);
+    };
+    const std::string file = ticked(cells[0]);
+    std::string line = cells[1];
+    line.erase(std::remove(line.begin(), line.end(), ' '), line.end());
+    std::string description = ticked(cells[2]);
+    const bool numbered = !line.empty() && std::all_of(line.begin(), line.end(), ::isdigit);
+    const bool no_line = line == "—";
+    if (!numbered && !no_line) continue;  // the good-input table
+    for (std::size_t p; (p = description.find("DIR/")) != std::string::npos;)
+      description.replace(p, 4, kData + "/");
+    const std::string path = data(file);
+    // Without a line the description starts with the file name (what() is "FILE: ...").
+    const std::string expected = numbered ? "hodt: error: " + path + ":" + line + ": " + description
+                                          : "hodt: error: " + kData + "/" + description;
+    const std::string args = "analyze " + quote(path) + " --k 2 -o " + quote(out_path());
+    const CliRun r = run(args);
+    expect_error(r, "hodt: error: ", args);
+    EXPECT_EQ(r.err, expected + "\n") << args;
+    EXPECT_FALSE(fs::exists(out_path())) << args;
+    ++rows;
+  }
+  EXPECT_GE(rows, 30);
+}
+
+TEST_F(Cli, ErrorLeavesAnExistingOutputUntouched) {
+  { std::ofstream(out_path()) << "old\n"; }
+  expect_error(run("edges " + quote(data("bad-duplicate.xyz")) + " --k 1 -o " + quote(out_path())),
+               "hodt: error: ", "bad input with an existing OUT");
+  EXPECT_EQ(slurp(out_path()), "old\n");
+  EXPECT_EQ(scratch_files(), std::vector<std::string>{"out.json"});
+}
+
+TEST_F(Cli, MissingInputFile) {
+  const std::string path = data("cli-no-such-file.xyz");
+  const std::string line =
+      expect_error(run("edges " + quote(path) + " --k 1 -o " + quote(out_path())),
+                   "hodt: error: " + path + ": ", "missing file");
+  EXPECT_TRUE(Contains(line, "cannot open"));
+  EXPECT_FALSE(fs::exists(out_path()));
+}
+
+// ---- usage errors ---------------------------------------------------------------------------
+
+TEST_F(Cli, UsageErrors) {
+  const std::string kite = quote(data("cli-kite.xyz"));
+  const std::string o = " -o " + quote(out_path());
+  struct Case {
+    std::string args;
+    std::string prefix;
+  };
+  const std::vector<Case> cases = {
+      {"edges " + kite + " --k -1" + o, "hodt: error: --k: "},
+      {"edges " + kite + " --k=-1" + o, "hodt: error: --k: "},
+      {"edges " + kite + " --k -3" + o, "hodt: error: --k: "},
+      {"triangles " + kite + " --k two" + o, "hodt: error: --k: "},
+      {"analyze " + kite + " --k 1.5" + o, "hodt: error: --k: "},
+      {"analyze " + kite + " --k ''" + o, "hodt: error: --k: "},
+      {"edges " + kite + " --k 99999999999999" + o, "hodt: error: --k: "},
+      {"edges " + kite + o, "hodt: error: --k"},
+      {"edges " + kite + " --k", "hodt: error: --k"},
+      {"edges --k 1" + o, "hodt: error: INPUT"},
+      {"order " + kite + o, "hodt: error: --triangulation"},
+      {"edges " + kite + " --k 1 --bogus" + o, "hodt: error: "},
+      {"edges " + kite + " --k 1 --format png" + o, "hodt: error: --format: "},
+      {"edges - --k 1" + o, "hodt: error: INPUT: "},
+      {"edges - --k 1 --input-format yaml" + o, "hodt: error: --input-format: "},
+      {"frobnicate" + o, "hodt: error: unknown command 'frobnicate'"},
+      {"", "hodt: error: a command is required"},
+      {"analyze " + kite + " --k 1 --regions" + o, "hodt: error: --regions is not implemented yet"},
+      {"triangulate " + kite + " --k 2 --measure min-weight" + o,
+       "hodt: error: 'triangulate' is not implemented yet"},
+      {"complete " + kite + " --diagonals x" + o, "hodt: error: 'complete' is not implemented yet"},
+      {"experiment --runs 2", "hodt: error: 'experiment' is not implemented yet"},
+      {"generate points --n 10" + o, "hodt: error: 'generate' is not implemented yet"},
+  };
+  for (const auto& c : cases) {
+    expect_error(run(c.args), c.prefix, c.args);
+    EXPECT_FALSE(fs::exists(out_path())) << c.args;
+  }
+}
+
+// ---- good input -------------------------------------------------------------------------------
+
+bool sorted_pairs(const json& edges) {
+  std::vector<std::array<int, 2>> v;
+  for (const auto& e : edges) {
+    if (!e.is_array() || e.size() != 2 || e[0].get<int>() >= e[1].get<int>()) return false;
+    v.push_back({e[0].get<int>(), e[1].get<int>()});
+  }
+  return std::is_sorted(v.begin(), v.end()) && std::adjacent_find(v.begin(), v.end()) == v.end();
+}
+
+std::vector<std::array<int, 2>> pairs(const json& edges) {
+  std::vector<std::array<int, 2>> v;
+  for (const auto& e : edges) v.push_back({e[0].get<int>(), e[1].get<int>()});
+  return v;
+}
+
+TEST_F(Cli, EdgesOfTheKite) {
+  const std::string kite = quote(data("cli-kite.xyz"));
+  // k = 0: the Delaunay edges (edge 0-1 has the empty triangles (0,1,2) and (0,1,3)... of
+  // order 2, so it appears from k = 2 on).
+  json j = run_json("edges " + kite + " --k 0");
+  EXPECT_EQ(run("edges " + kite + " --k 0").out,
+            R"({"k":0,"edges":[[0,2],[0,3],[0,4],[0,5],[1,2],[1,3],[1,4],[1,5],[2,3],[2,5],[3,4]]})"
+            "\n");
+  j = run_json("edges " + kite + " --k 2 --fixed");
+  EXPECT_EQ(j["k"], 2);
+  EXPECT_TRUE(sorted_pairs(j["edges"]));
+  EXPECT_TRUE(sorted_pairs(j["fixed"]));
+  // 0-1 and 2-3 cross: neither is fixed at k = 2; everything else is.
+  EXPECT_EQ(j["edges"].size(), 12u);
+  EXPECT_EQ(pairs(j["fixed"]),
+            (std::vector<std::array<int, 2>>{
+                {0, 2}, {0, 3}, {0, 4}, {0, 5}, {1, 2}, {1, 3}, {1, 4}, {1, 5}, {2, 5}, {3, 4}}));
+  // Keys in the order of the contract.
+  EXPECT_EQ(run("edges " + kite + " --k 2 --fixed").out.rfind(R"({"k":2,"edges":[)", 0), 0u);
+  j = run_json("edges " + kite + " --k inf");
+  EXPECT_EQ(j["k"], "inf");
+  EXPECT_FALSE(j.contains("fixed"));
+  EXPECT_EQ(j["edges"].size(), 12u);
+}
+
+TEST_F(Cli, AgreesWithTheLibraryAndKeepsHullEdgesFixed) {
+  const std::string file = data("cli-random-30.csv");
+  const hodt::Domain d = hodt::read_domain(file);
+  const auto hull = hodt::convex_hull_with_collinear(d.points());
+  for (const std::string k : {"0", "1", "3", "inf"}) {
+    const int kk = k == "inf" ? static_cast<int>(d.size()) : std::stoi(k);
+    const hodt::OrderK ok(d.points(), kk);
+    const int q = std::min(kk, ok.max_k());
+    const json e = run_json("edges " + quote(file) + " --k " + k + " --fixed");
+    EXPECT_EQ(e["k"], k == "inf" ? json("inf") : json(kk));
+    ASSERT_TRUE(sorted_pairs(e["edges"]));
+    ASSERT_TRUE(sorted_pairs(e["fixed"]));
+    EXPECT_EQ(pairs(e["edges"]), ok.useful_edges(q));
+    EXPECT_EQ(pairs(e["fixed"]), ok.fixed_edges(q));
+    const auto fixed = pairs(e["fixed"]);
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      const int a = hull[i];
+      const int b = hull[(i + 1) % hull.size()];
+      EXPECT_TRUE(std::binary_search(fixed.begin(), fixed.end(),
+                                     std::array<int, 2>{std::min(a, b), std::max(a, b)}))
+          << "hull edge " << a << "-" << b << " not fixed, k = " << k;
+    }
+    const json t = run_json("triangles " + quote(file) + " --k " + k);
+    EXPECT_EQ(t["k"], e["k"]);
+    std::vector<hodt::OrderKTriangle> tris;
+    for (const auto& x : t["triangles"]) {
+      ASSERT_EQ(x.size(), 4u);
+      tris.push_back({x[0].get<int>(), x[1].get<int>(), x[2].get<int>(), x[3].get<int>()});
+      EXPECT_TRUE(tris.back().a < tris.back().b && tris.back().b < tris.back().c);
+      if (k != "inf") EXPECT_LE(tris.back().order, kk);
+    }
+    EXPECT_TRUE(std::is_sorted(tris.begin(), tris.end()));
+    EXPECT_EQ(tris, ok.useful_triangles(q));
+    const json a = run_json("analyze " + quote(file) + " --k " + k);
+    EXPECT_EQ(a.dump(), json::parse("{\"k\":" + e["k"].dump() + ",\"points\":30,\"useful_edges\":" +
+                                    std::to_string(e["edges"].size()) +
+                                    ",\"triangles\":" + std::to_string(tris.size()) +
+                                    ",\"fixed_edges\":" + std::to_string(fixed.size()) + "}")
+                            .dump());
+    EXPECT_FALSE(a.contains("regions"));
+  }
+}
+
+TEST_F(Cli, AnalyzeKeysInContractOrder) {
+  const CliRun r = run("analyze " + quote(data("cli-kite.xyz")) + " --k 2");
+  EXPECT_EQ(r.out,
+            "{\"k\":2,\"points\":6,\"useful_edges\":12,\"triangles\":8,\"fixed_edges\":10}\n");
+}
+
+TEST_F(Cli, OrderOfAHandMadeTriangulation) {
+  // cli-kite: hull 0 (0,0), 4 (5,-4), 1 (10,0), 5 (5,4); inside 2 (5,1) and 3 (5,-1).
+  // (0,1,2): circumcentre (5,-12), r^2 = 169; 3 (distance^2 121) and 4 (64) are inside, 5 (256)
+  // is not: order 2. (0,3,1) is its mirror image: order 2. (1,5,2) has centre (7.9, 2.5) and
+  // r^2 = 10.66, and 0 (68.7), 3 (20.66), 4 (64.4) are outside: order 0; (5,0,2), (0,4,3),
+  // (4,1,3) are its mirror images: order 0.
+  const std::string expected =
+      R"({"triangles":[[0,1,2],[1,5,2],[5,0,2],[0,3,1],[0,4,3],[4,1,3]],"orders":[2,0,0,2,0,0],"max_order":2})"
+      "\n";
+  // .ele numbered from 1.
+  CliRun r = run("order " + quote(data("cli-kite.xyz")) + " --triangulation " +
+                 quote(data("cli-kite.ele")));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, expected);
+  // JSON with the second triangle clockwise: turned counter-clockwise.
+  r = run("order " + quote(data("cli-kite.xyz")) + " --triangulation " +
+          quote(data("cli-kite.json")));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, expected);
+  // Four cocircular points: the fourth is on each circle, not inside.
+  r = run("order " + quote(data("cli-square.xyz")) + " --triangulation " +
+          quote(data("cli-square.ele")));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "{\"triangles\":[[0,1,2],[0,2,3]],\"orders\":[0,0],\"max_order\":0}\n");
+}
+
+TEST_F(Cli, OrderOfTheOutputOfTriangulateJson) {
+  // The JSON of `triangulate` carries more fields; only "triangles" is read.
+  const fs::path t = dir_ / "tri.json";
+  {
+    std::ofstream(t)
+        << R"({"k":2,"measure":"min-weight","value":1.0,"vertices":[[0,0],[2,0],[2,2],[0,2]],)"
+        << R"("triangles":[[0,1,3],[1,2,3]],"orders":[0,0],"max_order":0})";
+  }
+  const json j =
+      run_json("order " + quote(data("cli-square.xyz")) + " --triangulation " + quote(t.string()));
+  EXPECT_EQ(j["orders"], json::parse("[0,0]"));
+  EXPECT_EQ(j["triangles"], json::parse("[[0,1,3],[1,2,3]]"));
+}
+
+TEST_F(Cli, OrderRejectsBadTriangulations) {
+  const std::string kite = quote(data("cli-kite.xyz"));
+  const std::string o = " -o " + quote(out_path());
+  struct Case {
+    std::string file;
+    long line;
+    std::string part;
+  };
+  const std::vector<Case> cases = {
+      {data("cli-kite-gap.ele"), 6, "edge (3, 1) of triangle 3 (0, 3, 1) is in no other triangle"},
+      {data("cli-kite-range.json"), 9, "triangle 5 (4, 1, 6): vertex index 6 out of range"},
+      {data("cli-kite-bad.json"), 2, "invalid JSON"},
+      {data("cli-square.ele"), 0, ""},  // a triangulation of another point set
+      {data("cli-no-such.ele"), 0, "cannot open"},
+  };
+  for (const auto& c : cases) {
+    const std::string args = "order " + kite + " --triangulation " + quote(c.file) + o;
+    const std::string where =
+        c.line > 0 ? c.file + ":" + std::to_string(c.line) + ": " : c.file + ":";
+    const std::string line = expect_error(run(args), "hodt: error: " + where, args);
+    EXPECT_TRUE(Contains(line, c.part)) << args;
+    EXPECT_FALSE(fs::exists(out_path())) << args;
+  }
+  // .ele problems of its own.
+  const fs::path e = dir_ / "t.ele";
+  const std::vector<std::pair<std::string, std::string>> eles = {
+      {"", "t.ele:1: empty triangulation file"},
+      {"2 3 0\n0 0 1 2\n", "t.ele:2: the header announces 2 triangles"},
+      {"1 3 0\n0 0 1 x\n", "t.ele:2: expected an integer"},
+      {"1 3 0\n5 0 1 2\n", "t.ele:2: the first triangle is numbered 5"},
+      {"2 3 0\n1 1 2 3\n3 1 3 4\n", "t.ele:3: triangle number 3 out of sequence"},
+      {"1 3 0\n1 0 1 2\n", "t.ele:2: vertex number 0 below"},
+  };
+  for (const auto& [text, msg] : eles) {
+    { std::ofstream(e) << text; }
+    const CliRun r = run("order " + kite + " --triangulation " + quote(e.string()));
+    const std::string line = expect_error(r, "hodt: error: ", text);
+    EXPECT_TRUE(Contains(line, msg)) << text;
+  }
+}
+
+TEST_F(Cli, StdinNeedsInputFormat) {
+  const json a = run_json("edges - --k 1 --input-format xyz", data("cli-kite.xyz"));
+  const json b = run_json("edges " + quote(data("cli-kite.xyz")) + " --k 1");
+  EXPECT_EQ(a, b);
+  const json c = run_json("analyze - --k 2 --input-format csv", data("cli-random-30.csv"));
+  EXPECT_EQ(c["points"], 30);
+  // --input-format also overrides an unknown extension.
+  EXPECT_EQ(
+      run_json("analyze " + quote(data("unknown.ext")) + " --k 0 --input-format xyz")["points"], 3);
+  // Errors on stdin are located in "-".
+  expect_error(run("edges - --k 1 --input-format xyz", data("bad-duplicate.xyz")),
+               "hodt: error: -:5: ", "bad stdin");
+}
+
+TEST_F(Cli, OutputFileAndPretty) {
+  const std::string kite = quote(data("cli-kite.xyz"));
+  const CliRun plain = run("triangles " + kite + " --k 2");
+  ASSERT_EQ(plain.status, 0);
+  const CliRun to_file = run("triangles " + kite + " --k 2 -o " + quote(out_path()));
+  EXPECT_EQ(to_file.status, 0) << to_file.err;
+  EXPECT_EQ(to_file.out, "");
+  EXPECT_EQ(slurp(out_path()), plain.out);
+  EXPECT_EQ(scratch_files(), std::vector<std::string>{"out.json"});  // no temporary left
+  // Overwrites an existing file.
+  const CliRun again = run("analyze " + kite + " --k 2 --output " + quote(out_path()));
+  EXPECT_EQ(again.status, 0);
+  EXPECT_EQ(json::parse(slurp(out_path()))["points"], 6);
+  const CliRun pretty = run("triangles " + kite + " --k 2 --pretty");
+  EXPECT_EQ(pretty.status, 0);
+  EXPECT_GT(lines_of(pretty.out).size(), 3u);
+  EXPECT_EQ(json::parse(pretty.out), json::parse(plain.out));
+  EXPECT_TRUE(Contains(pretty.out, "[0, 1, 2, 2]"));  // inner arrays on one line
+}
+
+TEST_F(Cli, PolygonInputs) {
+  // A .poly with segments: edges of its vertex set; order checks against the polygon.
+  const json e = run_json("edges " + quote(data("square.poly")) + " --k 0 --fixed");
+  EXPECT_TRUE(sorted_pairs(e["edges"]));
+  const fs::path t = dir_ / "sq.json";
+  { std::ofstream(t) << R"({"triangles":[[0,1,2],[0,2,3]]})"; }
+  const json o =
+      run_json("order " + quote(data("square.poly")) + " --triangulation " + quote(t.string()));
+  EXPECT_EQ(o["orders"], json::parse("[0,0]"));
+
+  // The square with a square hole: a triangulation of the annulus (and of the point 8).
+  const std::string annulus =
+      "[[0,1,5],[0,5,4],[1,2,6],[1,6,5],[2,3,8],[2,8,7],[2,7,6],[3,0,4],[3,4,8],[4,7,8]]";
+  { std::ofstream(t) << "{\"triangles\":" << annulus << "}"; }
+  const std::string hole = quote(data("polygon-with-hole.poly"));
+  const json h = run_json("order " + hole + " --triangulation " + quote(t.string()));
+  EXPECT_EQ(h["triangles"], json::parse(annulus));
+  const hodt::Domain d = hodt::read_domain(data("polygon-with-hole.poly"));
+  std::vector<int> orders;
+  for (const auto& tri : h["triangles"]) {
+    int inside = 0;
+    for (const auto& p : d.points())
+      inside += hodt::in_circle(d.point(tri[0]), d.point(tri[1]), d.point(tri[2]), p) ==
+                hodt::Sign::Positive;
+    orders.push_back(inside);
+  }
+  EXPECT_EQ(h["orders"], json(orders));
+  EXPECT_EQ(h["max_order"], *std::max_element(orders.begin(), orders.end()));
+  // Filling the hole is an error naming the triangle and its line.
+  {
+    std::ofstream(t) << "{\"triangles\":[[0,1,5],[0,5,4],[1,2,6],[1,6,5],[2,3,8],[2,8,7],\n"
+                        "[2,7,6],[3,0,4],[3,4,8],[4,7,8],\n[4,5,6],[4,6,7]]}";
+  }
+  expect_error(run("order " + hole + " --triangulation " + quote(t.string())),
+               "hodt: error: " + t.string() + ":3: triangle 10 (4, 5, 6) covers hole point 0",
+               "hole filled");
+}
+
+TEST_F(Cli, EdgesSvg) {
+  const CliRun r = run("edges " + quote(data("cli-kite.xyz")) + " --k 2 --format svg -o " +
+                       quote(out_path("e.svg")));
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::string svg = slurp(out_path("e.svg"));
+  EXPECT_TRUE(Contains(svg, "<svg"));
+  EXPECT_EQ(std::count(svg.begin(), svg.end(), '\n') > 10, true);
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+  // 12 useful edges (light) + 10 fixed (heavy) + 6 points.
+  const std::string s = svg;
+  std::size_t lines = 0, circles = 0;
+  for (std::size_t p = 0; (p = s.find("<line", p)) != std::string::npos; ++p) ++lines;
+  for (std::size_t p = 0; (p = s.find("<circle", p)) != std::string::npos; ++p) ++circles;
+  EXPECT_EQ(lines, 22u);
+  EXPECT_EQ(circles, 6u);
+}
+
+}  // namespace
