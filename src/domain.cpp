@@ -2,8 +2,7 @@
 /// Validation of input domains (point sets, polygons, planar straight-line graphs).
 ///
 /// Every geometric decision is exact: lexicographic comparisons of the input doubles and the
-/// exact orientation predicate (a floating-point evaluation that is trusted only when Shewchuk's
-/// a-priori error bound proves its sign, otherwise hodt::orientation, exact). No epsilon.
+/// exact predicates of predicates.hpp. No epsilon.
 ///
 /// Segment conflicts (crossings, a vertex inside a segment, overlaps) are found by a
 /// Shamos-Hoey sweep over the lexicographic order of the points, O((n + m) log(n + m)):
@@ -18,8 +17,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <set>
 #include <string>
@@ -33,19 +32,12 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Exact predicates
 
-bool lex_less(const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+bool lex_less(const Point2& a, const Point2& b) {
+  return a.x < b.x || (a.x == b.x && a.y < b.y);
+}
 
-/// Sign of orientation(a, b, c) as -1, 0, 1. The double determinant is used when Shewchuk's
-/// bound (ccwerrboundA, "Adaptive Precision Floating-Point Arithmetic", 1997) proves its sign;
-/// the magnitude guards keep the bound's no-underflow / no-overflow assumptions true. Anything
-/// else goes to the exact predicate.
+/// Sign of the exact orientation(a, b, c) as -1, 0, 1.
 int orient(const Point2& a, const Point2& b, const Point2& c) {
-  const double l = (a.x - c.x) * (b.y - c.y);
-  const double r = (a.y - c.y) * (b.x - c.x);
-  const double det = l - r;
-  const double sum = std::fabs(l) + std::fabs(r);
-  if (sum > 1e-280 && sum < 1e280 && std::fabs(det) > 3.3306690738754716e-16 * sum)
-    return det > 0 ? 1 : -1;
   return static_cast<int>(orientation(a, b, c));
 }
 
@@ -58,11 +50,13 @@ std::string num(double v) {
   return std::string(buf, res.ptr);
 }
 
-std::string pt(const Point2& p) { return "(" + num(p.x) + ", " + num(p.y) + ")"; }
+std::string pt(const Point2& p) {
+  return "(" + num(p.x) + ", " + num(p.y) + ")";
+}
 
 long at(const std::vector<long>& lines, int i) {
   return i >= 0 && static_cast<std::size_t>(i) < lines.size() ? lines[static_cast<std::size_t>(i)]
-                                                               : 0;
+                                                              : 0;
 }
 
 const std::string& vertex_file(const SourceInfo& src) {
@@ -88,21 +82,19 @@ std::vector<int> validate_points(const std::vector<Point2>& pts, const std::vect
                                  const SourceInfo& src) {
   const int n = static_cast<int>(pts.size());
   if (!z.empty() && z.size() != pts.size())
-    throw InputError("elevations: " + std::to_string(z.size()) + " values for " +
-                         std::to_string(n) + " points",
-                     src.file, 0);
+    throw InputError(
+        "elevations: " + std::to_string(z.size()) + " values for " + std::to_string(n) + " points",
+        src.file, 0);
   for (int i = 0; i < n; ++i) {
     const Point2& p = pts[static_cast<std::size_t>(i)];
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
-      vertex_error(src, i,
-                   "vertex " + std::to_string(i) + ": coordinate is not finite " + pt(p));
+      vertex_error(src, i, "vertex " + std::to_string(i) + ": coordinate is not finite " + pt(p));
     if (!z.empty() && !std::isfinite(z[static_cast<std::size_t>(i)]))
       vertex_error(src, i,
                    "vertex " + std::to_string(i) + ": elevation is not finite (z = " +
                        num(z[static_cast<std::size_t>(i)]) + ")");
   }
-  if (n < 3)
-    whole_error(src, "need at least 3 points, found " + std::to_string(n));
+  if (n < 3) whole_error(src, "need at least 3 points, found " + std::to_string(n));
 
   struct Keyed {
     double x, y;
@@ -177,10 +169,14 @@ struct PointKey {
 Hit conflict(const Active& s, const Active& t) {
   int shared = -1, u = -1, w = -1;  // shared endpoint, the other end of s, of t
   Point2 ps, pu, pw;
-  if (s.li == t.li) shared = s.li, ps = s.l, u = s.ri, pu = s.r, w = t.ri, pw = t.r;
-  else if (s.li == t.ri) shared = s.li, ps = s.l, u = s.ri, pu = s.r, w = t.li, pw = t.l;
-  else if (s.ri == t.li) shared = s.ri, ps = s.r, u = s.li, pu = s.l, w = t.ri, pw = t.r;
-  else if (s.ri == t.ri) shared = s.ri, ps = s.r, u = s.li, pu = s.l, w = t.li, pw = t.l;
+  if (s.li == t.li)
+    shared = s.li, ps = s.l, u = s.ri, pu = s.r, w = t.ri, pw = t.r;
+  else if (s.li == t.ri)
+    shared = s.li, ps = s.l, u = s.ri, pu = s.r, w = t.li, pw = t.l;
+  else if (s.ri == t.li)
+    shared = s.ri, ps = s.r, u = s.li, pu = s.l, w = t.ri, pw = t.r;
+  else if (s.ri == t.ri)
+    shared = s.ri, ps = s.r, u = s.li, pu = s.l, w = t.li, pw = t.l;
   if (shared >= 0) {
     if (orient(ps, pu, pw) != 0) return {};
     if (on_segment(ps, pw, pu)) return {Hit::OnSegment, u, t.id};
@@ -291,24 +287,35 @@ Hit sweep(const std::vector<Point2>& P, const std::vector<Seg>& S, const std::ve
   };
 
   for (std::size_t p = 0; p < np; ++p) {
+    // Removals. The segments ending at p are contiguous in the status (anything between two of
+    // them touches p, and a segment through p next to one ending there is a conflict caught
+    // when they became neighbours), so the last removal leaves `after` = the first segment
+    // above p, and no segment can have p inside it unnoticed.
+    const bool removed = end_begin[p] < end_begin[p + 1];
+    Status::iterator after = status.end();
     for (int e = end_begin[p]; e < end_begin[p + 1]; ++e) {
       auto it = where[static_cast<std::size_t>(ends[static_cast<std::size_t>(e)])];
-      auto next = std::next(it);
+      after = std::next(it);
       const bool has_prev = it != status.begin();
       auto prev = has_prev ? std::prev(it) : status.end();
       status.erase(it);
       if (has_prev) {
-        if (Hit h = check(prev, next); h.kind != Hit::None) return h;
+        if (Hit h = check(prev, after); h.kind != Hit::None) return h;
       }
     }
     const bool q = query && q_rank[p];
     const int first_start = start_begin[p], last_start = start_begin[p + 1];
-    if (!detect && !q && first_start == last_start) continue;
+    if (!q && (first_start == last_start ? !detect || removed : false)) continue;
     // The first segment not below p: the segments starting at p go just before it.
-    const auto pos = status.lower_bound(PointKey{R[p]});
-    if (detect && pos != status.end() && orient(pos->l, pos->r, R[p]) == 0)
-      return {Hit::OnSegment, order[p], pos->id};
-    if (q) (*below)[static_cast<std::size_t>(order[p])] = pos == status.begin() ? -1 : std::prev(pos)->id;
+    Status::iterator pos = after;
+    if (q || !removed) {
+      pos = status.lower_bound(PointKey{R[p]});
+      if (detect && pos != status.end() && orient(pos->l, pos->r, R[p]) == 0)
+        return {Hit::OnSegment, order[p], pos->id};
+      if (q)
+        (*below)[static_cast<std::size_t>(order[p])] =
+            pos == status.begin() ? -1 : std::prev(pos)->id;
+    }
     fresh.clear();  // segments inserted at p so far, bottom to top
     for (int k = first_start; k < last_start; ++k) {
       const Active& key = segs[static_cast<std::size_t>(k)];
@@ -359,8 +366,8 @@ struct Components {
 };
 
 struct Pslg {
-  std::vector<int> boundary;                     // counter-clockwise
-  std::vector<std::pair<int, int>> interior;     // the other segments, input order
+  std::vector<int> boundary;                  // counter-clockwise
+  std::vector<std::pair<int, int>> interior;  // the other segments, input order
 };
 
 /// Validates points + segments + holes (points already validated, `order` their lexicographic
@@ -397,16 +404,16 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
                        std::to_string(n) + " vertices, numbered 0 to " + std::to_string(n - 1) +
                        ")");
     if (a == b)
-      seg_error(s, seg_word + std::to_string(s) + " joins vertex " + std::to_string(a) +
-                       " to itself");
+      seg_error(s,
+                seg_word + std::to_string(s) + " joins vertex " + std::to_string(a) + " to itself");
   }
   if (!polygon) {  // (a polygon's edges are distinct)
     std::vector<std::pair<std::uint64_t, int>> by_ends(static_cast<std::size_t>(m));
     for (int s = 0; s < m; ++s) {
       const auto [a, b] = segs[static_cast<std::size_t>(s)];
-      by_ends[static_cast<std::size_t>(s)] = {
-          static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint32_t>(std::max(a, b)),
-          s};
+      by_ends[static_cast<std::size_t>(s)] = {static_cast<std::uint64_t>(std::min(a, b)) << 32 |
+                                                  static_cast<std::uint32_t>(std::max(a, b)),
+                                              s};
     }
     std::sort(by_ends.begin(), by_ends.end());
     int first = -1, second = -1;  // the repeat that comes first in input order
@@ -460,9 +467,9 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
         return lex_less(pts[static_cast<std::size_t>(v)], x);
       });
       if (it != order.end() && pts[static_cast<std::size_t>(*it)] == q)
-        hole_error(src, i,
-                   "hole " + std::to_string(i) + " " + pt(q) + " lies on vertex " +
-                       std::to_string(*it));
+        hole_error(
+            src, i,
+            "hole " + std::to_string(i) + " " + pt(q) + " lies on vertex " + std::to_string(*it));
     }
     std::vector<int> hole_order(static_cast<std::size_t>(h));
     std::iota(hole_order.begin(), hole_order.end(), n);
@@ -471,8 +478,8 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
     };
     std::sort(hole_order.begin(), hole_order.end(), less);
     all_order.resize(static_cast<std::size_t>(n + h));
-    std::merge(order.begin(), order.end(), hole_order.begin(), hole_order.end(),
-               all_order.begin(), less);
+    std::merge(order.begin(), order.end(), hole_order.begin(), hole_order.end(), all_order.begin(),
+               less);
   }
   std::vector<Seg> S(static_cast<std::size_t>(m));
   for (int s = 0; s < m; ++s)
@@ -482,9 +489,12 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
   if (hit.kind == Hit::Cross) {
     const int s = std::min(hit.a, hit.b), t = std::max(hit.a, hit.b);
     std::string what = seg_name(s) + " crosses " + seg_name(t);
-    if (polygon) what = "the polygon intersects itself: " + what;
-    else if (on_outer(s) && on_outer(t)) what = "the boundary intersects itself: " + what;
-    else if (on_outer(s) || on_outer(t)) what = "a segment crosses the boundary: " + what;
+    if (polygon)
+      what = "the polygon intersects itself: " + what;
+    else if (on_outer(s) && on_outer(t))
+      what = "the boundary intersects itself: " + what;
+    else if (on_outer(s) || on_outer(t))
+      what = "a segment crosses the boundary: " + what;
     seg_error(t, what);
   }
   if (hit.kind == Hit::OnSegment) {
@@ -495,9 +505,10 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
                      " lies on " + seg_name(hit.b));
     }
     std::string what = "vertex " + std::to_string(hit.a) + " " +
-                       pt(pts[static_cast<std::size_t>(hit.a)]) + " lies on " +
-                       seg_name(hit.b) + " but is not one of its endpoints";
-    if (polygon) what = "the polygon touches itself: " + what;
+                       pt(pts[static_cast<std::size_t>(hit.a)]) + " lies on " + seg_name(hit.b) +
+                       " but is not one of its endpoints";
+    if (polygon)
+      what = "the polygon touches itself: " + what;
     else if (on_outer(hit.b) && deg[static_cast<std::size_t>(hit.a)] > 0 &&
              root[static_cast<std::size_t>(hit.a)] == outer)
       what = "the boundary touches itself: " + what;
@@ -515,8 +526,7 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
       if (some_cycle)
         vertex_error(src, lowest,
                      "vertex " + std::to_string(lowest) + " " +
-                         pt(pts[static_cast<std::size_t>(lowest)]) +
-                         " lies outside the boundary");
+                         pt(pts[static_cast<std::size_t>(lowest)]) + " lies outside the boundary");
       for (int v = 0; v < n && culprit < 0; ++v)
         if (deg[static_cast<std::size_t>(v)] != 0 && deg[static_cast<std::size_t>(v)] != 2)
           culprit = v;
@@ -542,7 +552,8 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
         nb[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = b;
         nb[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] = a;
       }
-      int prev = culprit, cur = nb[static_cast<std::size_t>(nb_begin[static_cast<std::size_t>(culprit)])];
+      int prev = culprit,
+          cur = nb[static_cast<std::size_t>(nb_begin[static_cast<std::size_t>(culprit)])];
       while (deg[static_cast<std::size_t>(cur)] == 2) {
         const int* c = &nb[static_cast<std::size_t>(nb_begin[static_cast<std::size_t>(cur)])];
         const int next = c[0] != prev ? c[0] : c[1];
@@ -587,9 +598,9 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
   }
   // At the lowest point (a convex corner) the turn gives the orientation; it is never straight
   // because no vertex lies on another's segment.
-  const int turn = orient(pts[static_cast<std::size_t>(cycle.back())],
-                          pts[static_cast<std::size_t>(lowest)],
-                          pts[static_cast<std::size_t>(cycle[1])]);
+  const int turn =
+      orient(pts[static_cast<std::size_t>(cycle.back())], pts[static_cast<std::size_t>(lowest)],
+             pts[static_cast<std::size_t>(cycle[1])]);
   HODT_ASSERT(turn != 0);
   if (turn < 0) std::reverse(cycle.begin() + 1, cycle.end());
   std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
@@ -606,7 +617,8 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
   std::vector<char> query(static_cast<std::size_t>(np), 0);
   bool any_query = false;
   for (int i = 0; i < np; ++i)
-    if (i >= n || !on_boundary[static_cast<std::size_t>(i)]) query[static_cast<std::size_t>(i)] = 1, any_query = true;
+    if (i >= n || !on_boundary[static_cast<std::size_t>(i)])
+      query[static_cast<std::size_t>(i)] = 1, any_query = true;
   if (any_query) {
     std::vector<Seg> B;
     std::vector<char> rightward;  // the counter-clockwise direction of B[i] is l -> r
@@ -626,12 +638,12 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
     };
     std::vector<int> first_seg(static_cast<std::size_t>(n), -1);  // per component root
     for (int s = m - 1; s >= 0; --s)
-      first_seg[static_cast<std::size_t>(root[static_cast<std::size_t>(
-          segs[static_cast<std::size_t>(s)].first)])] = s;
+      first_seg[static_cast<std::size_t>(
+          root[static_cast<std::size_t>(segs[static_cast<std::size_t>(s)].first)])] = s;
     for (int v = 0; v < n; ++v) {
       if (on_boundary[static_cast<std::size_t>(v)] || inside(v)) continue;
-      const std::string where = "vertex " + std::to_string(v) + " " +
-                                pt(pts[static_cast<std::size_t>(v)]);
+      const std::string where =
+          "vertex " + std::to_string(v) + " " + pt(pts[static_cast<std::size_t>(v)]);
       if (deg[static_cast<std::size_t>(v)] == 0)
         vertex_error(src, v, where + " lies outside the boundary");
       const int s = first_seg[static_cast<std::size_t>(root[static_cast<std::size_t>(v)])];
@@ -653,8 +665,7 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
 
 }  // namespace
 
-Domain Domain::point_set(std::vector<Point2> points, std::vector<double> z,
-                         const SourceInfo& src) {
+Domain Domain::point_set(std::vector<Point2> points, std::vector<double> z, const SourceInfo& src) {
   validate_points(points, z, src);
   Domain d;
   d.points_ = std::move(points);
@@ -687,8 +698,7 @@ Domain Domain::from_segments(std::vector<Point2> points, std::vector<double> z,
   return d;
 }
 
-Domain Domain::polygon(std::vector<Point2> points, std::vector<double> z,
-                       const SourceInfo& src) {
+Domain Domain::polygon(std::vector<Point2> points, std::vector<double> z, const SourceInfo& src) {
   const std::vector<int> order = validate_points(points, z, src);
   const int n = static_cast<int>(points.size());
   std::vector<std::pair<int, int>> edges;

@@ -8,6 +8,8 @@
 
 #include "hodt/io.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -39,7 +41,9 @@ std::string lower(std::string s) {
 // ---------------------------------------------------------------------------------------------
 // Lines and fields
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
 
 /// One line with content: its 1-based number and its fields (comments stripped).
 struct Line {
@@ -53,10 +57,6 @@ class Lines {
  public:
   Lines(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {
     if (text_.substr(0, 3) == "\xEF\xBB\xBF") text_.remove_prefix(3);  // UTF-8 byte order mark
-    total_ = 0;
-    for (char c : text_)
-      if (c == '\n') ++total_;
-    if (!text_.empty() && text_.back() != '\n') ++total_;
   }
 
   /// The next line with content; false at the end of the text.
@@ -64,7 +64,8 @@ class Lines {
     while (pos_ < text_.size()) {
       const char* begin = text_.data() + pos_;
       const char* stop = text_.data() + text_.size();
-      const char* nl = static_cast<const char*>(std::memchr(begin, '\n', static_cast<std::size_t>(stop - begin)));
+      const char* nl = static_cast<const char*>(
+          std::memchr(begin, '\n', static_cast<std::size_t>(stop - begin)));
       const char* end = nl ? nl : stop;
       pos_ = static_cast<std::size_t>((nl ? nl + 1 : stop) - text_.data());
       ++number_;
@@ -85,8 +86,9 @@ class Lines {
       if (!is_space(c) && c != '\n') return "has only comments";
     return "is empty";
   }
-  /// Number of lines of the text (at least 1, so that an empty file has a line to point at).
-  long last_line() const { return total_ > 0 ? total_ : 1; }
+  /// Number of lines of the text, once next() has returned false (at least 1, so that an
+  /// empty file has a line to point at).
+  long last_line() const { return number_ > 0 ? number_ : 1; }
 
   [[noreturn]] void fail(long line, const std::string& msg) const {
     throw InputError(msg, file_, line);
@@ -119,8 +121,7 @@ class Lines {
   std::string_view text_;
   std::string file_;
   std::size_t pos_ = 0;
-  long number_ = 0;
-  long total_ = 0;
+  long number_ = 0;  // lines read so far
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -164,8 +165,8 @@ long parse_int(const Lines& in, const Line& line, std::string_view f, const char
   long v = 0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || ptr != s.data() + s.size())
-    in.fail(line.number, std::string("expected an integer for the ") + what + ", found " +
-                             quoted(f));
+    in.fail(line.number,
+            std::string("expected an integer for the ") + what + ", found " + quoted(f));
   return v;
 }
 
@@ -213,10 +214,10 @@ Domain parse_xyz(std::string_view text, const std::string& name) {
       width = w;
       width_line = line.number;
     } else if (w != width) {
-      in.fail(line.number,
-              "expected " + std::to_string(width) + (width == 2 ? " values 'x y'" : " values 'x y z'") +
-                  " like the first point (line " + std::to_string(width_line) + "), found " +
-                  std::to_string(w));
+      in.fail(line.number, "expected " + std::to_string(width) +
+                               (width == 2 ? " values 'x y'" : " values 'x y z'") +
+                               " like the first point (line " + std::to_string(width_line) +
+                               "), found " + std::to_string(w));
     }
     const double x = parse_double(in, line, line.fields[0], "x coordinate");
     const double y = parse_double(in, line, line.fields[1], "y coordinate");
@@ -248,8 +249,8 @@ struct Numbering {
       first = id;
     } else if (id != first + count) {
       in.fail(line.number, "expected " + std::string(what) + " number " +
-                               std::to_string(first + count) + " (numbers are consecutive), found " +
-                               std::to_string(id));
+                               std::to_string(first + count) +
+                               " (numbers are consecutive), found " + std::to_string(id));
     }
     ++count;
   }
@@ -276,8 +277,10 @@ bool read_vertices(Lines& in, Vertices& out, bool zero_ok) {
   out.header_line = line.number;
   const std::size_t w = line.fields.size();
   if (w > 4)
-    in.fail(line.number, "expected the header '<#vertices> <dimension> <#attributes> "
-                         "<#boundary markers>', found " + std::to_string(w) + " values");
+    in.fail(line.number,
+            "expected the header '<#vertices> <dimension> <#attributes> "
+            "<#boundary markers>', found " +
+                std::to_string(w) + " values");
   const long n = parse_int(in, line, line.fields[0], "number of vertices");
   if (n < 0) in.fail(line.number, "the number of vertices is negative");
   const long dim = w > 1 ? parse_int(in, line, line.fields[1], "dimension") : 2;
@@ -290,8 +293,8 @@ bool read_vertices(Lines& in, Vertices& out, bool zero_ok) {
   if (dim != 2) in.fail(line.number, "the dimension must be 2, found " + std::to_string(dim));
   if (nattr < 0) in.fail(line.number, "the number of attributes is negative");
   if (nmark != 0 && nmark != 1)
-    in.fail(line.number, "the number of boundary markers must be 0 or 1, found " +
-                             std::to_string(nmark));
+    in.fail(line.number,
+            "the number of boundary markers must be 0 or 1, found " + std::to_string(nmark));
   if (nattr > 1000) in.fail(line.number, "too many attributes (" + std::to_string(nattr) + ")");
 
   const std::size_t width = 3 + static_cast<std::size_t>(nattr + nmark);
@@ -300,10 +303,10 @@ bool read_vertices(Lines& in, Vertices& out, bool zero_ok) {
   if (nattr >= 1) shape += " <z>";
   for (long a = 2; a <= nattr; ++a) shape += " <attribute " + std::to_string(a) + ">";
   if (nmark) shape += " <boundary marker>";
-  const std::string expected =
-      "expected " + std::to_string(width) + " values '" + shape + "' (line " +
-      std::to_string(line.number) + " announces " + plural(nattr, "attribute") + " and " +
-      plural(nmark, "boundary marker") + ")";
+  const std::string expected = "expected " + std::to_string(width) + " values '" + shape +
+                               "' (line " + std::to_string(line.number) + " announces " +
+                               plural(nattr, "attribute") + " and " +
+                               plural(nmark, "boundary marker") + ")";
 
   Numbering ids{"vertex"};
   out.points.reserve(static_cast<std::size_t>(std::min<long>(n, 1 << 24)));
@@ -314,12 +317,12 @@ bool read_vertices(Lines& in, Vertices& out, bool zero_ok) {
                                   std::to_string(n) + " vertices announced on line " +
                                   std::to_string(out.header_line));
     if (line.fields.size() != width)
-      in.fail(line.number, expected + ", found " + std::to_string(line.fields.size()) +
-                               (line.fields.size() <= 2
-                                    ? " (fewer vertices than the " + std::to_string(n) +
-                                          " announced on line " +
-                                          std::to_string(out.header_line) + "?)"
-                                    : std::string()));
+      in.fail(line.number,
+              expected + ", found " + std::to_string(line.fields.size()) +
+                  (line.fields.size() <= 2
+                       ? " (fewer vertices than the " + std::to_string(n) + " announced on line " +
+                             std::to_string(out.header_line) + "?)"
+                       : std::string()));
     ids.check(in, line, line.fields[0]);
     const double x = parse_double(in, line, line.fields[1], "x coordinate");
     const double y = parse_double(in, line, line.fields[2], "y coordinate");
@@ -337,8 +340,7 @@ bool read_vertices(Lines& in, Vertices& out, bool zero_ok) {
 /// Nothing may follow the last section.
 void expect_end(Lines& in, const char* after) {
   Line line;
-  if (in.next(line))
-    in.fail(line.number, std::string("unexpected line after ") + after);
+  if (in.next(line)) in.fail(line.number, std::string("unexpected line after ") + after);
 }
 
 std::string read_file(const std::string& path);
@@ -388,6 +390,7 @@ Domain parse_poly(std::string_view text, const std::string& name) {
     read_vertices(nin, v, false);
     expect_end(nin, "the last vertex (more vertices than the header announces?)");
     src.vertex_file = node;
+    src.end_line = nin.last_line();  // for errors about all the vertices
   }
   const std::size_t n = v.points.size();
   src.vertex_line = std::move(v.lines);
@@ -408,10 +411,11 @@ Domain parse_poly(std::string_view text, const std::string& name) {
     }
     const long m = parse_int(in, line, line.fields[0], "number of segments");
     if (m < 0) in.fail(line.number, "the number of segments is negative");
-    const long nmark = w > 1 ? parse_int(in, line, line.fields[1], "number of boundary markers") : 0;
+    const long nmark =
+        w > 1 ? parse_int(in, line, line.fields[1], "number of boundary markers") : 0;
     if (nmark != 0 && nmark != 1)
-      in.fail(line.number, "the number of boundary markers must be 0 or 1, found " +
-                               std::to_string(nmark));
+      in.fail(line.number,
+              "the number of boundary markers must be 0 or 1, found " + std::to_string(nmark));
     const long seg_header = line.number;
     const std::size_t width = 3 + static_cast<std::size_t>(nmark);
     const std::string expected =
@@ -445,13 +449,13 @@ Domain parse_poly(std::string_view text, const std::string& name) {
     // Holes: "<#holes>", then "<hole #> <x> <y>". Missing: no holes.
     if (in.next(line)) {
       if (line.fields.size() != 1)
-        in.fail(line.number, "expected the hole header '<#holes>', found " +
-                                 std::to_string(line.fields.size()) + " values" +
-                                 (line.fields.size() == width
-                                      ? " (more segments than the " + std::to_string(m) +
-                                            " announced on line " + std::to_string(seg_header) +
-                                            "?)"
-                                      : std::string()));
+        in.fail(line.number,
+                "expected the hole header '<#holes>', found " + std::to_string(line.fields.size()) +
+                    " values" +
+                    (line.fields.size() == width
+                         ? " (more segments than the " + std::to_string(m) + " announced on line " +
+                               std::to_string(seg_header) + "?)"
+                         : std::string()));
       const long h = parse_int(in, line, line.fields[0], "number of holes");
       if (h < 0) in.fail(line.number, "the number of holes is negative");
       const long hole_header = line.number;
@@ -474,13 +478,13 @@ Domain parse_poly(std::string_view text, const std::string& name) {
       // "<#regions>", then "<region #> <x> <y> <attribute> [<maximum area>]".
       if (in.next(line)) {
         if (line.fields.size() != 1)
-          in.fail(line.number, "expected the regional attribute header '<#regions>', found " +
-                                   std::to_string(line.fields.size()) + " values" +
-                                   (line.fields.size() == 3
-                                        ? " (more holes than the " + std::to_string(h) +
-                                              " announced on line " +
-                                              std::to_string(hole_header) + "?)"
-                                        : std::string()));
+          in.fail(line.number,
+                  "expected the regional attribute header '<#regions>', found " +
+                      std::to_string(line.fields.size()) + " values" +
+                      (line.fields.size() == 3
+                           ? " (more holes than the " + std::to_string(h) + " announced on line " +
+                                 std::to_string(hole_header) + "?)"
+                           : std::string()));
         const long r = parse_int(in, line, line.fields[0], "number of regions");
         if (r < 0) in.fail(line.number, "the number of regions is negative");
         const long region_header = line.number;
@@ -492,7 +496,8 @@ Domain parse_poly(std::string_view text, const std::string& name) {
           if (line.fields.size() != 4 && line.fields.size() != 5)
             in.fail(line.number,
                     "expected 4 or 5 values '<region #> <x> <y> <attribute> [<maximum area>]', "
-                    "found " + std::to_string(line.fields.size()));
+                    "found " +
+                        std::to_string(line.fields.size()));
           for (std::string_view f : line.fields)
             parse_double(in, line, f, "regional attribute value", false);
         }
@@ -500,7 +505,7 @@ Domain parse_poly(std::string_view text, const std::string& name) {
       }
     }
   }
-  src.end_line = in.last_line();
+  if (src.vertex_file.empty()) src.end_line = in.last_line();
   return Domain::from_segments(std::move(v.points), std::move(v.z), std::move(segments),
                                std::move(holes), src);
 }
@@ -517,8 +522,8 @@ Domain parse(std::string_view text, InputFormat format, const std::string& name)
   return parse_xyz(text, name);
 }
 
-std::string read_stream(std::FILE* f, const std::string& name) {
-  std::string data;
+/// Appends the rest of f to data.
+void read_stream(std::FILE* f, const std::string& name, std::string& data) {
   char buf[1 << 16];
   std::size_t got;
   while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, got);
@@ -526,7 +531,6 @@ std::string read_stream(std::FILE* f, const std::string& name) {
     const int err = errno;
     throw InputError(std::string("cannot read: ") + std::strerror(err), name, 0);
   }
-  return data;
 }
 
 std::string read_file(const std::string& path) {
@@ -537,12 +541,17 @@ std::string read_file(const std::string& path) {
   }
   std::string data;
   try {
-    if (std::fseek(f, 0, SEEK_END) == 0) {
-      const long size = std::ftell(f);
-      if (size > 0) data.reserve(static_cast<std::size_t>(size));
-      std::rewind(f);
+    struct stat st;
+    if (fstat(fileno(f), &st) == 0) {
+      if (S_ISDIR(st.st_mode))
+        throw InputError(std::string("cannot read: ") + std::strerror(EISDIR), path, 0);
+      if (S_ISREG(st.st_mode) && st.st_size > 0) {
+        // One read into a buffer of the file's size.
+        data.resize(static_cast<std::size_t>(st.st_size));
+        data.resize(std::fread(data.data(), 1, data.size(), f));
+      }
     }
-    data = read_stream(f, path);
+    read_stream(f, path, data);
   } catch (...) {
     std::fclose(f);
     throw;
@@ -559,8 +568,7 @@ InputFormat input_format_from_name(const std::string& name_or_extension) {
   if (s == "poly") return InputFormat::Poly;
   if (s == "node") return InputFormat::Node;
   if (s == "xyz" || s == "txt" || s == "csv") return InputFormat::Xyz;
-  throw InputError("unknown input format '" + name_or_extension + "' (valid: " + kValidNames +
-                   ")");
+  throw InputError("unknown input format '" + name_or_extension + "' (valid: " + kValidNames + ")");
 }
 
 InputFormat input_format_of_path(const std::string& path) {
@@ -589,7 +597,9 @@ Domain read_domain(const std::string& path, const std::string& format_name) {
       throw InputError(std::string("standard input needs an input format (") + kValidNames + ")",
                        path, 0);
     const InputFormat format = input_format_from_name(format_name);
-    return parse(read_stream(stdin, path), format, path);
+    std::string text;
+    read_stream(stdin, path, text);
+    return parse(text, format, path);
   }
   const InputFormat format =
       format_name.empty() ? input_format_of_path(path) : input_format_from_name(format_name);

@@ -17,13 +17,13 @@ namespace hodt {
 /// Every vector is either empty (unknown) or has one entry per vertex / segment / hole.
 struct SourceInfo {
   std::string file;                ///< file name as given by the user ("-" for stdin)
-  /// File of the vertex lines when it is not `file` (a .poly whose vertices are in a .node
-  /// file); empty means `file`.
-  std::string vertex_file;
   std::vector<long> vertex_line;   ///< 1-based line of each vertex
   std::vector<long> segment_line;  ///< 1-based line of each segment
   std::vector<long> hole_line;     ///< 1-based line of each hole point
   long end_line = 0;               ///< last line of the file (for errors about the whole file)
+  /// File of the vertex lines (and of end_line) when it is not `file`: a .poly whose vertices
+  /// are in a .node file. Empty means `file`.
+  std::string vertex_file;
 };
 
 /// A validated input domain. Vertex indices are 0-based, in input order.
@@ -45,8 +45,10 @@ class Domain {
                           const SourceInfo& src = {});
 
   /// A planar straight-line domain from a segment list (Triangle's .poly): the segments must
-  /// form exactly one closed outer cycle plus interior pieces; an empty segment list makes a
-  /// point set. \param segments pairs of vertex indices. \throws InputError
+  /// form exactly one closed outer cycle (each of its vertices on exactly 2 segments) plus
+  /// interior pieces that do not touch it; an empty segment list makes a point set (then
+  /// `holes` must be empty). \param segments pairs of vertex indices, no repeats.
+  /// O((n + m) log(n + m)). \throws InputError
   static Domain from_segments(std::vector<Point2> points, std::vector<double> z,
                               std::vector<std::pair<int, int>> segments,
                               std::vector<Point2> holes, const SourceInfo& src = {});

@@ -26,7 +26,8 @@ InputFormat input_format_of_path(const std::string& path);
 /// \param format_name "" to choose by extension. \throws InputError naming file and line.
 Domain read_domain(const std::string& path, const std::string& format_name = "");
 
-/// Reads and validates a domain from a stream; `name` is used in messages.
+/// Reads and validates a domain from a stream; `name` is used in messages (and, for a .poly
+/// announcing 0 vertices, names the file beside which the .node file is looked for).
 Domain read_domain(std::istream& in, InputFormat format, const std::string& name);
 
 }  // namespace hodt
