@@ -129,7 +129,6 @@ namespace {
 struct Side {
   std::vector<PencilPoint> near;  // the K + 1 smallest keys and possible ties, sorted
   std::size_t total = 0;          // number of points on this side (with uncertain ones)
-  double E = 0;                   // largest key error on this side
   std::vector<PencilPoint> uncertain;  // s unknown (nearly on the line ab): always exact
 };
 
@@ -158,7 +157,8 @@ struct Search {
   std::vector<int> mark;  // mark[w] == stamp: met in the current pencil
   int stamp = 0;
   std::vector<PencilPoint> heap[2];
-  std::vector<int> stack;  // points to expand
+  std::vector<double> hi[2];  // s + err of the expanded points, sorted
+  std::vector<int> stack;     // points to expand
 };
 
 static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, Pencil& pen) {
@@ -176,12 +176,16 @@ static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, 
   for (int s = 0; s < 2; ++s) {
     pen.side[s].near.clear();
     pen.side[s].uncertain.clear();
-    pen.side[s].E = 0;
     S.heap[s].clear();
   }
   S.stack.clear();
   S.mark[a] = S.mark[b] = stamp;
-  auto heap_greater = [](const PencilPoint& p, const PencilPoint& q) { return p.s > q.s; };
+  // The heaps are ordered by s - err; a side stops once its next point's s - err exceeds the
+  // (K + 1)-th smallest s + err expanded on it (so every possible tie is expanded too).
+  auto heap_greater = [](const PencilPoint& p, const PencilPoint& q) {
+    return p.s - p.err > q.s - q.err;
+  };
+  for (int s = 0; s < 2; ++s) S.hi[s].clear();
   auto meet = [&](int w) {
     if (S.mark[w] == stamp) return;
     S.mark[w] = stamp;
@@ -241,14 +245,17 @@ static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, 
       auto& h = S.heap[s];
       while (!h.empty()) {
         const PencilPoint top = h.front();
-        if (sd.near.size() >= keep && top.s > sd.near[keep - 1].s + 2 * sd.E) break;
+        auto& hi = S.hi[s];
+        if (hi.size() >= keep && top.s - top.err > hi[keep - 1]) break;
         std::pop_heap(h.begin(), h.end(), heap_greater);
         h.pop_back();
+        hi.push_back(top.s + top.err);
+        for (std::size_t j = hi.size() - 1; j > 0 && hi[j] < hi[j - 1]; --j)
+          std::swap(hi[j], hi[j - 1]);
         // insert into `near`, sorted by key
         sd.near.push_back(top);
         for (std::size_t j = sd.near.size() - 1; j > 0 && sd.near[j].s < sd.near[j - 1].s; --j)
           std::swap(sd.near[j], sd.near[j - 1]);
-        sd.E = std::max(sd.E, top.err);
         expand(top.w);
         progress = true;
         if (!S.stack.empty()) break;  // uncertain or on-segment points first
@@ -287,18 +294,18 @@ struct PencilCounter {
       for (const Met& p : pen.met)
         if (p.flag == s && p.w != x.w && I.inside_exact(a, b, x.w, p.w) > 0) take(p.w);
     } else {
-      const double E = sd.E + et;
       for (const auto& p : sd.near) {
         if (p.w == x.w) continue;
-        if (p.s < t - E)
+        if (p.s + p.err < t - et)
           take(p.w);
-        else if (p.s > t + E)
-          break;
+        else if (p.s - p.err > t + et)
+          continue;
         else if (I.inside_exact(a, b, x.w, p.w) > 0)
           take(p.w);
       }
-      // Points beyond `near` can be inside only when the K + 1 smallest keys all are, so a
-      // count <= K over `near` is exact and a larger one means "more than K".
+      // A point beyond `near` has s - err above the (K + 1)-th smallest s + err of `near`: it
+      // can be inside only when K + 1 points of `near` are, so a count <= K over `near` is
+      // exact and a larger one means "more than K".
     }
     for (const auto& u : sd.uncertain)
       if (u.w != x.w && I.inside_exact(a, b, x.w, u.w) > 0) take(u.w);
@@ -443,6 +450,7 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
   };
   std::vector<SideTri> side_tris;
   std::vector<int> inside, breaks;
+  std::vector<double> pre_hi, suf_lo;
   // Results of a's pencils, buffered to be stored sorted by b.
   struct PairResult {
     int b;
@@ -489,7 +497,16 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
         int first_count = -1;  // count at the side's first touching point (Lemma 1)
         const Side& ot = pen.side[1 - s];
         const bool fast = sd.uncertain.empty() && ot.uncertain.empty();
-        const double Et = sd.E + ot.E;
+        // prefix maxima of s + err and suffix minima of s - err along sd.near (fast path)
+        const std::size_t nn = sd.near.size();
+        pre_hi.resize(nn + 1);
+        suf_lo.resize(nn + 1);
+        pre_hi[0] = -std::numeric_limits<double>::infinity();
+        for (std::size_t j = 0; j < nn; ++j)
+          pre_hi[j + 1] = std::max(pre_hi[j], sd.near[j].s + sd.near[j].err);
+        suf_lo[nn] = std::numeric_limits<double>::infinity();
+        for (std::size_t j = nn; j > 0; --j)
+          suf_lo[j - 1] = std::min(suf_lo[j], sd.near[j - 1].s - sd.near[j - 1].err);
         std::size_t idx = 0;  // position of x in sd.near (fast path)
         auto visit = [&](const PencilPoint& x) {
           inside.clear();
@@ -498,18 +515,20 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
             // Keys well apart from x's: the counts are read off the sorted lists.
             const auto& nr = sd.near;
             const std::size_t i = idx;
-            if ((i == 0 || nr[i - 1].s < x.s - 2 * sd.E) &&
-                (i + 1 == nr.size() || nr[i + 1].s > x.s + 2 * sd.E)) {
+            if (pre_hi[i] < x.s - x.err && suf_lo[i + 1] > x.s + x.err) {
               ns = static_cast<int>(i);
               for (std::size_t j = 0; j < i; ++j) inside.push_back(nr[j].w);
             }
-            const auto& on = ot.near;
             const double t = -x.s;
-            const std::size_t j = static_cast<std::size_t>(
-                std::lower_bound(on.begin(), on.end(), t - Et,
-                                 [](const PencilPoint& p, double v) { return p.s < v; }) -
-                on.begin());
-            if (j == on.size() || on[j].s > t + Et) no = static_cast<int>(j);
+            int certain_in = 0;
+            bool unsure = false;
+            for (const auto& p : ot.near) {
+              if (p.s + p.err < t - x.err)
+                ++certain_in;
+              else if (p.s - p.err <= t + x.err)
+                unsure = true;
+            }
+            if (!unsure) no = certain_in;
           }
           if (ns < 0) {
             inside.clear();
