@@ -133,13 +133,9 @@ struct Side {
 };
 
 // The pencil of (a, b): the two sides, and every point met while evaluating it.
-struct Met {
-  int w;
-  int flag;  // 0 left, 1 right, 2 key unknown (decided exactly), 3 on the line ab
-};
 struct Pencil {
   Side side[2];  // 0 = left of a->b, 1 = right
-  std::vector<Met> met;
+  const std::vector<PencilPoint>* frontier[2] = {nullptr, nullptr};  // met, not expanded
 };
 
 
@@ -172,7 +168,6 @@ static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, 
     S.stamp = 1;
   }
   const int stamp = S.stamp;
-  pen.met.clear();
   for (int s = 0; s < 2; ++s) {
     pen.side[s].near.clear();
     pen.side[s].uncertain.clear();
@@ -205,7 +200,9 @@ static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, 
       // |v - exact| <= (eN + |v| eD) / (aD - eD) + rounding, with aD - eD >= aD / 2; doubled.
       const double e = 4 * (eN + abs_(v) * eD) * inv + 1e-15 * abs_(v) + 1e-300;
       const int s = D > 0 ? 0 : 1;
-      pen.met.push_back({w, s});
+      // Once K + 1 points are expanded on this side, their (K + 1)-th smallest s + err only
+      // decreases: a point above it is never expanded.
+      if (S.hi[s].size() >= keep && v - e > S.hi[s][keep - 1]) return;
       S.heap[s].push_back({v, e, w});
       std::push_heap(S.heap[s].begin(), S.heap[s].end(), heap_greater);
       return;
@@ -216,14 +213,12 @@ static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, 
       // else in none of them.
       const bool between = (pa.x != pb.x) ? ((pw.x > pa.x) != (pw.x > pb.x))
                                           : ((pw.y > pa.y) != (pw.y > pb.y));
-      pen.met.push_back({w, 3});
       if (between) {
         ++on_segment;
         S.stack.push_back(w);
       }
       return;
     }
-    pen.met.push_back({w, 2});
     pen.side[o > 0 ? 0 : 1].uncertain.push_back({0, inf, w});
     S.stack.push_back(w);
   };
@@ -264,6 +259,7 @@ static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, 
   }
   for (int s = 0; s < 2; ++s) {
     Side& sd = pen.side[s];
+    pen.frontier[s] = &S.heap[s];
     // Every point of a side is met when it has at most K of them; otherwise "many".
     sd.total = sd.near.size() < keep && S.heap[s].empty()
                    ? sd.near.size() + sd.uncertain.size()
@@ -291,8 +287,12 @@ struct PencilCounter {
       if (want) want->push_back(w);
     };
     if (std::isinf(et)) {
-      for (const Met& p : pen.met)
-        if (p.flag == s && p.w != x.w && I.inside_exact(a, b, x.w, p.w) > 0) take(p.w);
+      // Points never pushed lie above the (K + 1)-th smallest s + err of `near`: as below,
+      // they matter only when the count exceeds K anyway.
+      for (const auto& p : sd.near)
+        if (p.w != x.w && I.inside_exact(a, b, x.w, p.w) > 0) take(p.w);
+      for (const auto& p : *pen.frontier[s])
+        if (p.w != x.w && I.inside_exact(a, b, x.w, p.w) > 0) take(p.w);
     } else {
       for (const auto& p : sd.near) {
         if (p.w == x.w) continue;
