@@ -559,3 +559,30 @@ TEST(OrderKTest, ThirdPointsSweepOrderNearlyCocircular) {
 }
 
 }  // namespace
+
+// Points one or a few ulps off a line through other points: the floating-point circle
+// parameter of such a point is unknown (its error bound is huge or infinite), so the exact
+// predicates decide every comparison with it, and its large error must not stop the search
+// from terminating early for the other points. Regression for a 10^6-point run in which one
+// such point made a single pair expand the whole set.
+TEST(OrderKTest, RandomNearlyCollinear) {
+  run(7007, 120, [](Rng& r, int n) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<Point2> p;
+    const Point2 a{u(r), u(r)}, b{u(r), u(r)};
+    p.push_back(a);
+    p.push_back(b);
+    for (int i = 2; i < n; ++i) {
+      if (i % 2 == 0) {
+        // on the line ab up to rounding, then nudged by a few ulps
+        const double t = 3.0 * u(r) - 1.0;
+        double x = a.x + t * (b.x - a.x), y = a.y + t * (b.y - a.y);
+        for (int k = static_cast<int>(u(r) * 4); k > 0; --k) y = std::nextafter(y, 2.0);
+        p.push_back({x, y});
+      } else {
+        p.push_back({u(r), u(r)});
+      }
+    }
+    return p;
+  });
+}
