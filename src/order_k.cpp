@@ -461,6 +461,17 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
   std::vector<ThirdPoint> pair_third;
   edge_begin.assign(n + 1, 0);
   tri_begin.assign(1, 0);
+  {
+    // Typical sizes on random points (bench/RESULTS.md), so that the arrays grow in place
+    // instead of being copied; beyond K = 16 let them grow.
+    const std::size_t k = static_cast<std::size_t>(std::min(K, 16));
+    const std::size_t ne = static_cast<std::size_t>(n) * (3 + 2 * k);
+    from.reserve(ne);
+    to.reserve(ne);
+    useful.reserve(ne);
+    tri_begin.reserve(2 * ne + 1);
+    third.reserve(static_cast<std::size_t>(n) * (6 + 11 * k));
+  }
 
   auto add_pending = [&](int u, int v) {  // v becomes a partner of u (u < v)
     auto& p = pending[u];
@@ -607,14 +618,14 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
     for (std::size_t t = tri_begin[2 * e]; t < tri_begin[2 * e + 2]; ++t)
       if (to_internal[third[t].c] > to[e]) ++tris;
   stats.triangles = tris;
-  stats.bytes = input_points.capacity() * sizeof(Point2) + P.capacity() * sizeof(Point2) +
-                CP.capacity() * sizeof(CPoint) +
-                (to_input.capacity() + to_internal.capacity()) * sizeof(int) +
-                (adj_begin.capacity() + adj.capacity()) * sizeof(int) +
-                edge_begin.capacity() * sizeof(std::size_t) +
-                (from.capacity() + to.capacity()) * sizeof(int) +
-                (useful.capacity() + cross.capacity() + is_dt.capacity()) +
-                tri_begin.capacity() * sizeof(std::size_t) + third.capacity() * sizeof(ThirdPoint);
+  // Memory in use (reserved but untouched capacity is not resident, so sizes, not capacities).
+  stats.bytes = input_points.size() * sizeof(Point2) + P.size() * sizeof(Point2) +
+                CP.size() * sizeof(CPoint) +
+                (to_input.size() + to_internal.size()) * sizeof(int) +
+                (adj_begin.size() + adj.size()) * sizeof(int) +
+                edge_begin.size() * sizeof(std::size_t) + (from.size() + to.size()) * sizeof(int) +
+                (useful.size() + cross.size() + is_dt.size()) +
+                tri_begin.size() * sizeof(std::size_t) + third.size() * sizeof(ThirdPoint);
   stats.build_seconds = std::chrono::duration<double>(t2 - t0).count();
 }
 
