@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "hodt/error.hpp"
+#include "test_util.hpp"
 #include "hodt/predicates.hpp"
 
 namespace {
@@ -25,17 +26,7 @@ using hodt::Sign;
 using hodt::SourceInfo;
 using Segs = std::vector<std::pair<int, int>>;
 
-/// Runs f, expects an InputError, returns it.
-template <class F>
-InputError input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return InputError("none");
-}
+using hodt::test::input_error;
 
 #define EXPECT_INPUT_ERROR(expr, file_, line_, ...)              \
   do {                                                           \

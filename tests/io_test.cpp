@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hodt/error.hpp"
+#include "test_util.hpp"
 
 namespace {
 
@@ -29,16 +30,7 @@ std::string data(const std::string& name) {
   return kData + "/" + name;
 }
 
-template <class F>
-InputError input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return InputError("none");
-}
+using hodt::test::input_error;
 
 /// Parses `text` as `format` (named "mem.<ext>" in messages).
 Domain parse(const std::string& text, InputFormat format, const std::string& name = "mem") {
