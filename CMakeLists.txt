@@ -35,6 +35,10 @@ add_library(hodt
   src/order_k.cpp
   src/io.cpp
   src/triangulation.cpp
+  src/measure.cpp
+  src/solve/polygon_dp.cpp
+  src/solve/klincsek.cpp
+  src/generate.cpp
 )
 add_library(hodt::hodt ALIAS hodt)
 target_include_directories(hodt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
@@ -45,7 +49,8 @@ if(HODT_BUILD_TESTS)
   target_compile_definitions(hodt PUBLIC HODT_ENABLE_ASSERTS=1)
 endif()
 
-add_executable(hodt_cli cli/main.cpp cli/commands.cpp cli/output.cpp cli/triangulation_file.cpp)
+add_executable(hodt_cli cli/main.cpp cli/commands.cpp cli/common.cpp cli/output.cpp
+  cli/triangulation_file.cpp cli/triangulate.cpp cli/generate.cpp cli/triangulation_output.cpp)
 set_target_properties(hodt_cli PROPERTIES OUTPUT_NAME hodt)
 target_link_libraries(hodt_cli PRIVATE hodt::hodt CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(hodt_cli PRIVATE -Wall -Wextra)

@@ -1,3 +1,5 @@
 # Small programs using the public API; built in CI so that they keep compiling.
 add_executable(order_k_basics order_k_basics.cpp)
 target_link_libraries(order_k_basics PRIVATE hodt::hodt)
+add_executable(custom_measure custom_measure.cpp)
+target_link_libraries(custom_measure PRIVATE hodt::hodt)

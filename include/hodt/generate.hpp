@@ -1,0 +1,87 @@
+#pragma once
+/// \file generate.hpp
+/// Seeded random inputs: point sets, simple polygons, terrains and integer-grid polygons (for
+/// `hodt generate`, tests and benchmarks).
+///
+/// Reproducible across runs, compilers and machines: every random number comes from the raw
+/// 64-bit output of std::mt19937_64 (whose sequence the standard fixes); no standard
+/// distribution is used (their output is implementation-defined). Doubles in [0, 1) are
+/// multiples of 2^-53 taken from the top 53 bits of one draw, so coordinates are exact.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "hodt/predicates.hpp"
+
+namespace hodt {
+
+/// n pairwise distinct points, uniform in the unit square [0, 1)^2 (coordinates are multiples
+/// of 2^-53). O(n) expected.
+std::vector<Point2> random_points(std::size_t n, std::uint64_t seed);
+
+/// The vertices, counter-clockwise, of a random simple polygon on n random points of the unit
+/// square (random_points(n, seed) in some order).
+///
+/// Method: space partitioning (Auer & Held, "Heuristics for the generation of random
+/// polygons", 1996). Two random points s1, s2 split the points by the line s1 s2; each side
+/// gets a chain s1 -> s2 (resp. s2 -> s1). A chain from f to l through a set S is built by
+/// picking a random s in S, a line through s and a random point of the open segment f l, and
+/// recursing on the two sides: f -> s and s -> l. Each chain lies in the convex hull of its
+/// set, and the hulls of the two sides of a split meet only at s (points on the split line go
+/// to the side of their ray from s), so the polygon is simple by induction. Exact integer
+/// predicates throughout (coordinates are integers scaled by 2^-53). The polygons are in
+/// general neither convex nor star-shaped. O(n log n) expected; about a second at n = 10^6.
+/// \pre n >= 3
+std::vector<Point2> random_simple_polygon(std::size_t n, std::uint64_t seed);
+
+/// The vertices, counter-clockwise, of a random simple polygon on n random points of the unit
+/// square that is a union of Delaunay triangles of a random point set P containing its
+/// vertices. Deleting points keeps the edges of a Delaunay triangulation Delaunay, so the
+/// polygon is also a union of Delaunay triangles of its own vertices: those are an order-0
+/// triangulation of it (no vertex strictly inside any circumcircle), and it has an order-k
+/// triangulation for every k >= 0 -- unlike the spiky random_simple_polygon, whose lowest order
+/// is typically a large fraction of n.
+///
+/// Method: peeling. Start from all Delaunay triangles of P (its convex hull) and repeatedly
+/// remove a triangle, picked uniformly at random among the candidates (seeded), that has
+/// exactly one edge on the boundary of the current region and whose third vertex is not on it
+/// yet: the region stays a triangulated topological disk and that vertex joins its boundary.
+/// This can get stuck (every such triangle's third vertex already on the boundary) with points
+/// left inside, and for random points it nearly always does beyond a few hundred points,
+/// leaving about 1% of them inside. So: for n <= 200, P = random_points(n, seed) is tried first
+/// (8 random orders; when one peels every point, the vertices are exactly those points); else,
+/// or when all stick, P is those points plus n / 16 + 8 further random points (and again more
+/// after two stuck tries), peeled until stuck or done, and then random ears (triangles with two
+/// boundary edges) are cut off until exactly n boundary vertices are left. Points left inside
+/// are not vertices. Deterministic: the triangles are put in a canonical order before peeling,
+/// and the Delaunay triangulation of random points is unique (no four cocircular points, with
+/// probability 1). The polygons are in general neither convex nor star-shaped.
+/// O(n log n) expected, dominated by the Delaunay triangulation: about 5 s at n = 10^6.
+/// \pre n >= 3
+/// \throws std::invalid_argument when n < 3.
+std::vector<Point2> random_delaunay_polygon(std::size_t n, std::uint64_t seed);
+
+/// A random simple polygon, counter-clockwise, whose n vertices are distinct points of the
+/// integer grid {0, ..., grid - 1}^2 (coordinates are small integers, so collinear and
+/// cocircular vertices are common: degenerate test inputs). Same method as
+/// random_simple_polygon; on the rare degenerate dead end (the remaining points of a chain all
+/// collinear with its ends) it starts again with the next random numbers.
+/// O(n log n) expected (plus O(grid^2) when n > grid^2 / 4: the cells are then shuffled).
+/// \pre n >= 3, 2 <= grid <= 2^26, n <= grid^2 (a full grid works too).
+/// \throws std::invalid_argument when the preconditions fail.
+std::vector<Point2> random_grid_polygon(std::size_t n, std::size_t grid, std::uint64_t seed);
+
+/// A random terrain: points and one elevation per point.
+struct Terrain {
+  std::vector<Point2> points;  ///< pairwise distinct, in the unit square
+  std::vector<double> z;       ///< elevation of each point, in [0, 1)
+};
+
+/// n random points in the unit square (random_points) with elevations from fractal value noise
+/// (6 octaves, lacunarity 2, gain 1/2, smooth-step interpolated lattice values hashed from the
+/// seed), scaled to [0, 1): hills and valleys a few tenths of the square wide with rougher
+/// detail on top. O(n).
+Terrain random_terrain(std::size_t n, std::uint64_t seed);
+
+}  // namespace hodt
