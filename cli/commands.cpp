@@ -11,12 +11,14 @@
 #include <optional>
 #include <string>
 
+#include "common.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/error.hpp"
 #include "hodt/io.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/triangulation.hpp"
 #include "output.hpp"
+#include "subcommands.hpp"
 #include "triangulation_file.hpp"
 
 namespace hodt::cli {
@@ -24,85 +26,6 @@ namespace hodt::cli {
 namespace {
 
 constexpr const char* kVersion = "0.1.0";  // keep in step with project(hodt VERSION ...)
-
-/// A usage mistake (bad option value, unimplemented command): exit 2, message as is.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// The value of --k: a non-negative integer or "inf".
-struct KArg {
-  bool inf = false;
-  int value = 0;
-  Json json() const { return inf ? Json("inf") : Json(value); }
-  /// The max_k to build OrderK with (OrderK clamps it to n - 3).
-  int build_k(std::size_t n) const {
-    return inf ? static_cast<int>(std::min<std::size_t>(n, INT_MAX)) : value;
-  }
-};
-
-KArg parse_k(const std::string& s) {
-  KArg k;
-  if (s == "inf") {
-    k.inf = true;
-    return k;
-  }
-  const bool digits =
-      !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-  if (!digits) throw UsageError("--k: expected a non-negative integer or 'inf', got '" + s + "'");
-  if (s.size() > 9) throw UsageError("--k: " + s + " is too large (use 'inf' for no limit)");
-  k.value = std::stoi(s);
-  return k;
-}
-
-/// Options every computing subcommand takes.
-struct Common {
-  std::string input;
-  std::string input_format;
-  std::string output;
-  bool pretty = false;
-};
-
-const char* kFormatsHelp =
-    "Input (by extension; '-' reads stdin, then --input-format names the format):\n"
-    "  .poly .node   Triangle's formats (.poly: vertices, segments, holes; the first vertex\n"
-    "                attribute is the elevation z; a .poly without segments is a point set)\n"
-    "  .xyz .txt .csv  one point 'x y [z]' a line, white space or commas, '#' comments\n"
-    "Vertex indices in the output are 0-based, in input order.\n";
-
-void add_input(CLI::App* sub, Common& c) {
-  sub->add_option("INPUT", c.input, "Input file (.poly .node .xyz .txt .csv), '-' = stdin")
-      ->required()
-      ->type_name("");
-}
-
-void add_io_options(CLI::App* sub, Common& c) {
-  sub->add_option("--input-format", c.input_format,
-                  "poly|node|xyz|txt|csv: format of INPUT (for '-')")
-      ->type_name("NAME");
-  sub->add_option("-o,--output", c.output, "Write to OUT (whole or not at all), not stdout")
-      ->type_name("OUT");
-  sub->add_flag("--pretty", c.pretty, "Indent the JSON (default: compact, one line)");
-}
-
-void add_k(CLI::App* sub, std::string& k) {
-  sub->add_option("--k", k, "Order: a non-negative integer, or 'inf'")->required()->type_name("K");
-}
-
-Domain load(const Common& c) {
-  if (!c.input_format.empty()) {
-    static const char* kNames[] = {"poly", "node", "xyz", "txt", "csv"};
-    if (std::find(std::begin(kNames), std::end(kNames), c.input_format) == std::end(kNames))
-      throw UsageError("--input-format: unknown format '" + c.input_format +
-                       "' (expected poly, node, xyz, txt or csv)");
-  }
-  if (c.input == "-" && c.input_format.empty())
-    throw UsageError(
-        "INPUT: reading stdin ('-') needs --input-format NAME (poly, node, xyz, "
-        "txt or csv)");
-  return read_domain(c.input, c.input_format);
-}
 
 Json pairs_json(const std::vector<std::array<int, 2>>& edges) {
   Json a = Json::array();
@@ -300,13 +223,6 @@ void add_not_implemented(CLI::App& app, const std::string& name, const std::stri
   sub->callback([name] { throw UsageError("'" + name + "' is not implemented yet"); });
 }
 
-std::string one_line(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
-  std::replace(s.begin(), s.end(), '\n', ' ');
-  std::replace(s.begin(), s.end(), '\r', ' ');
-  return s;
-}
-
 int fail(const std::string& message) {
   std::cerr << "hodt: error: " << one_line(message) << std::endl;
   return kExitBadInput;
@@ -349,26 +265,26 @@ int run(int argc, char** argv) {
       "Exit codes: 0 ok, 1 internal error, 2 bad input or usage (one line 'hodt: error: ...'),\n"
       "3 no order-k triangulation exists.\n"
       "Run 'hodt COMMAND --help' for the details of a command.\n"
-      "Example: hodt edges terrain.xyz --k 2 --fixed\n");
+      "Examples:\n"
+      "  hodt generate polygon --n 60 --seed 7 -o polygon.poly\n"
+      "  hodt triangulate polygon.poly --k 2 --measure min-weight --format svg -o k2.svg\n"
+      "  hodt edges terrain.xyz --k 2 --fixed\n");
 
   EdgesCmd edges;
   TrianglesCmd triangles;
   OrderCmd order;
   AnalyzeCmd analyze;
+  add_triangulate_command(app);
   edges.add(app);
   triangles.add(app);
   order.add(app);
   analyze.add(app);
-  add_not_implemented(app, "triangulate", "An optimal order-k triangulation for a measure",
-                      "hodt triangulate INPUT --k K --measure M [-o OUT] [--format "
-                      "json|off|ele|svg]");
   add_not_implemented(app, "complete", "Complete a set of diagonals to a triangulation",
                       "hodt complete INPUT --diagonals FILE");
   add_not_implemented(app, "experiment", "The experiment of Section 6 of the paper",
                       "hodt experiment [--n 1000,2000,3000,4000,5000] [--k 1-10] [--runs 200] "
                       "[--seed S]");
-  add_not_implemented(app, "generate", "Random points, polygons or terrains",
-                      "hodt generate points|polygon|terrain --n N [--seed S] [-o OUT]");
+  add_generate_command(app);
 
   try {
     try {
@@ -392,6 +308,9 @@ int run(int argc, char** argv) {
     }
   } catch (const UsageError& e) {
     return fail(e.what());
+  } catch (const NoTriangulationError& e) {
+    std::cerr << "hodt: " << one_line(e.what()) << std::endl;
+    return kExitNoTriangulation;
   } catch (const InputError& e) {
     return fail(e.what());
   } catch (const std::exception& e) {

@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
-# The hodt demo: the order-2 structure of a 200-point terrain.
+# The hodt demo: the order-2 structure of a 200-point terrain, and optimal order-2
+# triangulations of a 60-vertex polygon.
 #
 #   bash examples/demo.sh BUILD/hodt OUTDIR
 #
-# Writes OUTDIR/edges-k2.json (useful and fixed order-2 edges), OUTDIR/analyze-k2.json (their
-# counts) and OUTDIR/edges-k2.svg (a picture: useful edges light, fixed edges heavy), and prints
-# a short summary. The input, examples/data/terrain-200.xyz, is made by
-# examples/data/make_terrain.py (fixed seed).
+# Terrain: writes OUTDIR/edges-k2.json (useful and fixed order-2 edges), OUTDIR/analyze-k2.json
+# (their counts) and OUTDIR/edges-k2.svg (a picture: useful edges light, fixed edges heavy). The
+# input, examples/data/terrain-200.xyz, is made by examples/data/make_terrain.py (fixed seed).
+# Polygon: writes OUTDIR/polygon-k2.json and OUTDIR/polygon-k2.svg (the order-2 triangulation of
+# least total edge length, triangles shaded by order) and OUTDIR/polygon-k2-angle.svg (the one
+# with the largest smallest angle), and compares the optimal values for k = 0, 2 and inf. The
+# input, examples/data/polygon-60.poly, is made by examples/data/make_polygon.py (fixed seed).
+# Prints a short summary.
 set -euo pipefail
 
 if [[ $# -ne 2 ]]; then
@@ -40,3 +45,42 @@ echo "  useful order-$k edges:  $edges (edges of at least one order-$k triangula
 echo "  fixed order-$k edges:   $fixed ($((100 * fixed / edges))% of the useful ones; in every order-$k triangulation)"
 echo "  useful order-$k triangles: $triangles"
 echo "  wrote $out/edges-k$k.json, $out/analyze-k$k.json, $out/edges-k$k.svg"
+
+# ---- polygon: optimal order-k triangulations --------------------------------------------------
+poly="$here/data/polygon-60.poly"
+"$hodt" triangulate "$poly" --k "$k" --measure min-weight -o "$out/polygon-k$k.json"
+"$hodt" triangulate "$poly" --k "$k" --measure min-weight --format svg -o "$out/polygon-k$k.svg"
+"$hodt" triangulate "$poly" --k "$k" --measure max-min-angle --format svg \
+  -o "$out/polygon-k$k-angle.svg"
+
+# The optimal value for measure $1 and order $2 ("none" when no order-$2 triangulation exists).
+value() {
+  local json rc=0
+  json=$("$hodt" triangulate "$poly" --k "$2" --measure "$1" 2>/dev/null) || rc=$?
+  if [[ $rc -eq 3 ]]; then
+    echo "none"
+  elif [[ $rc -ne 0 ]]; then
+    echo "hodt triangulate failed (exit $rc)" >&2
+    exit 1
+  else
+    local v
+    v=$(sed -n 's/.*"value":\([^,]*\),.*/\1/p' <<<"$json")
+    LC_ALL=C printf '%.6g' "$v"
+  fi
+}
+nv=$(grep -v '^#' "$poly" | head -n 1 | cut -d' ' -f1)
+echo "hodt demo: optimal triangulations of a $nv-vertex polygon ($(basename "$poly"))"
+printf '  %-16s %14s %14s %14s\n' "measure" "k = 0" "k = $k" "k = inf"
+same=""
+for m in min-weight max-min-angle; do
+  v0=$(value "$m" 0) vk=$(value "$m" "$k") vinf=$(value "$m" inf)
+  printf '  %-16s %14s %14s %14s\n' "$m" "$v0" "$vk" "$vinf"
+  [[ $v0 == "$vk" && $vk == "$vinf" ]] && same="$same $m"
+done
+echo "  (min-weight: total edge length, smaller is better; max-min-angle: smallest angle in"
+echo "  degrees, larger is better; a larger k allows more triangulations, k = inf all of them)"
+if [[ -n $same ]]; then
+  echo "  (the same for every k:$same -- forced by the shape of the polygon: even the best"
+  echo "  of all its triangulations, k = inf, does no better than the Delaunay one, k = 0)"
+fi
+echo "  wrote $out/polygon-k$k.json, $out/polygon-k$k.svg, $out/polygon-k$k-angle.svg"

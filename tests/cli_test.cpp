@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,8 +15,11 @@
 #include <vector>
 
 #include "hodt/domain.hpp"
+#include "hodt/generate.hpp"
 #include "hodt/io.hpp"
+#include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
+#include "hodt/solve.hpp"
 #include "hodt/triangulation.hpp"
 
 namespace fs = std::filesystem;
@@ -309,11 +313,8 @@ TEST_F(Cli, UsageErrors) {
       {"frobnicate" + o, "hodt: error: unknown command 'frobnicate'"},
       {"", "hodt: error: a command is required"},
       {"analyze " + kite + " --k 1 --regions" + o, "hodt: error: --regions is not implemented yet"},
-      {"triangulate " + kite + " --k 2 --measure min-weight" + o,
-       "hodt: error: 'triangulate' is not implemented yet"},
       {"complete " + kite + " --diagonals x" + o, "hodt: error: 'complete' is not implemented yet"},
       {"experiment --runs 2", "hodt: error: 'experiment' is not implemented yet"},
-      {"generate points --n 10" + o, "hodt: error: 'generate' is not implemented yet"},
   };
   for (const auto& c : cases) {
     expect_error(run(c.args), c.prefix, c.args);
@@ -580,6 +581,391 @@ TEST_F(Cli, EdgesSvg) {
   for (std::size_t p = 0; (p = s.find("<circle", p)) != std::string::npos; ++p) ++circles;
   EXPECT_EQ(lines, 22u);
   EXPECT_EQ(circles, 6u);
+}
+
+// ---- hodt triangulate ---------------------------------------------------------------------
+
+/// Checks a triangulate JSON object against the contract and the library: keys in order, the
+/// vertices of the input, a valid counter-clockwise triangulation of the polygon with the
+/// orders recomputed, orders <= k, and the value of the measure recomputed from the triangles.
+void check_triangulate_json(const json& j, const std::string& file, const std::string& k,
+                            const std::string& measure) {
+  const hodt::Domain d = hodt::read_domain(file);
+  // (nlohmann::json sorts keys: the order on the wire is checked on the text.)
+  EXPECT_EQ(j.size(), 7u);
+  EXPECT_EQ(j["k"], k == "inf" ? json("inf") : json(std::stoi(k)));
+  EXPECT_EQ(j["measure"], measure);
+  ASSERT_TRUE(j["value"].is_number());
+  ASSERT_EQ(j["vertices"].size(), d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    ASSERT_EQ(j["vertices"][i].size(), d.has_z() ? 3u : 2u);
+    EXPECT_EQ(j["vertices"][i][0].get<double>(), d.points()[i].x);
+    EXPECT_EQ(j["vertices"][i][1].get<double>(), d.points()[i].y);
+  }
+  hodt::Triangulation t;
+  for (const auto& tri : j["triangles"]) {
+    ASSERT_EQ(tri.size(), 3u);
+    t.triangles.push_back({tri[0].get<int>(), tri[1].get<int>(), tri[2].get<int>()});
+    EXPECT_EQ(hodt::orientation(d.point(t.triangles.back()[0]), d.point(t.triangles.back()[1]),
+                                d.point(t.triangles.back()[2])),
+              hodt::Sign::Positive);
+  }
+  EXPECT_EQ(t.triangles.size(), d.size() - 2);
+  EXPECT_NO_THROW(hodt::validate_triangulation(d, t.triangles));
+  t.orders = j["orders"].get<std::vector<int>>();
+  EXPECT_EQ(t.orders, hodt::triangle_orders(d.points(), t.triangles));
+  t.max_order = j["max_order"].get<int>();
+  EXPECT_EQ(t.max_order, *std::max_element(t.orders.begin(), t.orders.end()));
+  if (k != "inf") EXPECT_LE(t.max_order, std::stoi(k));
+  const hodt::Measure& m = hodt::decomposable_measure(measure);
+  const double v = hodt::measure_value(m, d, t);
+  EXPECT_NEAR(j["value"].get<double>(), v, 1e-9 * std::max(1.0, std::fabs(v))) << measure;
+}
+
+TEST_F(Cli, TriangulateJsonOfThePolygonExample) {
+  const std::string file = kData + "/../../examples/data/polygon-60.poly";
+  const hodt::Domain d = hodt::read_domain(file);
+  for (const std::string measure : hodt::decomposable_measure_names()) {
+    for (const std::string k : {"0", "2", "inf"}) {
+      const std::string args = "triangulate " + quote(file) + " --k " + k + " --measure " + measure;
+      const CliRun r = run(args);
+      ASSERT_EQ(r.status, 0) << args << "\n" << r.err;
+      EXPECT_EQ(r.err, "");
+      EXPECT_EQ(lines_of(r.out).size(), 1u);
+      // Keys in the order of the contract.
+      EXPECT_EQ(r.out.rfind("{\"k\":" + (k == "inf" ? std::string("\"inf\"") : k) +
+                                ",\"measure\":\"" + measure + "\",\"value\":",
+                            0),
+                0u)
+          << r.out.substr(0, 80);
+      EXPECT_TRUE(Contains(r.out, "],\"triangles\":[["));
+      EXPECT_TRUE(Contains(r.out, "]],\"orders\":["));
+      EXPECT_TRUE(Contains(r.out, "],\"max_order\":"));
+      const json j = json::parse(r.out);
+      check_triangulate_json(j, file, k, measure);
+      // The same optimum as the library.
+      const hodt::Measure& m = hodt::decomposable_measure(measure);
+      hodt::SolveResult lib;
+      if (k == "inf") {
+        lib = hodt::solve_polygon_unrestricted(d, m);
+      } else {
+        const hodt::OrderK ok(d.points(), std::stoi(k));
+        lib = hodt::solve_polygon(d, ok, std::stoi(k), m);
+      }
+      ASSERT_TRUE(lib.found) << measure << " k = " << k;
+      EXPECT_EQ(j["value"].get<double>(), lib.value) << measure << " k = " << k;
+    }
+  }
+  // A larger k is never worse.
+  auto value = [&](const std::string& k, const std::string& m) {
+    return run_json("triangulate " + quote(file) + " --k " + k + " --measure " + m)["value"]
+        .get<double>();
+  };
+  EXPECT_LE(value("2", "min-weight"), value("0", "min-weight"));
+  EXPECT_LE(value("inf", "min-weight"), value("2", "min-weight"));
+  EXPECT_GE(value("2", "max-min-angle"), value("0", "max-min-angle"));
+}
+
+TEST_F(Cli, TriangulateWithZAndPretty) {
+  // A polygon with elevations: vertices carry z.
+  const fs::path p = dir_ / "z.poly";
+  {
+    std::ofstream(p) << "5 2 1 0\n0 0 0 10\n1 4 0 11\n2 5 3 12\n3 2 5 13\n4 -1 3 14\n"
+                        "5 0\n0 0 1\n1 1 2\n2 2 3\n3 3 4\n4 4 0\n0\n";
+  }
+  const json j = run_json("triangulate " + quote(p.string()) + " --k 1 --measure max-min-angle");
+  check_triangulate_json(j, p.string(), "1", "max-min-angle");
+  EXPECT_EQ(j["vertices"][2], json::parse("[5,3,12]"));
+  const CliRun pretty =
+      run("triangulate " + quote(p.string()) + " --k 1 --measure max-min-angle --pretty");
+  EXPECT_EQ(pretty.status, 0);
+  EXPECT_GT(lines_of(pretty.out).size(), 5u);
+  EXPECT_EQ(json::parse(pretty.out), j);
+}
+
+TEST_F(Cli, TriangulateOff) {
+  const std::string file = data("cli-no-order0.poly");
+  const hodt::Domain d = hodt::read_domain(file);
+  const json j = run_json("triangulate " + quote(file) + " --k 5 --measure min-weight");
+  const CliRun r = run("triangulate " + quote(file) + " --k 5 --measure min-weight --format off");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string magic;
+  std::size_t nv = 0, nf = 0, ne = 9;
+  in >> magic >> nv >> nf >> ne;
+  EXPECT_EQ(magic, "OFF");
+  EXPECT_EQ(nv, d.size());
+  EXPECT_EQ(nf, j["triangles"].size());
+  EXPECT_EQ(ne, 0u);
+  for (std::size_t i = 0; i < nv; ++i) {
+    double x, y, z;
+    ASSERT_TRUE(in >> x >> y >> z);
+    EXPECT_EQ(x, d.points()[i].x);
+    EXPECT_EQ(y, d.points()[i].y);
+    EXPECT_EQ(z, 0.0);
+  }
+  json faces = json::array();
+  for (std::size_t f = 0; f < nf; ++f) {
+    int c, a, b, e;
+    ASSERT_TRUE(in >> c >> a >> b >> e);
+    EXPECT_EQ(c, 3);
+    faces.push_back({a, b, e});
+  }
+  std::string rest;
+  EXPECT_FALSE(in >> rest) << "trailing '" << rest << "'";
+  EXPECT_EQ(faces, j["triangles"]);
+}
+
+TEST_F(Cli, TriangulateEleAndNode) {
+  const std::string file = kData + "/../../examples/data/polygon-60.poly";
+  const json j = run_json("triangulate " + quote(file) + " --k 2 --measure min-weight");
+  const std::string ele = out_path("tri.ele");
+  const CliRun r = run("triangulate " + quote(file) +
+                       " --k 2 --measure min-weight --format ele -o " + quote(ele));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(scratch_files(), (std::vector<std::string>{"tri.ele", "tri.node"}));
+  // The .node reads back as the same points; the .ele as the same triangles, whose orders
+  // `hodt order` confirms.
+  const std::string node = out_path("tri.node");
+  const hodt::Domain in = hodt::read_domain(file);
+  const hodt::Domain back = hodt::read_domain(node);
+  EXPECT_EQ(back.points(), in.points());
+  EXPECT_FALSE(back.has_z());
+  const json o = run_json("order " + quote(file) + " --triangulation " + quote(ele));
+  EXPECT_EQ(o["triangles"], j["triangles"]);
+  EXPECT_EQ(o["orders"], j["orders"]);
+  // (The .node alone is a point set, whose domain is the convex hull: not this polygon.)
+  // -o is required; an OUT ending in .node would be overwritten by the .node.
+  expect_error(run("triangulate " + quote(file) + " --k 2 --measure min-weight --format ele"),
+               "hodt: error: --format ele ", "ele to stdout");
+  expect_error(run("triangulate " + quote(file) + " --k 2 --measure min-weight --format ele -o " +
+                   quote(out_path("x.node"))),
+               "hodt: error: -o: ", "ele to .node");
+  EXPECT_FALSE(fs::exists(out_path("x.node")));
+  // OUT without extension: OUT and OUT.node.
+  fs::remove(ele);
+  fs::remove(node);
+  ASSERT_EQ(run("triangulate " + quote(file) + " --k 2 --measure min-weight --format ele -o " +
+                quote(out_path("mesh")))
+                .status,
+            0);
+  EXPECT_EQ(scratch_files(), (std::vector<std::string>{"mesh", "mesh.node"}));
+}
+
+std::size_t count_of(const std::string& s, const std::string& part) {
+  std::size_t c = 0;
+  for (std::size_t p = 0; (p = s.find(part, p)) != std::string::npos; p += part.size()) ++c;
+  return c;
+}
+
+TEST_F(Cli, TriangulateSvg) {
+  const std::string file = data("cli-no-order0.poly");
+  const std::string svg_path = out_path("t.svg");
+  const CliRun r = run("triangulate " + quote(file) +
+                       " --k inf --measure min-weight --format svg -o " + quote(svg_path));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = slurp(svg_path);
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_TRUE(Contains(svg, "<svg xmlns=\"http://www.w3.org/2000/svg\""));
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+  EXPECT_TRUE(Contains(svg, "k = inf"));
+  EXPECT_TRUE(Contains(svg, "min-weight = "));
+  EXPECT_EQ(count_of(svg, "<circle"), 10u);                 // few vertices: dots
+  EXPECT_EQ(count_of(svg, "class=\"vertex-label\""), 10u);  // and their indices
+  // Order 0 is white.
+  EXPECT_TRUE(Contains(svg, "class=\"order-0\" fill=\"#ffffff\""));
+  // A dense polygon: no dots, no labels.
+  const fs::path big = dir_ / "big.poly";
+  ASSERT_EQ(run("generate polygon --n 400 --seed 3 -o " + quote(big.string())).status, 0);
+  ASSERT_EQ(run("triangulate " + quote(big.string()) +
+                " --k inf --measure min-weight --format "
+                "svg -o " +
+                quote(svg_path))
+                .status,
+            0);
+  const std::string dense = slurp(svg_path);
+  EXPECT_EQ(count_of(dense, "<circle"), 0u);
+  EXPECT_EQ(count_of(dense, "class=\"vertex-label\""), 0u);
+  EXPECT_EQ(dense.substr(dense.size() - 7), "</svg>\n");
+}
+
+TEST_F(Cli, TriangulateNoOrderKTriangulation) {
+  const std::string file = data("cli-no-order0.poly");
+  for (const std::string k : {"0", "4"}) {
+    for (const std::string format : {"json", "svg", "ele"}) {
+      const std::string args = "triangulate " + quote(file) + " --k " + k +
+                               " --measure min-weight --format " + format + " -o " +
+                               quote(out_path("x." + format));
+      const CliRun r = run(args);
+      EXPECT_EQ(r.status, 3) << args << "\n" << r.err;
+      EXPECT_EQ(r.out, "");
+      EXPECT_EQ(r.err, "hodt: no order-" + k + " triangulation of " + file +
+                           " exists; the lowest order with one is 5\n");
+      EXPECT_TRUE(scratch_files().empty()) << args;
+    }
+  }
+  const json j = run_json("triangulate " + quote(file) + " --k 5 --measure min-max-order");
+  EXPECT_EQ(j["value"], 5.0);
+  EXPECT_EQ(j["max_order"], 5);
+  check_triangulate_json(j, file, "5", "min-max-order");
+}
+
+TEST_F(Cli, TriangulateBadInputs) {
+  const std::string o = " -o " + quote(out_path());
+  const std::string poly = quote(data("cli-no-order0.poly"));
+  // A repeated vertex and a repeated boundary vertex, made here.
+  const fs::path rep = dir_ / "repeated.poly";
+  {
+    std::ofstream(rep)
+        << "4 2 0 0\n0 0 0\n1 1 0\n2 1 1\n3 1 0\n4 0\n0 0 1\n1 1 2\n2 2 3\n3 3 0\n0\n";
+  }
+  struct Case {
+    std::string args;
+    std::string prefix;
+    std::string part;
+  };
+  const std::vector<Case> cases = {
+      {"triangulate " + quote(data("bad-selfintersect.poly")) + " --k 1 --measure min-weight" + o,
+       "hodt: error: " + data("bad-selfintersect.poly") + ":10: ", "intersects itself"},
+      {"triangulate " + quote(rep.string()) + " --k 1 --measure min-weight" + o,
+       "hodt: error: " + rep.string() + ":5: ", "duplicate point"},
+      {"triangulate " + quote(data("bad-duplicate.xyz")) + " --k 1 --measure min-weight" + o,
+       "hodt: error: " + data("bad-duplicate.xyz") + ":5: ", "duplicate point"},
+      {"triangulate " + poly + " --k 1 --measure min-wieght" + o,
+       "hodt: error: --measure: unknown measure 'min-wieght'", "min-max-radius-edge"},
+      {"triangulate " + poly + " --k 1 --measure min-max-degree" + o,
+       "hodt: error: --measure: 'min-max-degree' is not implemented yet", "min-weight"},
+      {"triangulate " + poly + " --k 1 --measure min-local-minima" + o,
+       "hodt: error: --measure: 'min-local-minima' is not implemented yet", ""},
+      {"triangulate " + poly + " --k 1 --measure min-weight --format png" + o,
+       "hodt: error: --format: unknown format 'png'", "json, off, ele or svg"},
+      {"triangulate " + poly + " --k -1 --measure min-weight" + o, "hodt: error: --k: ", ""},
+      {"triangulate " + poly + " --k=-2 --measure min-weight" + o, "hodt: error: --k: ", ""},
+      {"triangulate " + poly + " --k 1.5 --measure min-weight" + o, "hodt: error: --k: ", ""},
+      {"triangulate " + poly + " --measure min-weight" + o, "hodt: error: --k", ""},
+      {"triangulate " + poly + " --k 1" + o, "hodt: error: --measure", ""},
+      {"triangulate " + quote(data("cli-kite.xyz")) + " --k 1 --measure min-weight" + o,
+       "hodt: error: triangulate: point sets and polygons with points inside come with a "
+       "later version",
+       ""},
+      {"triangulate " + quote(data("polygon-with-hole.poly")) + " --k 1 --measure min-weight" + o,
+       "hodt: error: triangulate: point sets and polygons with points inside", ""},
+      {"triangulate " + quote(data("points.poly")) + " --k 1 --measure min-weight" + o,
+       "hodt: error: triangulate: point sets", ""},
+  };
+  for (const auto& c : cases) {
+    const std::string line = expect_error(run(c.args), c.prefix, c.args);
+    EXPECT_TRUE(Contains(line, c.part)) << c.args;
+    EXPECT_FALSE(fs::exists(out_path())) << c.args;
+    for (const auto& f : scratch_files()) EXPECT_EQ(f, "repeated.poly") << c.args;
+  }
+  // The unknown measure's message lists every valid name.
+  const std::string line = expect_error(run("triangulate " + poly + " --k 1 --measure nope"),
+                                        "hodt: error: --measure: ", "nope");
+  for (const auto& name : hodt::decomposable_measure_names()) EXPECT_TRUE(Contains(line, name));
+}
+
+TEST_F(Cli, TriangulateAndGenerateHelp) {
+  const CliRun t = run("triangulate --help");
+  EXPECT_EQ(t.status, 0);
+  for (const std::string& name : hodt::decomposable_measure_names())
+    EXPECT_TRUE(Contains(t.out, "  " + name + " ")) << name;
+  for (const char* word : {"json", "off", "ele", "svg", "Example", "hodt triangulate ", "inf",
+                           "Exit 3", ".xyz", "Output"})
+    EXPECT_TRUE(Contains(t.out, word)) << word;
+  const CliRun g = run("generate --help");
+  EXPECT_EQ(g.status, 0);
+  for (const char* word :
+       {"points", "polygon", "terrain", "--seed", ".poly", ".xyz", "Example", "hodt generate "})
+    EXPECT_TRUE(Contains(g.out, word)) << word;
+}
+
+// ---- hodt generate ------------------------------------------------------------------------
+
+TEST_F(Cli, GenerateIsDeterministicAndReadsBack) {
+  for (const std::string kind : {"points", "polygon", "terrain"}) {
+    const std::string ext = kind == "polygon" ? ".poly" : ".xyz";
+    const std::string a = out_path("a" + ext);
+    const std::string b = out_path("b" + ext);
+    ASSERT_EQ(run("generate " + kind + " --n 50 --seed 9 -o " + quote(a)).status, 0) << kind;
+    ASSERT_EQ(run("generate " + kind + " --n 50 --seed 9 -o " + quote(b)).status, 0) << kind;
+    EXPECT_EQ(slurp(a), slurp(b)) << kind;
+    const CliRun s = run("generate " + kind + " --n 50 --seed 9");
+    EXPECT_EQ(s.status, 0);
+    EXPECT_EQ(s.err, "");
+    EXPECT_EQ(s.out, slurp(a)) << kind << ": stdout and -o differ";
+    EXPECT_EQ(s.out.rfind("# hodt generate " + kind + " --n 50 --seed 9\n", 0), 0u) << kind;
+    EXPECT_NE(run("generate " + kind + " --n 50 --seed 10").out, s.out) << kind;
+    // Default seed 1.
+    EXPECT_EQ(run("generate " + kind + " --n 20").out,
+              run("generate " + kind + " --n 20 --seed 1").out);
+    // Reads back exactly: the same numbers as the library's generator.
+    const hodt::Domain d = hodt::read_domain(a);
+    ASSERT_EQ(d.size(), 50u);
+    if (kind == "points") {
+      EXPECT_TRUE(d.is_point_set());
+      EXPECT_FALSE(d.has_z());
+      EXPECT_EQ(d.points(), hodt::random_points(50, 9));
+    } else if (kind == "terrain") {
+      EXPECT_TRUE(d.is_point_set());
+      const hodt::Terrain t = hodt::random_terrain(50, 9);
+      EXPECT_EQ(d.points(), t.points);
+      EXPECT_EQ(d.z(), t.z);
+    } else {
+      EXPECT_TRUE(d.is_simple_polygon());
+      EXPECT_EQ(d.points(), hodt::random_delaunay_polygon(50, 9));  // --shape delaunay default
+      std::vector<int> cycle(50);
+      for (int i = 0; i < 50; ++i) cycle[static_cast<std::size_t>(i)] = i;
+      EXPECT_EQ(d.boundary(), cycle);  // counter-clockwise, in vertex order
+      // And hodt triangulates it.
+      const json j = run_json("triangulate " + quote(a) + " --k inf --measure min-weight");
+      EXPECT_EQ(j["triangles"].size(), 48u);
+    }
+  }
+}
+
+TEST_F(Cli, GeneratePolygonShapes) {
+  const std::string del = out_path("del.poly"), part = out_path("part.poly");
+  ASSERT_EQ(run("generate polygon --n 60 --seed 7 -o " + quote(del)).status, 0);
+  EXPECT_EQ(slurp(del), run("generate polygon --n 60 --seed 7 --shape delaunay").out);
+  const CliRun p = run("generate polygon --n 60 --seed 7 --shape partition -o " + quote(part));
+  ASSERT_EQ(p.status, 0) << p.err;
+  EXPECT_EQ(slurp(part).rfind("# hodt generate polygon --n 60 --seed 7 --shape partition\n", 0),
+            0u);
+  EXPECT_EQ(hodt::read_domain(del).points(), hodt::random_delaunay_polygon(60, 7));
+  EXPECT_EQ(hodt::read_domain(part).points(), hodt::random_simple_polygon(60, 7));
+  // The Delaunay polygon has order-k triangulations for every k, even 0.
+  for (const std::string k : {"0", "1", "3", "5"}) {
+    const json j = run_json("triangulate " + quote(del) + " --k " + k + " --measure min-weight");
+    EXPECT_EQ(j["triangles"].size(), 58u) << k;
+  }
+  const json j = run_json("triangulate " + quote(del) + " --k inf --measure min-max-order");
+  EXPECT_EQ(j["value"], 0.0);
+  // The spiky one has none at k = 3.
+  const CliRun r = run("triangulate " + quote(part) + " --k 3 --measure min-weight");
+  EXPECT_EQ(r.status, 3) << r.err;
+  const CliRun h = run("generate --help");
+  for (const char* word : {"--shape", "delaunay", "partition"})
+    EXPECT_TRUE(Contains(h.out, word)) << word;
+}
+
+TEST_F(Cli, GenerateUsageErrors) {
+  const std::string o = " -o " + quote(out_path());
+  for (const auto& [args, prefix] : std::vector<std::pair<std::string, std::string>>{
+           {"generate circles --n 10" + o, "hodt: error: generate: unknown kind 'circles'"},
+           {"generate points" + o, "hodt: error: --n"},
+           {"generate points --n 2" + o, "hodt: error: --n: at least 3"},
+           {"generate points --n ten" + o, "hodt: error: --n: "},
+           {"generate points --n -5" + o, "hodt: error: "},
+           {"generate points --n 10 --seed x" + o, "hodt: error: --seed: "},
+           {"generate --n 10" + o, "hodt: error: KIND"},
+           {"generate polygon --n 10 --shape star" + o, "hodt: error: --shape: unknown shape"},
+           {"generate points --n 10 --shape partition" + o, "hodt: error: --shape: only for"},
+       }) {
+    expect_error(run(args), prefix, args);
+    EXPECT_FALSE(fs::exists(out_path())) << args;
+  }
 }
 
 }  // namespace

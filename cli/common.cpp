@@ -1,0 +1,76 @@
+#include "common.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <iterator>
+
+#include "hodt/io.hpp"
+
+namespace hodt::cli {
+
+int KArg::build_k(std::size_t n) const {
+  return inf ? static_cast<int>(std::min<std::size_t>(n, INT_MAX)) : value;
+}
+
+KArg parse_k(const std::string& s) {
+  KArg k;
+  if (s == "inf") {
+    k.inf = true;
+    return k;
+  }
+  const bool digits =
+      !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits) throw UsageError("--k: expected a non-negative integer or 'inf', got '" + s + "'");
+  if (s.size() > 9) throw UsageError("--k: " + s + " is too large (use 'inf' for no limit)");
+  k.value = std::stoi(s);
+  return k;
+}
+
+const char* const kFormatsHelp =
+    "Input (by extension; '-' reads stdin, then --input-format names the format):\n"
+    "  .poly .node   Triangle's formats (.poly: vertices, segments, holes; the first vertex\n"
+    "                attribute is the elevation z; a .poly without segments is a point set)\n"
+    "  .xyz .txt .csv  one point 'x y [z]' a line, white space or commas, '#' comments\n"
+    "Vertex indices in the output are 0-based, in input order.\n";
+
+void add_input(CLI::App* sub, Common& c) {
+  sub->add_option("INPUT", c.input, "Input file (.poly .node .xyz .txt .csv), '-' = stdin")
+      ->required()
+      ->type_name("");
+}
+
+void add_io_options(CLI::App* sub, Common& c, bool pretty) {
+  sub->add_option("--input-format", c.input_format,
+                  "poly|node|xyz|txt|csv: format of INPUT (for '-')")
+      ->type_name("NAME");
+  sub->add_option("-o,--output", c.output, "Write to OUT (whole or not at all), not stdout")
+      ->type_name("OUT");
+  if (pretty) sub->add_flag("--pretty", c.pretty, "Indent the JSON (default: compact, one line)");
+}
+
+void add_k(CLI::App* sub, std::string& k) {
+  sub->add_option("--k", k, "Order: a non-negative integer, or 'inf'")->required()->type_name("K");
+}
+
+Domain load(const Common& c) {
+  if (!c.input_format.empty()) {
+    static const char* kNames[] = {"poly", "node", "xyz", "txt", "csv"};
+    if (std::find(std::begin(kNames), std::end(kNames), c.input_format) == std::end(kNames))
+      throw UsageError("--input-format: unknown format '" + c.input_format +
+                       "' (expected poly, node, xyz, txt or csv)");
+  }
+  if (c.input == "-" && c.input_format.empty())
+    throw UsageError(
+        "INPUT: reading stdin ('-') needs --input-format NAME (poly, node, xyz, "
+        "txt or csv)");
+  return read_domain(c.input, c.input_format);
+}
+
+std::string one_line(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  std::replace(s.begin(), s.end(), '\r', ' ');
+  return s;
+}
+
+}  // namespace hodt::cli

@@ -1,0 +1,59 @@
+#pragma once
+/// \file common.hpp
+/// What the subcommands of the `hodt` command line share: the usage error, the --k value, the
+/// input and output options, and loading the input domain.
+
+#include <CLI/CLI.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "hodt/domain.hpp"
+#include "output.hpp"
+
+namespace hodt::cli {
+
+/// A usage mistake (bad option value, unimplemented command): exit 2, message as is.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The value of --k: a non-negative integer or "inf".
+struct KArg {
+  bool inf = false;
+  int value = 0;
+  Json json() const { return inf ? Json("inf") : Json(value); }
+  std::string text() const { return inf ? std::string("inf") : std::to_string(value); }
+  /// The max_k to build OrderK with (OrderK clamps it to n - 3).
+  int build_k(std::size_t n) const;
+};
+
+/// Parses --k. \throws UsageError unless `s` is a non-negative integer (at most 9 digits) or
+/// "inf".
+KArg parse_k(const std::string& s);
+
+/// Options every computing subcommand takes.
+struct Common {
+  std::string input;
+  std::string input_format;
+  std::string output;
+  bool pretty = false;
+};
+
+/// The help paragraph on the input formats.
+extern const char* const kFormatsHelp;
+
+/// Adds the positional INPUT.
+void add_input(CLI::App* sub, Common& c);
+/// Adds --input-format, -o/--output and --pretty.
+void add_io_options(CLI::App* sub, Common& c, bool pretty = true);
+/// Adds the required --k.
+void add_k(CLI::App* sub, std::string& k);
+
+/// Reads and validates the input domain of `c`. \throws UsageError, InputError
+Domain load(const Common& c);
+
+/// `s` on one line: trailing white space dropped, line breaks turned to spaces.
+std::string one_line(std::string s);
+
+}  // namespace hodt::cli

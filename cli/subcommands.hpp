@@ -1,0 +1,25 @@
+#pragma once
+/// \file subcommands.hpp
+/// Subcommands that live in a file of their own (cli/<name>.cpp). Each adds itself to the app;
+/// its state lives as long as the app's callbacks need it.
+
+#include <CLI/CLI.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace hodt::cli {
+
+/// Thrown by a command to end with exit 3 ("no order-k triangulation exists"); what() is the
+/// whole stderr line after "hodt: ".
+class NoTriangulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// `hodt triangulate INPUT --k K --measure M [-o OUT] [--format json|off|ele|svg]`.
+void add_triangulate_command(CLI::App& app);
+
+/// `hodt generate points|polygon|terrain --n N [--seed S] [-o OUT]`.
+void add_generate_command(CLI::App& app);
+
+}  // namespace hodt::cli

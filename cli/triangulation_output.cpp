@@ -1,0 +1,284 @@
+#include "triangulation_output.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+namespace hodt::cli {
+
+std::string exact_number(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
+  return std::string(buf, r.ptr);
+}
+
+Json triangulation_json(const Domain& d, const Triangulation& t, const TriangulateInfo& info) {
+  Json verts = Json::array();
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Point2& p = d.points()[i];
+    if (d.has_z())
+      verts.push_back({p.x, p.y, d.z()[i]});
+    else
+      verts.push_back({p.x, p.y});
+  }
+  Json tris = Json::array();
+  for (const auto& tri : t.triangles) tris.push_back({tri[0], tri[1], tri[2]});
+  Json j;
+  j["k"] = info.k;
+  j["measure"] = info.measure;
+  j["value"] = info.value;
+  j["vertices"] = std::move(verts);
+  j["triangles"] = std::move(tris);
+  j["orders"] = t.orders;
+  j["max_order"] = t.max_order;
+  return j;
+}
+
+std::string triangulation_off(const Domain& d, const Triangulation& t) {
+  std::string s = "OFF\n";
+  s += std::to_string(d.size()) + " " + std::to_string(t.triangles.size()) + " 0\n";
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Point2& p = d.points()[i];
+    s += exact_number(p.x) + " " + exact_number(p.y) + " " +
+         exact_number(d.has_z() ? d.z()[i] : 0.0) + "\n";
+  }
+  for (const auto& tri : t.triangles)
+    s += "3 " + std::to_string(tri[0]) + " " + std::to_string(tri[1]) + " " +
+         std::to_string(tri[2]) + "\n";
+  return s;
+}
+
+std::string triangulation_ele(const Triangulation& t, const std::string& comment) {
+  std::string s = "# " + comment + "\n";
+  s += std::to_string(t.triangles.size()) + " 3 0\n";
+  for (std::size_t i = 0; i < t.triangles.size(); ++i) {
+    const auto& tri = t.triangles[i];
+    s += std::to_string(i) + " " + std::to_string(tri[0]) + " " + std::to_string(tri[1]) + " " +
+         std::to_string(tri[2]) + "\n";
+  }
+  return s;
+}
+
+std::string domain_node(const Domain& d, const std::string& comment) {
+  std::string s = "# " + comment + "\n";
+  s += std::to_string(d.size()) + " 2 " + (d.has_z() ? "1" : "0") + " 0\n";
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Point2& p = d.points()[i];
+    s += std::to_string(i) + " " + exact_number(p.x) + " " + exact_number(p.y);
+    if (d.has_z()) s += " " + exact_number(d.z()[i]);
+    s += "\n";
+  }
+  return s;
+}
+
+namespace {
+
+std::string xml_escape(const std::string& in) {
+  std::string out;
+  for (char c : in) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string grey_hex(int level) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", level, level, level);
+  return buf;
+}
+
+/// The grey of an order: 0 white, 1 light grey, each further order darker, down to a dark grey
+/// for the top order (steps of at most 40 levels, so that few orders stay tellable apart from
+/// white and many stay tellable from each other).
+int grey_level(int order, int top) {
+  if (order <= 0) return 255;
+  if (top <= 1) return 200;
+  const double step = std::min(40.0, 150.0 / (top - 1));
+  return static_cast<int>(std::lround(210.0 - step * (order - 1)));
+}
+
+std::string short_number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string triangulation_svg(const Domain& d, const Triangulation& t,
+                              const TriangulateInfo& info) {
+  const auto& pts = d.points();
+  const std::size_t n = pts.size();
+  double x0 = pts[0].x, x1 = x0, y0 = pts[0].y, y1 = y0;
+  for (const auto& p : pts) {
+    x0 = std::min(x0, p.x);
+    x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y);
+    y1 = std::max(y1, p.y);
+  }
+  const double w = std::max(x1 - x0, 1e-300);
+  const double h = std::max(y1 - y0, 1e-300);
+  // The drawing fits in 800 x 800 px (aspect kept); title band above, legend band below.
+  const double scale = std::min(800.0 / w, 800.0 / h);
+  const double margin = 24;
+  const double top = 58;
+  const double legend_h = 64;
+  const double width = std::max(w * scale + 2 * margin, 560.0);
+  const double height = h * scale + 2 * margin + top + legend_h;
+  const double left = (width - w * scale) / 2;
+  auto px = [&](const Point2& p) { return left + (p.x - x0) * scale; };
+  auto py = [&](const Point2& p) { return top + margin + (y1 - p.y) * scale; };  // y up
+
+  // Density: typical edge length in pixels, for line widths, dots and labels.
+  const double spacing = 800.0 / std::sqrt(static_cast<double>(std::max<std::size_t>(n, 1)));
+  const double edge_w = std::clamp(spacing / 60.0, 0.2, 1.0);
+  // Dense drawings: fainter edges, so that the order shades stay visible between them.
+  const double edge_opacity = std::clamp(spacing / 40.0, 0.3, 1.0);
+  const double boundary_w = std::clamp(spacing / 20.0, 0.8, 2.5);
+  const bool dots = n <= 300;
+  const bool labels = n <= 40;
+  const double dot_r = std::clamp(spacing / 25.0, 1.2, 3.5);
+
+  const int max_order = t.max_order;
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(2);
+  auto xy = [&](int i) {
+    std::ostringstream c;
+    c.setf(std::ios::fixed);
+    c.precision(2);
+    c << px(pts[static_cast<std::size_t>(i)]) << ' ' << py(pts[static_cast<std::size_t>(i)]);
+    return c.str();
+  };
+
+  const std::string title =
+      (info.k_text == "inf" ? std::string("Optimal triangulation (no order limit) of ")
+                            : "Optimal order-" + info.k_text + " triangulation of ") +
+      info.input_name + " for " + info.measure;
+  const std::string subtitle = std::to_string(n) + " vertices, " +
+                               std::to_string(t.triangles.size()) + " triangles, highest order " +
+                               std::to_string(max_order);
+  s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+    << "\" viewBox=\"0 0 " << width << " " << height << "\" font-family=\"sans-serif\">\n"
+    << "<title>" << xml_escape(title) << "</title>\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+    << "<text x=\"" << margin << "\" y=\"24\" font-size=\"16\" fill=\"#222\">" << xml_escape(title)
+    << "</text>\n"
+    << "<text x=\"" << margin << "\" y=\"44\" font-size=\"12\" fill=\"#555\">"
+    << xml_escape(subtitle) << "</text>\n";
+
+  // Triangles: one path per order, filled with its grey.
+  std::vector<std::vector<std::size_t>> by_order(static_cast<std::size_t>(max_order) + 1);
+  for (std::size_t i = 0; i < t.triangles.size(); ++i)
+    by_order[static_cast<std::size_t>(std::max(0, t.orders[i]))].push_back(i);
+  s << "<g stroke=\"none\">\n";
+  for (int o = 0; o <= max_order; ++o) {
+    const auto& list = by_order[static_cast<std::size_t>(o)];
+    if (list.empty()) continue;
+    const std::string fill = grey_hex(grey_level(o, max_order));
+    // A hairline of the same grey closes the anti-aliasing seams between neighbours.
+    s << "<path class=\"order-" << o << "\" fill=\"" << fill << "\" stroke=\"" << fill
+      << "\" stroke-width=\"0.3\" d=\"";
+    for (std::size_t i : list) {
+      const auto& tri = t.triangles[i];
+      s << 'M' << xy(tri[0]) << 'L' << xy(tri[1]) << 'L' << xy(tri[2]) << 'Z';
+    }
+    s << "\"/>\n";
+  }
+  s << "</g>\n";
+
+  // Interior edges once each, thin; then the boundary, heavy.
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(t.triangles.size() * 3);
+  for (const auto& tri : t.triangles)
+    for (int e = 0; e < 3; ++e) {
+      const int a = tri[static_cast<std::size_t>(e)],
+                b = tri[static_cast<std::size_t>((e + 1) % 3)];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<std::pair<int, int>> boundary;
+  const auto& cycle = d.boundary();
+  for (std::size_t i = 0; i < cycle.size(); ++i) {
+    const int a = cycle[i], b = cycle[(i + 1) % cycle.size()];
+    boundary.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(boundary.begin(), boundary.end());
+  s << "<path fill=\"none\" stroke=\"#555\" stroke-width=\"" << edge_w << "\" stroke-opacity=\""
+    << edge_opacity << "\" stroke-linecap=\"round\" d=\"";
+  for (const auto& e : edges)
+    if (!std::binary_search(boundary.begin(), boundary.end(), e))
+      s << 'M' << xy(e.first) << 'L' << xy(e.second);
+  s << "\"/>\n";
+  if (!cycle.empty()) {
+    s << "<path fill=\"none\" stroke=\"#111\" stroke-width=\"" << boundary_w
+      << "\" stroke-linejoin=\"round\" d=\"";
+    for (std::size_t i = 0; i < cycle.size(); ++i) s << (i == 0 ? 'M' : 'L') << xy(cycle[i]);
+    s << "Z\"/>\n";
+  }
+  if (dots) {
+    s << "<g fill=\"#111\">\n";
+    for (std::size_t i = 0; i < n; ++i)
+      s << "<circle cx=\"" << px(pts[i]) << "\" cy=\"" << py(pts[i]) << "\" r=\"" << dot_r
+        << "\"/>\n";
+    s << "</g>\n";
+  }
+  if (labels) {
+    s << "<g font-size=\"11\" fill=\"#1b4f9c\">\n";
+    for (std::size_t i = 0; i < n; ++i)
+      s << "<text class=\"vertex-label\" x=\"" << px(pts[i]) + 4 << "\" y=\"" << py(pts[i]) - 4
+        << "\">" << i << "</text>\n";
+    s << "</g>\n";
+  }
+
+  // Legend: the shades (one per order, or a sample of them when there are many), then k, the
+  // measure and its value.
+  const double ly = height - legend_h + 12;
+  s << "<g font-size=\"12\" fill=\"#222\">\n";
+  s << "<text x=\"" << margin << "\" y=\"" << ly + 11 << "\">order</text>\n";
+  std::vector<int> shown;
+  const int slots = 12;
+  if (max_order + 1 <= slots) {
+    for (int o = 0; o <= max_order; ++o) shown.push_back(o);
+  } else {
+    for (int i = 0; i < slots; ++i)
+      shown.push_back(
+          static_cast<int>(std::lround(static_cast<double>(i) * max_order / (slots - 1))));
+  }
+  double x = margin + 44;
+  for (int o : shown) {
+    s << "<rect x=\"" << x << "\" y=\"" << ly << "\" width=\"14\" height=\"14\" fill=\""
+      << grey_hex(grey_level(o, max_order)) << "\" stroke=\"#555\" stroke-width=\"0.8\"/>\n"
+      << "<text x=\"" << x + 18 << "\" y=\"" << ly + 11 << "\">" << o << "</text>\n";
+    x += 18 + 8 * static_cast<double>(std::to_string(o).size()) + 12;
+  }
+  s << "<text x=\"" << margin << "\" y=\"" << ly + 34 << "\">k = " << xml_escape(info.k_text)
+    << "  \u00b7  " << xml_escape(info.measure) << " = " << xml_escape(short_number(info.value))
+    << "</text>\n";
+  s << "</g>\n</svg>\n";
+  return s.str();
+}
+
+}  // namespace hodt::cli
