@@ -33,6 +33,7 @@ test-asan: deps
 
 bench: build
 	bash bench/run.sh $(BUILD)
+	bash bench/run_polygon.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-asan demo-out

@@ -3,3 +3,5 @@
 # the tables of bench/RESULTS.md.
 add_executable(hodt_bench_order_k order_k_bench.cpp)
 target_link_libraries(hodt_bench_order_k PRIVATE hodt::hodt)
+add_executable(hodt_bench_polygon polygon_bench.cpp)
+target_link_libraries(hodt_bench_polygon PRIVATE hodt::hodt)

@@ -1,0 +1,68 @@
+// Optimal order-k triangulation of random simple polygons (issue 3), in one process:
+//   hodt_bench_polygon N K MEASURE [SEED]      -> one row of the polygon table
+//   hodt_bench_polygon --klincsek N K [SEED]   -> one row of the Klincsek table
+// Polygons are random_delaunay_polygon(N, SEED) (made of Delaunay triangles, so they have an
+// order-k triangulation for every k). Times are process CPU seconds (std::clock); the Delaunay
+// time is CGAL's on the same vertices, in the same run.
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <string>
+
+#include "hodt/delaunay.hpp"
+#include "hodt/domain.hpp"
+#include "hodt/generate.hpp"
+#include "hodt/measure.hpp"
+#include "hodt/order_k.hpp"
+#include "hodt/solve.hpp"
+
+namespace {
+double seconds_since(std::clock_t t) { return double(std::clock() - t) / CLOCKS_PER_SEC; }
+double peak_mb() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss / 1024.0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool klincsek = argc > 1 && std::strcmp(argv[1], "--klincsek") == 0;
+  const int a0 = klincsek ? 2 : 1;
+  if (argc < a0 + 2 + (klincsek ? 0 : 1)) {
+    std::fprintf(stderr, "usage: %s N K MEASURE [SEED] | --klincsek N K [SEED]\n", argv[0]);
+    return 2;
+  }
+  const std::size_t n = std::strtoull(argv[a0], nullptr, 10);
+  const int k = std::atoi(argv[a0 + 1]);
+  const std::string measure = klincsek ? "min-weight" : argv[a0 + 2];
+  const int seed_arg = a0 + (klincsek ? 2 : 3);
+  const std::uint64_t seed = argc > seed_arg ? std::strtoull(argv[seed_arg], nullptr, 10) : 1;
+
+  const hodt::Domain poly = hodt::Domain::polygon(hodt::random_delaunay_polygon(n, seed));
+  const hodt::Measure& m = hodt::decomposable_measure(measure);
+
+  std::clock_t t = std::clock();
+  hodt::time_cgal_delaunay(poly.points());
+  const double td = seconds_since(t);
+  t = std::clock();
+  const hodt::OrderK ok(poly.points(), k);
+  const double tk = seconds_since(t);
+  t = std::clock();
+  const hodt::SolveResult r = hodt::solve_polygon(poly, ok, k, m);
+  const double tdp = seconds_since(t);
+  if (!klincsek) {
+    std::printf("| %zu | %d | %s | %.3f | %.3f | %.3f | %.1f | %s | %.0f |\n", n, k,
+                measure.c_str(), td, tk, tdp, (tk + tdp) / td,
+                r.found ? std::to_string(r.value).c_str() : "none", peak_mb());
+    return 0;
+  }
+  t = std::clock();
+  const hodt::SolveResult u = hodt::solve_polygon_unrestricted(poly, m);
+  const double tu = seconds_since(t);
+  std::printf("| %zu | %d | %.4f | %.3f | %.0f | %.6g | %.6g |\n", n, k, tk + tdp, tu,
+              tu / (tk + tdp), r.found ? r.value : -1.0, u.value);
+  return 0;
+}
