@@ -113,16 +113,21 @@ void write_output(const std::string& text, const std::string& path) {
   }
 }
 
+Bounds bounds_of(const std::vector<Point2>& points) {
+  Bounds b{points[0].x, points[0].x, points[0].y, points[0].y};
+  for (const auto& p : points) {
+    b.x0 = std::min(b.x0, p.x);
+    b.x1 = std::max(b.x1, p.x);
+    b.y0 = std::min(b.y0, p.y);
+    b.y1 = std::max(b.y1, p.y);
+  }
+  return b;
+}
+
 std::string edges_svg(const std::vector<Point2>& points,
                       const std::vector<std::array<int, 2>>& light,
                       const std::vector<std::array<int, 2>>& heavy, const std::string& title) {
-  double x0 = points[0].x, x1 = x0, y0 = points[0].y, y1 = y0;
-  for (const auto& p : points) {
-    x0 = std::min(x0, p.x);
-    x1 = std::max(x1, p.x);
-    y0 = std::min(y0, p.y);
-    y1 = std::max(y1, p.y);
-  }
+  const auto [x0, x1, y0, y1] = bounds_of(points);
   const double w = std::max(x1 - x0, 1e-300);
   const double h = std::max(y1 - y0, 1e-300);
   // Fit the drawing in 800 x 800 pixels (keeping the aspect ratio), 24 px margins, 36 px title.

@@ -25,6 +25,12 @@ void write_output(const std::string& text, const std::string& path);
 
 /// An SVG picture of a point set with two edge sets: `light` drawn thin and pale, `heavy`
 /// drawn thick and dark on top, and the points; `title` is written at the top.
+/// Bounding box of a non-empty point list, for the pictures.
+struct Bounds {
+  double x0, x1, y0, y1;
+};
+Bounds bounds_of(const std::vector<Point2>& points);
+
 std::string edges_svg(const std::vector<Point2>& points,
                       const std::vector<std::array<int, 2>>& light,
                       const std::vector<std::array<int, 2>>& heavy, const std::string& title);

@@ -1,4 +1,5 @@
 #include "triangulation_output.hpp"
+#include "output.hpp"
 
 #include <algorithm>
 #include <array>
@@ -129,13 +130,7 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
                               const TriangulateInfo& info) {
   const auto& pts = d.points();
   const std::size_t n = pts.size();
-  double x0 = pts[0].x, x1 = x0, y0 = pts[0].y, y1 = y0;
-  for (const auto& p : pts) {
-    x0 = std::min(x0, p.x);
-    x1 = std::max(x1, p.x);
-    y0 = std::min(y0, p.y);
-    y1 = std::max(y1, p.y);
-  }
+  const auto [x0, x1, y0, y1] = bounds_of(pts);
   const double w = std::max(x1 - x0, 1e-300);
   const double h = std::max(y1 - y0, 1e-300);
   // The drawing fits in 800 x 800 px (aspect kept); title band above, legend band below.
