@@ -174,6 +174,16 @@ SolveResult solve_impl(const Domain& polygon, const OrderK& ok, int k, const Mea
     if (diag[*e] == kUnknown) diag[*e] = oracle.is_diagonal(bnd[s], bnd[t]) ? kYes : kNo;
     return diag[*e] == kYes ? static_cast<long>(*e) : -2;
   };
+  // The two sub-chords (s, q), (q, t) of third point tp of chord ch, when tp is a usable
+  // third point: order <= k, strictly between s and t along the polygon, both sides usable.
+  const auto split = [&](const Chord& ch, const ThirdPoint& tp, int& q, long& l, long& r) {
+    q = pos[static_cast<std::size_t>(tp.c)];
+    if (tp.order > k || q <= ch.s || q >= ch.t) return false;
+    l = sub(ch.s, q);
+    if (l == -2) return false;
+    r = sub(q, ch.t);
+    return r != -2;
+  };
   const auto view = [&](int s, int q, int t, int order, bool root_chord) {
     TriangleView v{&pts, &polygon.z(), bnd[s], bnd[q], bnd[t], order, {}};
     v.boundary_edge[0] = q == s + 1;
@@ -194,12 +204,9 @@ SolveResult solve_impl(const Domain& polygon, const OrderK& ok, int k, const Mea
     if (state[e] == kNew) {
       state[e] = kExpanded;
       for (const ThirdPoint& tp : tps) {
-        const int q = pos[static_cast<std::size_t>(tp.c)];
-        if (tp.order > k || q <= ch.s || q >= ch.t) continue;
-        const long l = sub(ch.s, q);
-        if (l == -2) continue;
-        const long r = sub(q, ch.t);
-        if (r == -2) continue;
+        int q;
+        long l, r;
+        if (!split(ch, tp, q, l, r)) continue;
         if (l >= 0 && state[static_cast<std::size_t>(l)] == kNew) stack.push_back(static_cast<std::size_t>(l));
         if (r >= 0 && state[static_cast<std::size_t>(r)] == kNew) stack.push_back(static_cast<std::size_t>(r));
       }
@@ -211,12 +218,9 @@ SolveResult solve_impl(const Domain& polygon, const OrderK& ok, int k, const Mea
     double best_val = 0;
     for (std::size_t i = 0; i < tps.size(); ++i) {
       const ThirdPoint& tp = tps[i];
-      const int q = pos[static_cast<std::size_t>(tp.c)];
-      if (tp.order > k || q <= ch.s || q >= ch.t) continue;
-      const long l = sub(ch.s, q);
-      if (l == -2) continue;
-      const long r = sub(q, ch.t);
-      if (r == -2) continue;
+      int q;
+      long l, r;
+      if (!split(ch, tp, q, l, r)) continue;
       HODT_ASSERT(l < 0 || state[static_cast<std::size_t>(l)] == kDone);
       HODT_ASSERT(r < 0 || state[static_cast<std::size_t>(r)] == kDone);
       if (l >= 0 && choice[static_cast<std::size_t>(l)] < 0) continue;
