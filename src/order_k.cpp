@@ -57,7 +57,9 @@ using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb>;
 using DT = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
 
-constexpr std::uint8_t kNone = 255;  // "no useful order <= K" / "crossed by nothing"
+// Orders are stored as int32 ("--k inf" on a large input means K = n - 3).
+using Order = std::int32_t;
+constexpr Order kNone = std::numeric_limits<Order>::max();  // "none <= K" / "crossed by nothing"
 
 // A point of the local set seen from a pair (a, b).
 struct PencilPoint {
@@ -85,8 +87,8 @@ struct OrderK::Impl {
   // Edges, CSR by lower internal endpoint; edge e = (from[e], to[e]), from < to internally.
   std::vector<std::size_t> edge_begin;  // size n + 1
   std::vector<int> from, to;
-  std::vector<std::uint8_t> useful;  // useful order, kNone when > K
-  std::vector<std::uint8_t> cross;   // least useful order of a crossing edge, kNone when none
+  std::vector<Order> useful;  // useful order, kNone when > K
+  std::vector<Order> cross;   // least useful order of a crossing edge, kNone when none
   std::vector<std::uint8_t> is_dt;
   // Third points: entries [tri_begin[2e], tri_begin[2e+1]) left of from->to,
   // [tri_begin[2e+1], tri_begin[2e+2]) right of it. Third point indices are INPUT indices.
@@ -352,7 +354,7 @@ void OrderK::Impl::mark_crossings(const DT& dt, const std::vector<DT::Vertex_han
   for (std::size_t e = 0; e < from.size(); ++e) {
     if (is_dt[e] || useful[e] == kNone) continue;
     const int a = from[e], b = to[e];
-    const std::uint8_t uo = useful[e];
+    const Order uo = useful[e];
     // The face around a whose angle at a contains the direction to b.
     auto fc = dt.incident_faces(vh[a]), done = fc;
     DT::Face_handle f;
@@ -401,7 +403,6 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
   n = static_cast<int>(points.size());
   HODT_ASSERT(n >= 3);
   max_k = std::clamp(K, 0, std::max(0, n - 3));
-  HODT_ASSERT(max_k < 255);
   K = max_k;
   input_points = points;
 
@@ -454,7 +455,7 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
   // Results of a's pencils, buffered to be stored sorted by b.
   struct PairResult {
     int b;
-    std::uint8_t useful;
+    Order useful;
     std::size_t left_begin, left_end, right_end;  // into pair_third
   };
   std::vector<PairResult> results;
@@ -580,7 +581,7 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
         if (u > a) add_pending(u, v);
       }
       const int uo = c0 > 0 ? K + 1 : std::max(side_useful[0], side_useful[1]);
-      if (uo <= K) r.useful = static_cast<std::uint8_t>(uo);
+      if (uo <= K) r.useful = static_cast<Order>(uo);
       if (uo > K && r.right_end == r.left_begin) continue;  // no use for this edge
       results.push_back(r);
     }
@@ -624,7 +625,7 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
                 (to_input.size() + to_internal.size()) * sizeof(int) +
                 (adj_begin.size() + adj.size()) * sizeof(int) +
                 edge_begin.size() * sizeof(std::size_t) + (from.size() + to.size()) * sizeof(int) +
-                (useful.size() + cross.size() + is_dt.size()) +
+                (useful.size() + cross.size()) * sizeof(Order) + is_dt.size() +
                 tri_begin.size() * sizeof(std::size_t) + third.size() * sizeof(ThirdPoint);
   stats.build_seconds = std::chrono::duration<double>(t2 - t0).count();
 }

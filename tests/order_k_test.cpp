@@ -5,6 +5,7 @@
 // On a mismatch the point set is printed as code to paste into a test, with k and the edges /
 // triangles that differ ("missing" = the reference has it and the library does not).
 
+#include "hodt/delaunay.hpp"
 #include "hodt/order_k.hpp"
 
 #include <gtest/gtest.h>
@@ -585,4 +586,40 @@ TEST(OrderKTest, RandomNearlyCollinear) {
     }
     return p;
   });
+}
+
+// Orders above 254 (`--k inf` on a few hundred points means K = n - 3): regression for the
+// one-byte order storage that made such builds trip an internal assertion.
+TEST(OrderKTest, LargeMaxK) {
+  Rng rng(8008);
+  std::vector<Point2> p = uniform_doubles(rng, 270);
+  ASSERT_FALSE(has_duplicates(p));
+  const hodt::OrderK ok(p, 1 << 20);
+  EXPECT_EQ(ok.max_k(), 267);
+  // With no limit on the order every segment that contains no other point is useful (random
+  // doubles: no three collinear); the fixed edges are then the segments that no other segment
+  // crosses: the convex hull edges and a few more.
+  EXPECT_EQ(ok.useful_edges(267).size(), std::size_t{270} * 269 / 2);
+  const Edges fixed = ok.fixed_edges(267);
+  const std::vector<int> hull = hodt::delaunay(p).hull;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const int a = hull[i], b = hull[(i + 1) % hull.size()];
+    EXPECT_TRUE(contains(fixed, {std::min(a, b), std::max(a, b)})) << a << "-" << b;
+  }
+  const int n = static_cast<int>(p.size());
+  for (const Edge& e : fixed)
+    for (int c = 0; c < n; ++c)
+      for (int d = c + 1; d < n; ++d)
+        ASSERT_FALSE(properly_cross(p, e, {c, d})) << str(e) << " crossed by " << c << "-" << d;
+  // and every segment that is not fixed is crossed (checked on a sample)
+  std::size_t sampled = 0;
+  for (int a = 0; a < n && sampled < 300; a += 7)
+    for (int b = a + 1; b < n && sampled < 300; b += 11) {
+      if (contains(fixed, {a, b})) continue;
+      ++sampled;
+      bool crossed = false;
+      for (int c = 0; c < n && !crossed; ++c)
+        for (int d = c + 1; d < n && !crossed; ++d) crossed = properly_cross(p, {a, b}, {c, d});
+      EXPECT_TRUE(crossed) << a << "-" << b << " is crossed by no segment but not fixed";
+    }
 }
