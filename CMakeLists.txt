@@ -53,6 +53,7 @@ add_executable(hodt_cli cli/main.cpp cli/commands.cpp cli/common.cpp cli/output.
   cli/triangulation_file.cpp cli/triangulate.cpp cli/generate.cpp cli/triangulation_output.cpp)
 set_target_properties(hodt_cli PROPERTIES OUTPUT_NAME hodt)
 target_link_libraries(hodt_cli PRIVATE hodt::hodt CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(hodt_cli PRIVATE HODT_VERSION="${PROJECT_VERSION}")
 target_compile_options(hodt_cli PRIVATE -Wall -Wextra)
 
 if(HODT_BUILD_TESTS)

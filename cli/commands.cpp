@@ -25,7 +25,7 @@ namespace hodt::cli {
 
 namespace {
 
-constexpr const char* kVersion = "0.1.0";  // keep in step with project(hodt VERSION ...)
+constexpr const char* kVersion = HODT_VERSION;  // project(hodt VERSION ...) in CMakeLists.txt
 
 Json pairs_json(const std::vector<std::array<int, 2>>& edges) {
   Json a = Json::array();
