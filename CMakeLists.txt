@@ -36,7 +36,9 @@ add_library(hodt
   src/io.cpp
   src/triangulation.cpp
   src/measure.cpp
+  src/solve/chord_graph.cpp
   src/solve/polygon_dp.cpp
+  src/solve/nondecomposable.cpp
   src/solve/klincsek.cpp
   src/generate.cpp
 )
@@ -50,7 +52,8 @@ if(HODT_BUILD_TESTS)
 endif()
 
 add_executable(hodt_cli cli/main.cpp cli/commands.cpp cli/common.cpp cli/output.cpp
-  cli/triangulation_file.cpp cli/triangulate.cpp cli/generate.cpp cli/triangulation_output.cpp)
+  cli/triangulation_file.cpp cli/triangulate.cpp cli/generate.cpp cli/triangulation_output.cpp
+  cli/complete.cpp)
 set_target_properties(hodt_cli PROPERTIES OUTPUT_NAME hodt)
 target_link_libraries(hodt_cli PRIVATE hodt::hodt CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(hodt_cli PRIVATE HODT_VERSION="${PROJECT_VERSION}")

@@ -279,8 +279,7 @@ int run(int argc, char** argv) {
   triangles.add(app);
   order.add(app);
   analyze.add(app);
-  add_not_implemented(app, "complete", "Complete a set of diagonals to a triangulation",
-                      "hodt complete INPUT --diagonals FILE");
+  add_complete_command(app);
   add_not_implemented(app, "experiment", "The experiment of Section 6 of the paper",
                       "hodt experiment [--n 1000,2000,3000,4000,5000] [--k 1-10] [--runs 200] "
                       "[--seed S]");

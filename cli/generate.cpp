@@ -31,6 +31,7 @@ struct GenerateCmd {
   std::string seed = "1";
   std::string shape = "delaunay";
   CLI::Option* shape_option = nullptr;
+  bool z = false;
   std::string output;
 
   void add(CLI::App& app) {
@@ -44,6 +45,9 @@ struct GenerateCmd {
     shape_option = sub->add_option("--shape", shape,
                                    "Polygons only: delaunay (default) or partition, see below")
                        ->type_name("SHAPE");
+    sub->add_flag("--z", z,
+                  "Polygons only: an elevation per vertex (the terrain's noise) as the first "
+                  "attribute, for the terrain measures");
     sub->add_option("-o,--output", output, "Write to OUT (whole or not at all), not stdout")
         ->type_name("OUT");
     sub->footer(
@@ -63,6 +67,8 @@ struct GenerateCmd {
         "                        triangulate then exits 3 and names the lowest order)\n"
         "  terrain  N such points with an elevation z in [0, 1) from fractal value noise,\n"
         "           as .xyz ('x y z' a line)\n"
+        "With --z a polygon's vertices get the terrain's elevations (a terrain polygon for\n"
+        "min-local-minima and max-convex-edges).\n"
         "The first line is a comment with the command. Every number is written with the\n"
         "digits that read back to exactly the same double. The format is fixed by KIND (the\n"
         "extension of OUT is not looked at): name the file .xyz or .poly to read it with hodt.\n"
@@ -73,7 +79,9 @@ struct GenerateCmd {
         "  hodt triangulate polygon-60.poly --k 3 --measure min-weight\n"
         "  hodt generate polygon --n 60 --seed 7 --shape partition -o spiky-60.poly\n"
         "  hodt triangulate spiky-60.poly --k inf --measure min-weight\n"
-        "  hodt generate terrain --n 100000 --seed 3 -o terrain.xyz\n");
+        "  hodt generate terrain --n 100000 --seed 3 -o terrain.xyz\n"
+        "  hodt generate polygon --n 1000 --z -o lake.poly\n"
+        "  hodt triangulate lake.poly --k 3 --measure min-local-minima --format svg -o pits.svg\n");
     (void)app;
   }
 
@@ -85,13 +93,16 @@ struct GenerateCmd {
       throw UsageError("--shape: unknown shape '" + shape + "' (expected delaunay or partition)");
     if (kind != "polygon" && shape_option != nullptr && shape_option->count() > 0)
       throw UsageError("--shape: only for polygons (KIND polygon), not " + kind);
+    if (kind != "polygon" && z)
+      throw UsageError("--z: only for polygons (KIND polygon); terrains always have z");
     const std::uint64_t count = parse_count("--n", n);
     if (count < 3) throw UsageError("--n: at least 3 points are needed, got " + n);
     if (count > kMaxN) throw UsageError("--n: " + n + " is too large (at most 10^8)");
     const std::uint64_t s = parse_count("--seed", seed);
     const std::string header = "# hodt generate " + kind + " --n " + std::to_string(count) +
                                " --seed " + std::to_string(s) +
-                               (shape == "partition" ? " --shape partition" : "");
+                               (shape == "partition" ? " --shape partition" : "") +
+                               (z ? " --z" : "");
     std::string text = header + "\n";
     const auto nn = static_cast<std::size_t>(count);
     if (kind == "points") {
@@ -109,10 +120,11 @@ struct GenerateCmd {
           shape == "partition" ? random_simple_polygon(nn, s) : random_delaunay_polygon(nn, s);
       text.reserve(nn * 64);
       text += "# vertices: <#vertices> <dimension> <#attributes> <#boundary markers>\n";
-      text += std::to_string(poly.size()) + " 2 0 0\n";
+      text += std::to_string(poly.size()) + (z ? " 2 1 0\n" : " 2 0 0\n");
+      const std::vector<double> elev = z ? terrain_elevations(poly, s) : std::vector<double>{};
       for (std::size_t i = 0; i < poly.size(); ++i)
         text += std::to_string(i) + " " + exact_number(poly[i].x) + " " + exact_number(poly[i].y) +
-                "\n";
+                (z ? " " + exact_number(elev[i]) : std::string()) + "\n";
       text += "# segments: the boundary, counter-clockwise\n";
       text += std::to_string(poly.size()) + " 0\n";
       for (std::size_t i = 0; i < poly.size(); ++i)

@@ -19,6 +19,9 @@ class NoTriangulationError : public std::runtime_error {
 /// `hodt triangulate INPUT --k K --measure M [-o OUT] [--format json|off|ele|svg]`.
 void add_triangulate_command(CLI::App& app);
 
+/// `hodt complete INPUT --diagonals FILE [-o OUT] [--format json|off|ele|svg]`.
+void add_complete_command(CLI::App& app);
+
 /// `hodt generate points|polygon|terrain --n N [--seed S] [-o OUT]`.
 void add_generate_command(CLI::App& app);
 

@@ -1,6 +1,7 @@
-// hodt triangulate: an optimal order-k triangulation of a simple polygon for a decomposable
-// measure (Silveira & van Kreveld, Theorem 1; k = inf: Klincsek's dynamic program), written as
-// JSON, OFF, Triangle's .ele/.node or SVG.
+// hodt triangulate: an optimal order-k triangulation of a simple polygon for a measure of the
+// contract (Silveira & van Kreveld: decomposable ones by Theorem 1, k = inf by Klincsek's
+// dynamic program; min-max-degree, min-local-minima and the measures of edge-adjacent
+// triangles by Theorems 2-4), written as JSON, OFF, Triangle's .ele/.node or SVG.
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "common.hpp"
 #include "hodt/error.hpp"
 #include "hodt/measure.hpp"
+#include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/solve.hpp"
 #include "hodt/triangulation.hpp"
@@ -25,24 +27,31 @@ namespace hodt::cli {
 
 namespace {
 
-/// Measures of the contract that are not decomposable (later versions).
-const char* const kLaterMeasures[] = {"min-max-degree", "min-local-minima", "min-max-area-ratio",
-                                      "max-convex-edges"};
-
 std::string joined(const std::vector<std::string>& names) {
   std::string s;
   for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
   return s;
 }
 
-const Measure& find_measure(const std::string& name) {
+/// A measure of the contract: decomposable (`dec` set) or not.
+struct ChosenMeasure {
+  std::string name;
+  const Measure* dec = nullptr;
+  bool needs_z = false;
+};
+
+ChosenMeasure find_measure(const std::string& name) {
   const auto names = decomposable_measure_names();
-  if (std::find(names.begin(), names.end(), name) != names.end()) return decomposable_measure(name);
-  for (const char* later : kLaterMeasures)
-    if (name == later)
-      throw UsageError("--measure: '" + name +
-                       "' is not implemented yet (available: " + joined(names) + ")");
-  throw UsageError("--measure: unknown measure '" + name + "' (expected one of: " + joined(names) +
+  if (std::find(names.begin(), names.end(), name) != names.end()) {
+    const Measure& m = decomposable_measure(name);
+    return {name, &m, m.needs_z};
+  }
+  const auto nd = nondecomposable_measure_names();
+  if (std::find(nd.begin(), nd.end(), name) != nd.end())
+    return {name, nullptr, nondecomposable_needs_z(name)};
+  auto all = names;
+  all.insert(all.end(), nd.begin(), nd.end());
+  throw UsageError("--measure: unknown measure '" + name + "' (expected one of: " + joined(all) +
                    ")");
 }
 
@@ -80,7 +89,7 @@ class Progress {
 
 /// Debug builds: the result must triangulate the domain, keep to order k and have the value
 /// the solver reports.
-void check_result(const Domain& d, const SolveResult& r, const Measure& m, const KArg& k) {
+void check_result(const Domain& d, const SolveResult& r, const ChosenMeasure& m, const KArg& k) {
 #if defined(HODT_ENABLE_ASSERTS) || !defined(NDEBUG)
   try {
     validate_triangulation(d, r.triangulation.triangles);
@@ -90,9 +99,11 @@ void check_result(const Domain& d, const SolveResult& r, const Measure& m, const
   if (!k.inf && r.triangulation.max_order > k.value)
     throw InternalError("the solver's triangulation has order " +
                         std::to_string(r.triangulation.max_order) + " > k = " + k.text());
-  const double v = measure_value(m, d, r.triangulation);
+  const double v = m.dec ? measure_value(*m.dec, d, r.triangulation)
+                         : nondecomposable_value(m.name, d, r.triangulation);
   // Sums are added in another order by the solver: equal up to rounding.
-  const double tol = m.combine == Combine::Sum ? 1e-9 * std::max(1.0, std::fabs(v)) : 0.0;
+  const double tol =
+      m.dec && m.dec->combine == Combine::Sum ? 1e-9 * std::max(1.0, std::fabs(v)) : 0.0;
   if (!(std::fabs(v - r.value) <= tol))
     throw InternalError("the solver reports the value " + exact_number(r.value) + " but its " +
                         "triangulation has " + exact_number(v));
@@ -129,7 +140,11 @@ struct TriangulateCmd {
              {"min-max-circumradius", "the largest circumradius"},
              {"max-min-circumradius", "the smallest circumradius"},
              {"min-max-radius-edge", "the largest circumradius / shortest edge of a triangle"},
-             {"min-max-order", "the largest triangle order (--k is an upper bound)"}}) {
+             {"min-max-order", "the largest triangle order (--k is an upper bound)"},
+             {"min-max-degree", "the largest vertex degree (not decomposable)"},
+             {"min-local-minima", "vertices whose every neighbour is strictly higher (needs z)"},
+             {"min-max-area-ratio", "the largest larger/smaller area of two adjacent triangles"},
+             {"max-convex-edges", "interior edges where the lifted surface is convex (needs z)"}}) {
       measures +=
           "  " + name + std::string(std::max<std::size_t>(22 - name.size(), 1), ' ') + line + "\n";
     }
@@ -139,12 +154,15 @@ struct TriangulateCmd {
         "triangulations\nwhose triangles each have at most k input points strictly inside "
         "their circumcircle,\none that is best for the measure M (min-: smallest value, max-: "
         "largest). K = inf\nputs no limit on the order (every triangulation of the polygon). "
-        "The dynamic program\nof Silveira & van Kreveld (Theorem 1) takes O(k^2 n) after the "
-        "order-k structure;\nK = inf takes O(n^3).\n\n"
+        "The dynamic programs\nof Silveira & van Kreveld take, after the order-k structure, "
+        "O(k^2 n) for the\ndecomposable measures and min-local-minima (Theorems 1, 3), "
+        "O(k^3 n) for the measures\nof adjacent triangles (Theorem 4), O(k^2 n D log n) for "
+        "min-max-degree (D the\ndegree found); K = inf takes O(n^3) (decomposable) or builds "
+        "the structure for\nk = n - 3 (the others: meant for small polygons).\n\n"
         "Measures (min-/max- say which way is better):\n" +
         measures +
-        "  (min-max-degree, min-local-minima, min-max-area-ratio and max-convex-edges are\n"
-        "  not implemented yet.)\n\n" +
+        "  Elevations (z) come from the first vertex attribute of a .poly; the SVG of a\n"
+        "  measure that needs z marks the local minima (red).\n\n" +
         kFormatsHelp +
         "This version triangulates simple polygons: a .poly whose segments form one boundary\n"
         "cycle through all its vertices (no points, segments or holes inside).\n\n"
@@ -168,20 +186,8 @@ struct TriangulateCmd {
 
   void run() const {
     const KArg karg = parse_k(k);
-    if (format != "json" && format != "off" && format != "ele" && format != "svg")
-      throw UsageError("--format: unknown format '" + format +
-                       "' (expected json, off, ele or svg)");
-    const bool to_stdout = common.output.empty() || common.output == "-";
-    std::string node_path;
-    if (format == "ele") {
-      if (to_stdout)
-        throw UsageError("--format ele writes two files (.ele and .node): it needs -o OUT");
-      node_path = std::filesystem::path(common.output).replace_extension(".node").string();
-      if (node_path == common.output)
-        throw UsageError("-o: with --format ele OUT is the .ele file; '" + common.output +
-                         "' would be overwritten by the .node file");
-    }
-    const Measure& m = find_measure(measure);
+    check_triangulation_format(format, common.output);
+    const ChosenMeasure m = find_measure(measure);
 
     Progress progress;
     const Domain domain = load(common);
@@ -194,19 +200,22 @@ struct TriangulateCmd {
                        " has none");
 
     SolveResult r;
-    if (karg.inf) {
+    const int n = static_cast<int>(domain.size());
+    if (karg.inf && m.dec) {
       progress.begin("DP (no order limit)");
-      r = solve_polygon_unrestricted(domain, m);
+      r = solve_polygon_unrestricted(domain, *m.dec);
       progress.end();
     } else {
-      progress.begin("OrderK (k = " + karg.text() + ")");
-      const OrderK ok(domain.points(), karg.value);
+      // No order limit for a non-decomposable measure: every triangle has order <= n - 3.
+      const int kk = karg.inf ? std::max(0, n - 3) : karg.value;
+      progress.begin("OrderK (k = " + std::to_string(kk) + ")");
+      const OrderK ok(domain.points(), kk);
       progress.end();
       progress.begin("DP");
-      r = solve_polygon(domain, ok, karg.value, m);
+      r = m.dec ? solve_polygon(domain, ok, kk, *m.dec) : solve_polygon_by_name(domain, ok, kk, m.name);
       progress.end();
       if (!r.found && !r.lowest_order) {
-        const OrderK all(domain.points(), static_cast<int>(domain.size()));
+        const OrderK all(domain.points(), n);
         r.lowest_order = lowest_order(domain, all);
       }
     }
@@ -217,22 +226,13 @@ struct TriangulateCmd {
     }
     check_result(domain, r, m, karg);
 
-    const TriangulateInfo info{karg.json(), karg.text(), m.name, r.value,
-                               std::filesystem::path(common.input).filename().string()};
+    TriangulateInfo info{karg.json(), karg.text(), m.name, r.value,
+                         std::filesystem::path(common.input).filename().string(), {}};
+    if (m.needs_z) info.marked = local_minima(domain, r.triangulation);
     progress.begin("write");
-    if (format == "json") {
-      write_output(json_text(triangulation_json(domain, r.triangulation, info), common.pretty),
-                   common.output);
-    } else if (format == "off") {
-      write_output(triangulation_off(domain, r.triangulation), common.output);
-    } else if (format == "svg") {
-      write_output(triangulation_svg(domain, r.triangulation, info), common.output);
-    } else {
-      const std::string what = "hodt triangulate " + common.input + " --k " + karg.text() +
-                               " --measure " + m.name + ": value " + exact_number(r.value);
-      write_output(domain_node(domain, what), node_path);
-      write_output(triangulation_ele(r.triangulation, what), common.output);
-    }
+    write_triangulation(format, common, domain, r.triangulation, info,
+                        "hodt triangulate " + common.input + " --k " + karg.text() +
+                            " --measure " + m.name + ": value " + exact_number(r.value));
     progress.end();
   }
 };

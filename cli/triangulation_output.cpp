@@ -2,6 +2,7 @@
 #include "output.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -32,7 +33,13 @@ Json triangulation_json(const Domain& d, const Triangulation& t, const Triangula
   Json j;
   j["k"] = info.k;
   j["measure"] = info.measure;
-  j["value"] = info.value;
+  // Counts (vertices, edges, degrees, orders) are written as integers.
+  const bool count = info.measure == "min-local-minima" || info.measure == "min-max-degree" ||
+                     info.measure == "max-convex-edges" || info.measure == "min-max-order";
+  if (count && std::fabs(info.value) < 9e15)
+    j["value"] = static_cast<long long>(info.value);
+  else
+    j["value"] = info.value;
   j["vertices"] = std::move(verts);
   j["triangles"] = std::move(tris);
   j["orders"] = t.orders;
@@ -167,6 +174,7 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
   };
 
   const std::string title =
+      !info.title.empty() ? info.title :
       (info.k_text == "inf" ? std::string("Optimal triangulation (no order limit) of ")
                             : "Optimal order-" + info.k_text + " triangulation of ") +
       info.input_name + " for " + info.measure;
@@ -227,6 +235,12 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
     if (!std::binary_search(boundary.begin(), boundary.end(), e))
       s << 'M' << xy(e.first) << 'L' << xy(e.second);
   s << "\"/>\n";
+  if (!info.given.empty()) {
+    s << "<path class=\"given\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\""
+      << std::max(1.5 * edge_w, 1.2) << "\" stroke-linecap=\"round\" d=\"";
+    for (const auto& e : info.given) s << 'M' << xy(e[0]) << 'L' << xy(e[1]);
+    s << "\"/>\n";
+  }
   if (!cycle.empty()) {
     s << "<path fill=\"none\" stroke=\"#111\" stroke-width=\"" << boundary_w
       << "\" stroke-linejoin=\"round\" d=\"";
@@ -238,6 +252,15 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
     for (std::size_t i = 0; i < n; ++i)
       s << "<circle cx=\"" << px(pts[i]) << "\" cy=\"" << py(pts[i]) << "\" r=\"" << dot_r
         << "\"/>\n";
+    s << "</g>\n";
+  }
+  // Local minima (terrain measures): red rings, drawn over everything but the labels.
+  const double min_r = std::clamp(spacing / 10.0, 2.5, 6.0);
+  if (!info.marked.empty()) {
+    s << "<g class=\"local-minima\" fill=\"#d62728\" stroke=\"white\" stroke-width=\"0.8\">\n";
+    for (int v : info.marked)
+      s << "<circle cx=\"" << px(pts[static_cast<std::size_t>(v)]) << "\" cy=\""
+        << py(pts[static_cast<std::size_t>(v)]) << "\" r=\"" << min_r << "\"/>\n";
     s << "</g>\n";
   }
   if (labels) {
@@ -269,11 +292,57 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
       << "<text x=\"" << x + 18 << "\" y=\"" << ly + 11 << "\">" << o << "</text>\n";
     x += 18 + 8 * static_cast<double>(std::to_string(o).size()) + 12;
   }
+  if (!info.given.empty()) {
+    x += 12;
+    s << "<line x1=\"" << x << "\" y1=\"" << ly + 7 << "\" x2=\"" << x + 16 << "\" y2=\"" << ly + 7
+      << "\" stroke=\"#1f5fbf\" stroke-width=\"2\"/>\n"
+      << "<text x=\"" << x + 20 << "\" y=\"" << ly + 11 << "\">given diagonal ("
+      << info.given.size() << ")</text>\n";
+    x += 150;
+  }
+  if (!info.marked.empty()) {
+    x += 12;
+    s << "<circle cx=\"" << x + 7 << "\" cy=\"" << ly + 7 << "\" r=\"5\" fill=\"#d62728\"/>\n"
+      << "<text x=\"" << x + 18 << "\" y=\"" << ly + 11 << "\">local minimum ("
+      << info.marked.size() << ")</text>\n";
+  }
   s << "<text x=\"" << margin << "\" y=\"" << ly + 34 << "\">k = " << xml_escape(info.k_text)
     << "  \u00b7  " << xml_escape(info.measure) << " = " << xml_escape(short_number(info.value))
     << "</text>\n";
   s << "</g>\n</svg>\n";
   return s.str();
+}
+
+namespace {
+std::string node_path_of(const std::string& output) {
+  return std::filesystem::path(output).replace_extension(".node").string();
+}
+}  // namespace
+
+void check_triangulation_format(const std::string& format, const std::string& output) {
+  if (format != "json" && format != "off" && format != "ele" && format != "svg")
+    throw UsageError("--format: unknown format '" + format + "' (expected json, off, ele or svg)");
+  if (format != "ele") return;
+  if (output.empty() || output == "-")
+    throw UsageError("--format ele writes two files (.ele and .node): it needs -o OUT");
+  if (node_path_of(output) == output)
+    throw UsageError("-o: with --format ele OUT is the .ele file; '" + output +
+                     "' would be overwritten by the .node file");
+}
+
+void write_triangulation(const std::string& format, const Common& c, const Domain& d,
+                         const Triangulation& t, const TriangulateInfo& info,
+                         const std::string& what) {
+  if (format == "json") {
+    write_output(json_text(triangulation_json(d, t, info), c.pretty), c.output);
+  } else if (format == "off") {
+    write_output(triangulation_off(d, t), c.output);
+  } else if (format == "svg") {
+    write_output(triangulation_svg(d, t, info), c.output);
+  } else {
+    write_output(domain_node(d, what), node_path_of(c.output));
+    write_output(triangulation_ele(t, what), c.output);
+  }
 }
 
 }  // namespace hodt::cli

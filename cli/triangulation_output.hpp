@@ -3,8 +3,11 @@
 /// Writers for the result of `hodt triangulate`: JSON (the contract's object), OFF, Triangle's
 /// .ele/.node pair, and an SVG picture with the triangles shaded by order.
 
+#include <array>
 #include <string>
+#include <vector>
 
+#include "common.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/triangulation.hpp"
 #include "output.hpp"
@@ -18,6 +21,9 @@ struct TriangulateInfo {
   std::string measure;     ///< the measure's name
   double value = 0;        ///< the measure's value of the triangulation
   std::string input_name;  ///< the input file as given (for the SVG's title)
+  std::vector<int> marked; ///< vertices the SVG marks as local minima (terrain measures)
+  std::string title;       ///< the SVG's title when not the default "Optimal order-k ..."
+  std::vector<std::array<int, 2>> given;  ///< edges the SVG draws as given (hodt complete)
 };
 
 /// A number written so that reading it back gives the same double (shortest such text).
@@ -43,5 +49,16 @@ std::string domain_node(const Domain& d, const std::string& comment);
 /// the triangle edges thin, the domain boundary heavy, vertex dots and index labels when there
 /// are few vertices, a title, and a legend with the order shades, k, the measure and its value.
 std::string triangulation_svg(const Domain& d, const Triangulation& t, const TriangulateInfo& info);
+
+
+/// Checks --format (json, off, ele or svg) against -o before any work is done: ele writes two
+/// files and needs -o OUT, whose .node sibling must be another file. \throws UsageError
+void check_triangulation_format(const std::string& format, const std::string& output);
+
+/// Writes t in `format` to c.output (stdout when empty or "-"); ele also writes the .node
+/// beside it. `what` is the one-line comment of .ele/.node files. Each file whole or not at all.
+void write_triangulation(const std::string& format, const Common& c, const Domain& d,
+                         const Triangulation& t, const TriangulateInfo& info,
+                         const std::string& what);
 
 }  // namespace hodt::cli

@@ -464,22 +464,27 @@ std::vector<Point2> random_grid_polygon(std::size_t n, std::size_t grid, std::ui
   }
 }
 
-Terrain random_terrain(std::size_t n, std::uint64_t seed) {
-  Terrain t;
-  t.points = random_points(n, seed);
-  t.z.resize(n);
+std::vector<double> terrain_elevations(const std::vector<Point2>& points, std::uint64_t seed) {
+  std::vector<double> z(points.size());
   const std::uint64_t noise_seed = mix_seed(seed, 3);
   constexpr int kOctaves = 6;
   double total = 0;
   for (int o = 0; o < kOctaves; ++o) total += std::ldexp(1.0, -o);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
     double v = 0;
     for (int o = 0; o < kOctaves; ++o) {
       const double freq = std::ldexp(3.0, o);  // 3, 6, 12, ... cells across the square
-      v += std::ldexp(value_noise(t.points[i].x * freq, t.points[i].y * freq, o, noise_seed), -o);
+      v += std::ldexp(value_noise(points[i].x * freq, points[i].y * freq, o, noise_seed), -o);
     }
-    t.z[i] = std::min(v / total, std::nextafter(1.0, 0.0));
+    z[i] = std::min(v / total, std::nextafter(1.0, 0.0));
   }
+  return z;
+}
+
+Terrain random_terrain(std::size_t n, std::uint64_t seed) {
+  Terrain t;
+  t.points = random_points(n, seed);
+  t.z = terrain_elevations(t.points, seed);
   return t;
 }
 

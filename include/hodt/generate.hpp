@@ -84,4 +84,8 @@ struct Terrain {
 /// detail on top. O(n).
 Terrain random_terrain(std::size_t n, std::uint64_t seed);
 
+/// The elevations random_terrain(n, seed) gives its points, for any points of the unit square
+/// (for example a random polygon's vertices: a terrain polygon). O(n).
+std::vector<double> terrain_elevations(const std::vector<Point2>& points, std::uint64_t seed);
+
 }  // namespace hodt

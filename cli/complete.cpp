@@ -1,0 +1,176 @@
+// hodt complete: the triangulation of lowest order of a simple polygon that contains a given
+// set of diagonals (Silveira & van Kreveld, Section 4: completing a partial triangulation).
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "common.hpp"
+#include "hodt/error.hpp"
+#include "hodt/nondecomposable.hpp"
+#include "hodt/triangulation.hpp"
+#include "output.hpp"
+#include "subcommands.hpp"
+#include "triangulation_output.hpp"
+
+namespace hodt::cli {
+
+namespace {
+
+/// The diagonals of a file: one pair "a b" of 0-based input indices a line (white space or a
+/// comma between them); '#' starts a comment; blank lines are skipped.
+struct DiagonalsFile {
+  std::vector<std::array<int, 2>> pairs;
+  std::vector<long> line;  ///< 1-based line of each pair
+};
+
+bool parse_int(const std::string& tok, long& v) {
+  const char* b = tok.data();
+  const char* e = b + tok.size();
+  if (b != e && *b == '+') ++b;
+  const auto [p, ec] = std::from_chars(b, e, v);
+  return ec == std::errc() && p == e && b != e;
+}
+
+DiagonalsFile read_diagonals(const std::string& path, const Domain& d) {
+  std::ifstream file;
+  std::istream* in = &std::cin;
+  if (path != "-") {
+    file.open(path);
+    if (!file) throw InputError("cannot open the diagonals file", path, 0);
+    in = &file;
+  }
+  const long n = static_cast<long>(d.size());
+  // Polygon edges, both ways.
+  std::vector<int> pos(d.size());
+  const auto& bnd = d.boundary();
+  for (std::size_t i = 0; i < bnd.size(); ++i) pos[static_cast<std::size_t>(bnd[i])] = static_cast<int>(i);
+  DiagonalsFile out;
+  std::map<std::pair<long, long>, long> seen;
+  std::string text;
+  for (long ln = 1; std::getline(*in, text); ++ln) {
+    if (const auto h = text.find('#'); h != std::string::npos) text.erase(h);
+    for (char& c : text)
+      if (c == ',' || c == '\t' || c == '\r') c = ' ';
+    std::istringstream ss(text);
+    std::vector<std::string> tok;
+    for (std::string t; ss >> t;) tok.push_back(t);
+    if (tok.empty()) continue;
+    long a = 0, b = 0;
+    if (tok.size() != 2 || !parse_int(tok[0], a) || !parse_int(tok[1], b))
+      throw InputError("expected two vertex indices 'a b', got '" + one_line(text) + "'", path, ln);
+    for (long v : {a, b})
+      if (v < 0 || v >= n)
+        throw InputError("vertex index " + std::to_string(v) + " out of range 0.." +
+                             std::to_string(n - 1),
+                         path, ln);
+    if (a == b)
+      throw InputError("(" + std::to_string(a) + ", " + std::to_string(b) +
+                           ") joins a vertex to itself",
+                       path, ln);
+    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+    if (const auto it = seen.find(key); it != seen.end())
+      throw InputError("(" + std::to_string(a) + ", " + std::to_string(b) +
+                           ") repeats the diagonal of line " + std::to_string(it->second),
+                       path, ln);
+    seen.emplace(key, ln);
+    const long pa = pos[static_cast<std::size_t>(a)], pb = pos[static_cast<std::size_t>(b)];
+    const long gap = pa > pb ? pa - pb : pb - pa;
+    if (gap == 1 || gap == n - 1)
+      throw InputError("(" + std::to_string(a) + ", " + std::to_string(b) +
+                           ") is a polygon edge, not a diagonal",
+                       path, ln);
+    out.pairs.push_back({static_cast<int>(a), static_cast<int>(b)});
+    out.line.push_back(ln);
+  }
+  if (in->bad()) throw InputError("read error", path, 0);
+  return out;
+}
+
+struct CompleteCmd {
+  Common common;
+  std::string diagonals;
+  std::string format = "json";
+
+  void add(CLI::App& app) {
+    auto* sub = app.add_subcommand(
+        "complete", "The lowest-order triangulation containing given diagonals");
+    sub->group("Commands");
+    add_input(sub, common);
+    sub->add_option("--diagonals", diagonals,
+                    "File of diagonals, one pair 'a b' of 0-based vertex indices a line")
+        ->required()
+        ->type_name("FILE");
+    sub->add_option("--format", format, "json (default), off, ele or svg")->type_name("FORMAT");
+    add_io_options(sub, common);
+    sub->footer(
+        std::string() +
+        "Completes a set of diagonals of a simple polygon to a triangulation of the lowest\n"
+        "possible order: among the triangulations that contain every given diagonal, one\n"
+        "whose largest triangle order (points strictly inside a circumcircle) is smallest.\n"
+        "The output is the JSON of 'hodt triangulate' with k the order found and the measure\n"
+        "min-max-order; the SVG draws the given diagonals in blue.\n\n"
+        "The diagonals file: one pair 'a b' a line (input vertex indices from 0, separated\n"
+        "by white space or a comma); '#' starts a comment. An index out of range, a repeated\n"
+        "pair, a polygon edge or a line that is not two integers: exit 2. Diagonals that\n"
+        "cross, or a pair that is not a diagonal (it leaves the polygon or passes through a\n"
+        "vertex): exit 3, nothing written.\n\n" +
+        kFormatsHelp +
+        "Example:\n"
+        "  hodt complete polygon.poly --diagonals fixed.txt --format svg -o completed.svg\n");
+  }
+
+  void run() const {
+    check_triangulation_format(format, common.output);
+    if (diagonals == "-" && (common.input == "-"))
+      throw UsageError("--diagonals: INPUT is already read from stdin");
+    const Domain domain = load(common);
+    if (!domain.is_simple_polygon())
+      throw UsageError("complete: " + common.input +
+                       " is not a simple polygon (a .poly whose segments form one cycle through "
+                       "all its vertices)");
+    const DiagonalsFile df = read_diagonals(diagonals, domain);
+    const CompletionResult r = complete_polygon(domain, df.pairs);
+    const auto pair_text = [&](int i) {
+      const auto& p = df.pairs[static_cast<std::size_t>(i)];
+      return "(" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ") of line " +
+             std::to_string(df.line[static_cast<std::size_t>(i)]);
+    };
+    if (r.status == CompletionResult::Status::Crossing)
+      throw NoTriangulationError("no triangulation of " + common.input +
+                                 " contains the diagonals of " + diagonals + ": " +
+                                 pair_text(r.culprit[0]) + " and " + pair_text(r.culprit[1]) +
+                                 " cross");
+    if (r.status == CompletionResult::Status::NotDiagonal)
+      throw NoTriangulationError("no triangulation of " + common.input +
+                                 " contains the diagonals of " + diagonals + ": " +
+                                 pair_text(r.culprit[0]) +
+                                 " is not a diagonal (it leaves the polygon or passes through a "
+                                 "vertex)");
+#if defined(HODT_ENABLE_ASSERTS) || !defined(NDEBUG)
+    validate_triangulation(domain, r.triangulation.triangles);
+#endif
+    TriangulateInfo info{Json(r.order), std::to_string(r.order), "min-max-order",
+                         static_cast<double>(r.order),
+                         std::filesystem::path(common.input).filename().string(), {}};
+    info.title = "Lowest-order completion (order " + std::to_string(r.order) + ") of " +
+                 info.input_name + " with " + std::to_string(df.pairs.size()) + " diagonals";
+    info.given = df.pairs;
+    write_triangulation(format, common, domain, r.triangulation, info,
+                        "hodt complete " + common.input + " --diagonals " + diagonals +
+                            ": order " + std::to_string(r.order));
+  }
+};
+
+}  // namespace
+
+void add_complete_command(CLI::App& app) {
+  auto cmd = std::make_shared<CompleteCmd>();
+  cmd->add(app);
+  app.get_subcommand("complete")->callback([cmd] { cmd->run(); });
+}
+
+}  // namespace hodt::cli

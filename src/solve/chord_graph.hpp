@@ -1,0 +1,92 @@
+#pragma once
+// Internal: the candidate sub-polygons of a simple polygon for the order-k dynamic programs
+// (Silveira & van Kreveld, Sections 3 and 4), shared by every measure.
+//
+// A chord (s, t), s < t positions along the counter-clockwise boundary, stands for the
+// sub-polygon p_s, ..., p_t, which lies to the right of p_s -> p_t (the chord itself is not
+// part of it). A split of a chord is a third point p_q, s < q < t: the triangle (p_s, p_q,
+// p_t) (counter-clockwise), empty, of order <= k, whose two other sides are polygon edges or
+// chords that have a split themselves. The graph keeps exactly the chords reachable from the
+// root chord (p_0, p_{n-1}) (a polygon edge whose sub-polygon is the whole polygon) that have
+// at least one split, in topological order: every split's children come before the chord.
+// So every DP over the graph is a single forward pass, and every combination of splits
+// chosen top-down from the root is an order-k triangulation of the polygon (and conversely).
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hodt/domain.hpp"
+#include "hodt/measure.hpp"
+#include "hodt/order_k.hpp"
+#include "hodt/solve.hpp"
+#include "hodt/triangulation.hpp"
+
+namespace hodt::detail {
+
+/// "Is the segment between two polygon vertices a diagonal?", by walking a constrained
+/// Delaunay triangulation of the boundary (exact predicates). Cost per query: the number of
+/// CDT edges the segment crosses.
+class DiagonalOracle {
+ public:
+  DiagonalOracle(const std::vector<Point2>& pts, const std::vector<int>& boundary);
+  ~DiagonalOracle();
+  DiagonalOracle(const DiagonalOracle&) = delete;
+  DiagonalOracle& operator=(const DiagonalOracle&) = delete;
+  /// True when segment (u, v) (vertex indices, not a polygon edge) is a diagonal: inside the
+  /// polygon, crossing no boundary edge, no vertex in its relative interior.
+  bool is_diagonal(int u, int v) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct Split {
+  int q;             ///< position of the third point
+  int order;         ///< order of the triangle (p_s, p_q, p_t)
+  int left, right;   ///< chord index of (s, q) and (q, t); -1 for a polygon edge
+};
+
+struct Chord {
+  int s, t;                       ///< positions, s < t
+  std::uint32_t split_begin, split_end;  ///< into ChordGraph::splits
+};
+
+struct ChordGraph {
+  std::vector<Chord> chords;  ///< topological order: children first; the root is last
+  std::vector<Split> splits;  ///< each chord's splits in OrderK's sweep order
+  int n = 0;                  ///< polygon vertices
+  /// True when the polygon has an order-k triangulation (the root has a split).
+  bool feasible() const { return !chords.empty() && chords.back().s == 0 && chords.back().t == n - 1; }
+  int root() const { return static_cast<int>(chords.size()) - 1; }
+};
+
+/// Which diagonals (positions s < t, t > s + 1, not the root) may be used; nullptr: all.
+using ChordFilter = std::function<bool(int s, int t)>;
+
+/// The chord graph of `polygon` for order k over `ok` (ok.max_k() >= k). O(k n) chords, O(k)
+/// splits each, O(k) diagonal tests per chord.
+ChordGraph build_chord_graph(const Domain& polygon, const OrderK& ok, int k,
+                             const DiagonalOracle& oracle, const ChordFilter& allowed = nullptr);
+
+/// The triangles (input indices, counter-clockwise) and orders of a top-down choice: `pick`
+/// maps (chord index, state) to (split index, left child state, right child state); the root
+/// starts with `root_state`. For DPs without states, use state 0 everywhere.
+struct Pick {
+  std::uint32_t split;
+  int left_state, right_state;
+};
+Triangulation reconstruct(const Domain& polygon, const ChordGraph& g, int root_state,
+                          const std::function<Pick(int chord, int state)>& pick);
+
+/// The decomposable DP (Equation (1)) over a built graph; not found when infeasible.
+SolveResult solve_on_graph(const Domain& polygon, const ChordGraph& g, const Measure& m);
+
+/// The checks every polygon solver makes. \throws InputError
+void check_solver_input(const Domain& polygon, const OrderK& ok, int k, const std::string& name,
+                        bool needs_z);
+
+}  // namespace hodt::detail
