@@ -26,6 +26,7 @@ endif()
 find_package(CGAL 5.5 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)  # oneTBB (libtbb-dev): hodt experiment runs point sets in parallel
 
 add_library(hodt
   src/error.cpp
@@ -39,12 +40,14 @@ add_library(hodt
   src/solve/chord_graph.cpp
   src/solve/polygon_dp.cpp
   src/solve/nondecomposable.cpp
+  src/solve/domain_solver.cpp
   src/solve/klincsek.cpp
   src/generate.cpp
+  src/regions.cpp
 )
 add_library(hodt::hodt ALIAS hodt)
 target_include_directories(hodt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(hodt PRIVATE CGAL::CGAL)
+target_link_libraries(hodt PRIVATE CGAL::CGAL TBB::tbb)
 target_compile_options(hodt PRIVATE -Wall -Wextra)
 # Internal invariants (HODT_ASSERT) are on in test builds and debug builds.
 if(HODT_BUILD_TESTS)
@@ -52,10 +55,10 @@ if(HODT_BUILD_TESTS)
 endif()
 
 add_executable(hodt_cli cli/main.cpp cli/commands.cpp cli/common.cpp cli/output.cpp
-  cli/triangulation_file.cpp cli/triangulate.cpp cli/generate.cpp cli/triangulation_output.cpp
-  cli/complete.cpp)
+  cli/triangulation_file.cpp cli/triangulate.cpp cli/generate.cpp cli/triangulation_output.cpp cli/complete.cpp
+  cli/experiment.cpp)
 set_target_properties(hodt_cli PROPERTIES OUTPUT_NAME hodt)
-target_link_libraries(hodt_cli PRIVATE hodt::hodt CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hodt_cli PRIVATE hodt::hodt CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(hodt_cli PRIVATE HODT_VERSION="${PROJECT_VERSION}")
 target_compile_options(hodt_cli PRIVATE -Wall -Wextra)
 

@@ -34,6 +34,8 @@ test-asan: deps
 bench: build
 	bash bench/run.sh $(BUILD)
 	bash bench/run_polygon.sh $(BUILD)
+	bash bench/run_nd.sh $(BUILD)
+	bash bench/run_points.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-asan demo-out

@@ -4,14 +4,13 @@
 // Polygons are random_delaunay_polygon(N, SEED) (made of Delaunay triangles, so they have an
 // order-k triangulation for every k). Times are process CPU seconds (std::clock); the Delaunay
 // time is CGAL's on the same vertices, in the same run.
-#include <sys/resource.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <string>
 
+#include "bench_util.hpp"
 #include "hodt/delaunay.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/generate.hpp"
@@ -19,14 +18,8 @@
 #include "hodt/order_k.hpp"
 #include "hodt/solve.hpp"
 
-namespace {
-double seconds_since(std::clock_t t) { return double(std::clock() - t) / CLOCKS_PER_SEC; }
-double peak_mb() {
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  return ru.ru_maxrss / 1024.0;
-}
-}  // namespace
+using hodt::bench::peak_mb;
+using hodt::bench::seconds_since;
 
 int main(int argc, char** argv) {
   const bool klincsek = argc > 1 && std::strcmp(argv[1], "--klincsek") == 0;

@@ -25,4 +25,8 @@ void add_complete_command(CLI::App& app);
 /// `hodt generate points|polygon|terrain --n N [--seed S] [-o OUT]`.
 void add_generate_command(CLI::App& app);
 
+/// `hodt experiment [--n 1000,...] [--k 1-10] [--runs 200] [--seed S] [--threads T]
+/// [--csv FILE] [--svg FILE]`: the experiment of Section 6 of the paper (cli/experiment.cpp).
+void add_experiment_command(CLI::App& app);
+
 }  // namespace hodt::cli

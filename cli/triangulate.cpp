@@ -18,6 +18,7 @@
 #include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/solve.hpp"
+#include "hodt/solve_domain.hpp"
 #include "hodt/triangulation.hpp"
 #include "output.hpp"
 #include "subcommands.hpp"
@@ -68,10 +69,28 @@ class Progress {
   void begin(const std::string& stage) {
     if (!on_) return;
     t0_ = Clock::now();
-    std::cerr << "hodt: " << stage << " ..." << std::flush;
+    stage_ = "hodt: " + stage;
+    std::cerr << stage_ << " ..." << std::flush;
   }
   void end() {
-    if (on_) std::cerr << " " << seconds() << " s\n";
+    if (!on_) return;
+    if (bar_) std::cerr << "\r\033[K" << stage_ << " done";
+    bar_ = false;
+    std::cerr << " " << seconds() << " s\n";
+  }
+  bool on() const { return on_; }
+  /// A bar for the current stage (redrawn in place, at most every 1/10 s).
+  void bar(std::size_t done, std::size_t all) {
+    if (!on_ || all == 0) return;
+    const auto now = Clock::now();
+    if (bar_ && done < all && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    bar_ = true;
+    const int width = 30;
+    const int filled = static_cast<int>(width * static_cast<double>(done) / static_cast<double>(all));
+    std::cerr << "\r" << stage_ << " [" << std::string(static_cast<std::size_t>(filled), '#')
+              << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << done << "/"
+              << all << std::flush;
   }
 
  private:
@@ -84,7 +103,9 @@ class Progress {
   }
   bool terminal_;
   bool on_ = false;
-  Clock::time_point t0_;
+  bool bar_ = false;
+  std::string stage_;
+  Clock::time_point t0_, last_;
 };
 
 /// Debug builds: the result must triangulate the domain, keep to order k and have the value
@@ -117,6 +138,8 @@ struct TriangulateCmd {
   std::string k;
   std::string measure;
   std::string format = "json";
+  std::size_t max_components = DomainSolveOptions{}.max_components;
+  unsigned threads = 0;
 
   void add(CLI::App& app) {
     auto* sub = app.add_subcommand("triangulate", "An optimal order-k triangulation for a measure");
@@ -127,6 +150,12 @@ struct TriangulateCmd {
         ->required()
         ->type_name("M");
     sub->add_option("--format", format, "json (default), off, ele or svg")->type_name("FORMAT");
+    sub->add_option("--max-components", max_components,
+                    "Point sets and polygons with points: refuse a region with more components "
+                    "inside (default 6)")
+        ->type_name("N");
+    sub->add_option("--threads", threads, "Point sets: threads for the regions (default: all)")
+        ->type_name("T");
     add_io_options(sub, common);
     std::string measures;
     for (const auto& [name, line] : std::vector<std::pair<std::string, std::string>>{
@@ -158,7 +187,7 @@ struct TriangulateCmd {
         "O(k^2 n) for the\ndecomposable measures and min-local-minima (Theorems 1, 3), "
         "O(k^3 n) for the measures\nof adjacent triangles (Theorem 4), O(k^2 n D log n) for "
         "min-max-degree (D the\ndegree found); K = inf takes O(n^3) (decomposable) or builds "
-        "the structure for\nk = n - 3 (the others: meant for small polygons).\n\n"
+        "the structure for\nk = n - 3 for the others (at most 400 vertices).\n\n"
         "Measures (min-/max- say which way is better):\n" +
         measures +
         "  Elevations (z) come from the first vertex attribute of a .poly; the SVG of a\n"
@@ -192,15 +221,24 @@ struct TriangulateCmd {
     Progress progress;
     const Domain domain = load(common);
     progress.read_done(domain.size());
-    if (!domain.is_simple_polygon())
-      throw UsageError(
-          "triangulate: point sets and polygons with points inside come with a later version");
     if (m.needs_z && !domain.has_z())
       throw UsageError("--measure: '" + m.name + "' needs elevations (z) and " + common.input +
                        " has none");
 
     SolveResult r;
     const int n = static_cast<int>(domain.size());
+    if (!domain.is_simple_polygon()) {
+      r = solve_general(domain, m, karg, progress);
+      finish(domain, r, m, karg, progress);
+      return;
+    }
+    // No order limit for a non-decomposable measure builds the structure for k = n - 3 (every
+    // triangle of the polygon): about 1 s at 200 vertices, 30 s at 500.
+    constexpr int kMaxInfNd = 400;
+    if (karg.inf && !m.dec && n > kMaxInfNd)
+      throw UsageError("--k inf with '" + m.name + "' is limited to polygons of at most " +
+                       std::to_string(kMaxInfNd) + " vertices (" + common.input + " has " +
+                       std::to_string(n) + "); give a finite --k");
     if (karg.inf && m.dec) {
       progress.begin("DP (no order limit)");
       r = solve_polygon_unrestricted(domain, *m.dec);
@@ -219,6 +257,69 @@ struct TriangulateCmd {
         r.lowest_order = lowest_order(domain, all);
       }
     }
+    finish(domain, r, m, karg, progress);
+  }
+
+  /// A point set or a polygon with components inside (decomposable measures).
+  SolveResult solve_general(const Domain& domain, const ChosenMeasure& m, const KArg& karg,
+                            Progress& progress) const {
+    const std::string what = domain.is_point_set() ? "point sets" : "polygons with points inside";
+    if (!m.dec)
+      throw UsageError("--measure: '" + m.name + "' is not supported yet for " + what +
+                       " (only for simple polygons); the decomposable measures are");
+    if (karg.inf)
+      throw UsageError("--k inf is for simple polygons; give a finite --k for " + what);
+    if (!domain.holes().empty())
+      throw UsageError("triangulate: " + common.input +
+                       " has holes: polygons with holes (and cycles of interior segments) are "
+                       "not supported yet");
+    const int n = static_cast<int>(domain.size());
+    progress.begin("OrderK (k = " + karg.text() + ")");
+    const OrderK ok(domain.points(), karg.value);
+    progress.end();
+    DomainSolveOptions opt;
+    opt.max_components = max_components;
+    opt.threads = threads;
+    if (progress.on()) {
+      progress.begin("regions");
+      opt.progress = [&progress](std::size_t done, std::size_t all) { progress.bar(done, all); };
+    }
+    DomainSolveResult d = solve_domain(domain, ok, karg.value, *m.dec, opt);
+    progress.end();
+    if (d.status == DomainSolveResult::Status::TooManyComponents) {
+      std::string walk;
+      for (std::size_t i = 0; i < d.culprit_boundary.size() && i < 8; ++i)
+        walk += (i ? " " : "") + std::to_string(d.culprit_boundary[i]);
+      if (d.culprit_boundary.size() > 8) walk += " ...";
+      throw UsageError("a region of " + common.input + " (boundary " + walk + ") has " +
+                       std::to_string(d.culprit_components) +
+                       " components inside, more than --max-components " +
+                       std::to_string(max_components) +
+                       " (the work grows like O(k)^components); raise --max-components or "
+                       "lower --k");
+    }
+    SolveResult r = std::move(d.result);
+    if (!r.found) {
+      // The lowest order: the min-max-order optimum of structures of doubling order.
+      const Measure& mo = decomposable_measure("min-max-order");
+      for (int K = std::max(1, 2 * karg.value);; K = std::min(std::max(0, n - 3), 2 * K)) {
+        const OrderK big(domain.points(), K);
+        DomainSolveOptions o2 = opt;
+        o2.progress = nullptr;
+        o2.max_components = std::max<std::size_t>(opt.max_components, 64);
+        const DomainSolveResult lo = solve_domain(domain, big, K, mo, o2);
+        if (lo.result.found) {
+          r.lowest_order = lo.result.triangulation.max_order;
+          break;
+        }
+        if (K >= n - 3) break;
+      }
+    }
+    return r;
+  }
+
+  void finish(const Domain& domain, const SolveResult& r, const ChosenMeasure& m,
+              const KArg& karg, Progress& progress) const {
     if (!r.found) {
       std::string lowest = r.lowest_order ? std::to_string(*r.lowest_order) : "unknown";
       throw NoTriangulationError("no order-" + karg.text() + " triangulation of " + common.input +

@@ -11,6 +11,9 @@
 # least total edge length, triangles shaded by order) and OUTDIR/polygon-k2-angle.svg (the one
 # with the largest smallest angle), and compares the optimal values for k = 0, 2 and inf. The
 # input, examples/data/polygon-60.poly, is made by examples/data/make_polygon.py (fixed seed).
+# Terrain polygon: generates OUTDIR/lake-300.poly (hodt generate polygon --z) and writes the
+# order-0 and order-3 triangulations with the fewest local minima (OUTDIR/lake-k0.json,
+# lake-k3.json, lake-k3.svg with the pits marked).
 # Prints a short summary.
 set -euo pipefail
 
@@ -84,3 +87,19 @@ if [[ -n $same ]]; then
   echo "  of all its triangulations, k = inf, does no better than the Delaunay one, k = 0)"
 fi
 echo "  wrote $out/polygon-k$k.json, $out/polygon-k$k.svg, $out/polygon-k$k-angle.svg"
+
+# ---- terrain polygon: fewest local minima (pits) ------------------------------------------------
+lake="$out/lake-300.poly"
+"$hodt" generate polygon --n 300 --seed 11 --z -o "$lake"
+pits() {  # the fewest local minima over the order-$1 triangulations
+  sed -n 's/.*"value":\([0-9]*\),.*/\1/p' <<<"$("$hodt" triangulate "$lake" --k "$1" --measure min-local-minima)"
+}
+"$hodt" triangulate "$lake" --k 0 --measure min-local-minima -o "$out/lake-k0.json"
+"$hodt" triangulate "$lake" --k 3 --measure min-local-minima -o "$out/lake-k3.json"
+"$hodt" triangulate "$lake" --k 3 --measure min-local-minima --format svg -o "$out/lake-k3.svg"
+echo "hodt demo: a 300-vertex terrain polygon ($lake, elevations from fractal noise)"
+printf '  %-28s %8s %8s %8s %8s\n' "local minima (pits)" "k = 0" "k = 1" "k = 3" "k = 5"
+printf '  %-28s %8s %8s %8s %8s\n' "fewest (min-local-minima)" "$(pits 0)" "$(pits 1)" \
+  "$(pits 3)" "$(pits 5)"
+echo "  (k = 0 is the Delaunay triangulation; a higher order removes artificial pits)"
+echo "  wrote $out/lake-k0.json, $out/lake-k3.json, $out/lake-k3.svg (pits in red)"

@@ -210,6 +210,14 @@ TEST_F(CliNd, BadInputsExitTwo) {
     EXPECT_TRUE(line.find(c.part) != std::string::npos) << c.args << ": " << line;
     EXPECT_FALSE(fs::exists(out_path())) << c.args;
   }
+  // --k inf with a non-decomposable measure is limited to small polygons.
+  const std::string big = out_path("big.poly");
+  ASSERT_EQ(run("generate polygon --n 401 -o " + quote(big)).status, 0);
+  const std::string line = expect_error(
+      run("triangulate " + quote(big) + " --k inf --measure min-max-degree" + o),
+      "hodt: error: --k inf with 'min-max-degree' is limited to polygons of at most 400", "");
+  EXPECT_NE(line.find("has 401"), std::string::npos) << line;
+  EXPECT_FALSE(fs::exists(out_path()));
 }
 
 TEST_F(CliNd, HelpTeaches) {

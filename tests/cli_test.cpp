@@ -19,6 +19,7 @@
 #include "hodt/io.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
+#include "hodt/regions.hpp"
 #include "hodt/solve.hpp"
 #include "hodt/triangulation.hpp"
 
@@ -204,9 +205,7 @@ TEST_F(Cli, UsageErrors) {
       {"edges - --k 1 --input-format yaml" + o, "hodt: error: --input-format: "},
       {"frobnicate" + o, "hodt: error: unknown command 'frobnicate'"},
       {"", "hodt: error: a command is required"},
-      {"analyze " + kite + " --k 1 --regions" + o, "hodt: error: --regions is not implemented yet"},
       {"complete " + kite + " --diagonals x" + o, "hodt: error: complete: "},
-      {"experiment --runs 2", "hodt: error: 'experiment' is not implemented yet"},
   };
   for (const auto& c : cases) {
     expect_error(run(c.args), c.prefix, c.args);
@@ -290,19 +289,24 @@ TEST_F(Cli, AgreesWithTheLibraryAndKeepsHullEdgesFixed) {
     EXPECT_TRUE(std::is_sorted(tris.begin(), tris.end()));
     EXPECT_EQ(tris, ok.useful_triangles(q));
     const json a = run_json("analyze " + quote(file) + " --k " + k);
-    EXPECT_EQ(a.dump(), json::parse("{\"k\":" + e["k"].dump() + ",\"points\":30,\"useful_edges\":" +
-                                    std::to_string(e["edges"].size()) +
-                                    ",\"triangles\":" + std::to_string(tris.size()) +
-                                    ",\"fixed_edges\":" + std::to_string(fixed.size()) + "}")
-                            .dump());
-    EXPECT_FALSE(a.contains("regions"));
+    json without_regions = a;  // the regions are checked in AnalyzeRegionsAgreeWithTheLibrary
+    without_regions.erase("regions");
+    EXPECT_EQ(without_regions.dump(),
+              json::parse("{\"k\":" + e["k"].dump() + ",\"points\":30,\"useful_edges\":" +
+                          std::to_string(e["edges"].size()) +
+                          ",\"triangles\":" + std::to_string(tris.size()) +
+                          ",\"fixed_edges\":" + std::to_string(fixed.size()) + "}")
+                  .dump());
+    EXPECT_TRUE(a.contains("regions"));
   }
 }
 
 TEST_F(Cli, AnalyzeKeysInContractOrder) {
   const CliRun r = run("analyze " + quote(data("cli-kite.xyz")) + " --k 2");
   EXPECT_EQ(r.out,
-            "{\"k\":2,\"points\":6,\"useful_edges\":12,\"triangles\":8,\"fixed_edges\":10}\n");
+            "{\"k\":2,\"points\":6,\"useful_edges\":12,\"triangles\":8,\"fixed_edges\":10,"
+            "\"regions\":{\"count\":5,\"avg_size\":1.2,\"max_size\":2,\"avg_components\":0.0,"
+            "\"max_components\":0}}\n");
 }
 
 TEST_F(Cli, OrderOfAHandMadeTriangulation) {
@@ -737,14 +741,18 @@ TEST_F(Cli, TriangulateBadInputs) {
       {"triangulate " + poly + " --k 1.5 --measure min-weight" + o, "hodt: error: --k: ", ""},
       {"triangulate " + poly + " --measure min-weight" + o, "hodt: error: --k", ""},
       {"triangulate " + poly + " --k 1" + o, "hodt: error: --measure", ""},
-      {"triangulate " + quote(data("cli-kite.xyz")) + " --k 1 --measure min-weight" + o,
-       "hodt: error: triangulate: point sets and polygons with points inside come with a "
-       "later version",
-       ""},
+      {"triangulate " + quote(data("cli-kite.xyz")) + " --k 1 --measure min-max-degree" + o,
+       "hodt: error: --measure: 'min-max-degree' is not supported yet for point sets", ""},
+      {"triangulate " + quote(data("cli-kite.xyz")) + " --k inf --measure min-weight" + o,
+       "hodt: error: --k inf is for simple polygons; give a finite --k for point sets", ""},
+      {"triangulate " + quote(data("interior-segments.poly")) + " --k 1 --measure min-max-degree" + o,
+       "hodt: error: --measure: 'min-max-degree' is not supported yet for polygons with points "
+       "inside", ""},
       {"triangulate " + quote(data("polygon-with-hole.poly")) + " --k 1 --measure min-weight" + o,
-       "hodt: error: triangulate: point sets and polygons with points inside", ""},
-      {"triangulate " + quote(data("points.poly")) + " --k 1 --measure min-weight" + o,
-       "hodt: error: triangulate: point sets", ""},
+       "hodt: error: triangulate: " + data("polygon-with-hole.poly") + " has holes", ""},
+      {"triangulate " + quote(data("grid5.xyz")) + " --k 4 --measure min-weight --max-components 2" + o,
+       "hodt: error: a region of " + data("grid5.xyz") + " (boundary ",
+       "has 9 components inside, more than --max-components 2"},
   };
   for (const auto& c : cases) {
     const std::string line = expect_error(run(c.args), c.prefix, c.args);
@@ -861,6 +869,274 @@ TEST_F(Cli, GenerateUsageErrors) {
     expect_error(run(args), prefix, args);
     EXPECT_FALSE(fs::exists(out_path())) << args;
   }
+}
+
+// ---- hodt analyze: regions ------------------------------------------------------------------
+
+json regions_json_of(const std::vector<hodt::Region>& regions) {
+  json list = json::array();
+  for (const auto& r : regions) {
+    json comps = json::array();
+    for (const auto& c : r.components) {
+      json edges = json::array();
+      for (const auto& e : c.edges) edges.push_back({e[0], e[1]});
+      comps.push_back({{"vertices", c.vertices}, {"edges", edges}});
+    }
+    list.push_back({{"boundary", r.boundary}, {"size", r.size}, {"components", comps}});
+  }
+  return list;
+}
+
+TEST_F(Cli, AnalyzeRegionsAgreeWithTheLibrary) {
+  const std::string file = data("cli-random-30.csv");
+  const hodt::Domain d = hodt::read_domain(file);
+  const auto hull = hodt::convex_hull_with_collinear(d.points());
+  for (const std::string k : {"0", "1", "3", "inf"}) {
+    const int kk = k == "inf" ? static_cast<int>(d.size()) : std::stoi(k);
+    const hodt::OrderK ok(d.points(), kk);
+    const int q = std::min(kk, ok.max_k());
+    const hodt::FixedEdgePartition part(ok);
+    const auto regions = part.regions(q);
+    const auto f = hodt::figures_of(regions);
+    // The keys of "regions" in the order of the contract, then "list" with --regions.
+    const CliRun plain = run("analyze " + quote(file) + " --k " + k);
+    EXPECT_EQ(plain.status, 0) << plain.err;
+    const auto at = plain.out.find(",\"regions\":{\"count\":");
+    ASSERT_NE(at, std::string::npos) << plain.out;
+    std::size_t last = at;
+    for (const char* key : {"\"avg_size\":", "\"max_size\":", "\"avg_components\":",
+                            "\"max_components\":"}) {
+      const auto p = plain.out.find(key, last);
+      EXPECT_NE(p, std::string::npos) << key;
+      last = p;
+    }
+    const json a = json::parse(plain.out);
+    EXPECT_EQ(a["regions"].size(), 5u);
+    EXPECT_EQ(a["regions"]["count"], f.count);
+    EXPECT_EQ(a["regions"]["avg_size"].get<double>(), f.avg_size);
+    EXPECT_EQ(a["regions"]["max_size"], f.max_size);
+    EXPECT_EQ(a["regions"]["avg_components"].get<double>(), f.avg_components);
+    EXPECT_EQ(a["regions"]["max_components"], f.max_components);
+    const json b = run_json("analyze " + quote(file) + " --k " + k + " --regions");
+    json without_list = b;
+    without_list["regions"].erase("list");
+    EXPECT_EQ(without_list, a);
+    ASSERT_EQ(b["regions"]["list"].size(), f.count);
+    EXPECT_EQ(b["regions"]["list"], regions_json_of(regions));
+    std::size_t total = 0;
+    for (const auto& r : b["regions"]["list"]) total += r["size"].get<std::size_t>();
+    EXPECT_EQ(total, 2 * d.size() - 2 - hull.size());  // every Delaunay triangle once
+  }
+}
+
+TEST_F(Cli, AnalyzeRegionsOfHandMadeSets) {
+  const std::string hex = quote(data("regions-hexagon.xyz"));
+  json j = run_json("analyze " + hex + " --k 1 --regions");
+  EXPECT_EQ(j["regions"]["count"], 2);
+  EXPECT_EQ(j["regions"]["list"], json::parse(R"([
+      {"boundary":[3,4,5,0,6],"size":3,"components":[]},
+      {"boundary":[3,6,0,1,2],"size":3,"components":[]}])"));
+  j = run_json("analyze " + hex + " --k 4 --regions");
+  EXPECT_EQ(j["regions"], json::parse(R"({"count":1,"avg_size":6.0,"max_size":6,
+      "avg_components":1.0,"max_components":1,"list":[{"boundary":[3,4,5,0,1,2],"size":6,
+      "components":[{"vertices":[6],"edges":[]}]}]})"));
+  j = run_json("analyze " + quote(data("regions-nested.xyz")) + " --k 3 --regions");
+  EXPECT_EQ(j["regions"]["list"], json::parse(R"([{"boundary":[3,4,5,0,1,2],"size":10,
+      "components":[{"vertices":[7,8],"edges":[[7,8]]},{"vertices":[6],"edges":[]}]}])"));
+  EXPECT_DOUBLE_EQ(j["regions"]["avg_components"].get<double>(), 2.0);
+  // A polygon input: the regions (like every figure of analyze) are those of its vertex set.
+  for (const std::string k : {"0", "2", "3", "6", "inf"}) {
+    const CliRun xyz = run("analyze " + quote(data("regions-nested.xyz")) + " --k " + k +
+                           " --regions");
+    const CliRun poly = run("analyze " + quote(data("regions-nested.poly")) + " --k " + k +
+                            " --regions");
+    EXPECT_EQ(poly.status, 0) << poly.err;
+    EXPECT_EQ(poly.out, xyz.out) << k;
+  }
+  // --pretty keeps it valid and indented.
+  const CliRun pretty = run("analyze " + hex + " --k 4 --regions --pretty");
+  EXPECT_EQ(pretty.status, 0);
+  EXPECT_GT(lines_of(pretty.out).size(), 10u);
+  EXPECT_EQ(json::parse(pretty.out), j = run_json("analyze " + hex + " --k 4 --regions"));
+}
+
+TEST_F(Cli, AnalyzeSvg) {
+  const CliRun r = run("analyze " + quote(data("cli-kite.xyz")) + " --k 2 --format svg -o " +
+                       quote(out_path("r.svg")));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  const std::string svg = slurp(out_path("r.svg"));
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+  auto count = [&](const std::string& what) {
+    std::size_t c = 0;
+    for (std::size_t p = 0; (p = svg.find(what, p)) != std::string::npos; ++p) ++c;
+    return c;
+  };
+  EXPECT_EQ(count("<line"), 10u);     // the 10 fixed edges (no component inside)
+  EXPECT_EQ(count("<circle"), 6u);    // the points
+  EXPECT_EQ(count("<polygon"), 1u);   // the largest region's boundary
+  EXPECT_EQ(count("<path"), 1u);      // its triangles, shaded
+  EXPECT_TRUE(Contains(svg,
+                       "6 points, k = 2: 10 fixed edges, 5 regions; the largest (shaded): 2 "
+                       "triangles, 0 components inside"));
+  // The hexagon at k = 4: the centre is a component of the shaded region, marked.
+  const CliRun h = run("analyze " + quote(data("regions-hexagon.xyz")) + " --k 4 --format svg");
+  EXPECT_EQ(h.status, 0);
+  EXPECT_TRUE(Contains(h.out, "the largest (shaded): 6 triangles, 1 component inside"));
+  expect_error(run("analyze " + quote(data("cli-kite.xyz")) + " --k 2 --format png -o " +
+                   quote(out_path())),
+               "hodt: error: --format: ", "bad format");
+  // A larger set reads too (no points drawn above 20000, thin lines).
+  const CliRun g = run("generate points --n 3000 --seed 4 -o " + quote(out_path("p.xyz")));
+  ASSERT_EQ(g.status, 0);
+  const CliRun big = run("analyze " + quote(out_path("p.xyz")) + " --k 6 --format svg");
+  EXPECT_EQ(big.status, 0) << big.err;
+  EXPECT_TRUE(Contains(big.out, "3000 points, k = 6: "));
+}
+
+// ---- hodt experiment --------------------------------------------------------------------
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+std::vector<std::string> split_on(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream in(s);
+  while (std::getline(in, cur, sep)) out.push_back(cur);
+  return out;
+}
+
+TEST_F(Cli, ExperimentTablesCsvAndSvg) {
+  const std::string csv = out_path("e.csv"), svg = out_path("e.svg");
+  const std::string args = "experiment --n 100,200 --k 1-3 --runs 3 --seed 7";
+  const CliRun r = run(args + " --threads 2 --csv " + quote(csv) + " --svg " + quote(svg));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // no progress bar when stderr is not a terminal
+  const auto lines = lines_of(r.out);
+  ASSERT_EQ(lines.size(), 13u) << r.out;
+  EXPECT_EQ(lines[0].rfind("Table 1: components per region", 0), 0u);
+  EXPECT_EQ(lines[7].rfind("Table 2: region size in Delaunay triangles", 0), 0u);
+  for (int t : {0, 7}) {
+    EXPECT_EQ(lines[t + 1], "");
+    EXPECT_EQ(lines[t + 2], "| n | k = 1 | k = 2 | k = 3 |");
+    EXPECT_EQ(lines[t + 3], "|---|---|---|---|");
+    EXPECT_EQ(lines[t + 4].rfind("| 100 | ", 0), 0u);
+    EXPECT_EQ(lines[t + 5].rfind("| 200 | ", 0), 0u);
+  }
+  // k = 1: no components, regions of 1 or 2 triangles (triangles and quadrilaterals).
+  EXPECT_EQ(lines[4].rfind("| 100 | 0.000 / 0.000 | ", 0), 0u);
+  EXPECT_TRUE(Contains(lines[11], " / 2.00 | "));
+  // The CSV: the header of the contract, one row per (n, k), in the order of the tables.
+  const auto rows = lines_of(slurp(csv));
+  ASSERT_EQ(rows.size(), 7u);
+  EXPECT_EQ(rows[0], "n,k,runs,avg_components,max_components,avg_size,max_size");
+  std::size_t i = 1;
+  for (int n : {100, 200})
+    for (int k = 1; k <= 3; ++k, ++i) {
+      const auto cells = split_on(rows[i], ',');
+      ASSERT_EQ(cells.size(), 7u) << rows[i];
+      EXPECT_EQ(cells[0], std::to_string(n));
+      EXPECT_EQ(cells[1], std::to_string(k));
+      EXPECT_EQ(cells[2], "3");
+      const double avg_size = std::stod(cells[5]), max_size = std::stod(cells[6]);
+      EXPECT_GE(max_size, avg_size);
+      EXPECT_GE(avg_size, 1.0);
+      if (k == 1) {
+        EXPECT_EQ(cells[3], "0");
+        EXPECT_EQ(cells[4], "0");
+        EXPECT_LE(max_size, 2.0);
+      }
+      // The table shows the same figures, rounded.
+      char cell[64];
+      std::snprintf(cell, sizeof cell, " %.2f / %.2f |", avg_size, max_size);
+      EXPECT_TRUE(Contains(lines[9 + (n == 100 ? 2 : 3)], cell)) << cell;
+    }
+  // The plot: four panels, one line per n in each.
+  const std::string plot = slurp(svg);
+  EXPECT_EQ(plot.rfind("<?xml", 0), 0u);
+  EXPECT_EQ(plot.substr(plot.size() - 7), "</svg>\n");
+  std::size_t polylines = 0;
+  for (std::size_t p = 0; (p = plot.find("<polyline", p)) != std::string::npos; ++p) ++polylines;
+  EXPECT_EQ(polylines, 8u);
+  EXPECT_TRUE(Contains(plot, "n = 200"));
+  // The same figures with one thread.
+  const std::string csv1 = out_path("e1.csv");
+  const CliRun one = run(args + " --threads 1 --csv " + quote(csv1));
+  EXPECT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(one.out, r.out);
+  EXPECT_EQ(slurp(csv1), slurp(csv));
+  // Another seed, other point sets.
+  EXPECT_NE(run("experiment --n 100,200 --k 1-3 --runs 3 --seed 8").out, r.out);
+}
+
+TEST_F(Cli, ExperimentAgreesWithTheLibrary) {
+  // Run r of size n uses random_points(n, h(h(h(S) ^ n) ^ r)), h = splitmix64 (the help).
+  const std::string csv = out_path("e.csv");
+  const CliRun r = run("experiment --n 60,90 --k 0,2,5 --runs 2 --seed 11 --csv " + quote(csv));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = lines_of(slurp(csv));
+  ASSERT_EQ(rows.size(), 7u);
+  std::size_t i = 1;
+  for (std::uint64_t n : {60u, 90u}) {
+    std::vector<std::vector<hodt::RegionFigures>> runs;
+    for (std::uint64_t run_index = 0; run_index < 2; ++run_index) {
+      const auto p = hodt::random_points(n, splitmix64(splitmix64(splitmix64(11) ^ n) ^ run_index));
+      const hodt::OrderK ok(p, 5);
+      const hodt::FixedEdgePartition part(ok);
+      runs.push_back({part.figures(0), part.figures(2), part.figures(5)});
+    }
+    for (std::size_t j = 0; j < 3; ++j, ++i) {
+      const auto cells = split_on(rows[i], ',');
+      ASSERT_EQ(cells.size(), 7u);
+      const auto& a = runs[0][j];
+      const auto& b = runs[1][j];
+      EXPECT_EQ(std::stod(cells[3]), (a.avg_components + b.avg_components) / 2) << rows[i];
+      EXPECT_EQ(std::stod(cells[4]),
+                (static_cast<double>(a.max_components) + static_cast<double>(b.max_components)) / 2);
+      EXPECT_EQ(std::stod(cells[5]), (a.avg_size + b.avg_size) / 2) << rows[i];
+      EXPECT_EQ(std::stod(cells[6]),
+                (static_cast<double>(a.max_size) + static_cast<double>(b.max_size)) / 2);
+    }
+  }
+}
+
+TEST_F(Cli, ExperimentUsageErrors) {
+  const std::string c = " --csv " + quote(out_path("e.csv"));
+  for (const auto& [args, prefix] : std::vector<std::pair<std::string, std::string>>{
+           {"experiment --k 5-2" + c, "hodt: error: --k: empty range '5-2'"},
+           {"experiment --k 1-" + c, "hodt: error: --k: expected orders"},
+           {"experiment --k a-3" + c, "hodt: error: --k: expected orders"},
+           {"experiment --k 1,,3" + c, "hodt: error: --k: expected orders"},
+           {"experiment --k ''" + c, "hodt: error: --k: expected orders"},
+           {"experiment --k -1" + c, "hodt: error: --k: "},
+           {"experiment --k 1-3,2" + c, "hodt: error: --k: order 2 is given twice"},
+           {"experiment --k 1-2000" + c, "hodt: error: --k: orders up to 1000"},
+           {"experiment --n 0" + c, "hodt: error: --n: a point set needs at least 3 points"},
+           {"experiment --n 2" + c, "hodt: error: --n: a point set needs at least 3 points"},
+           {"experiment --n 1000,,2000" + c, "hodt: error: --n: expected a comma-separated list"},
+           {"experiment --n 1000,x" + c, "hodt: error: --n: expected a comma-separated list"},
+           {"experiment --n 100,100" + c, "hodt: error: --n: 100 is given twice"},
+           {"experiment --n 100000000" + c, "hodt: error: --n: 100000000 is too large"},
+           {"experiment --runs 0" + c, "hodt: error: --runs: expected a positive integer, got '0'"},
+           {"experiment --runs two" + c, "hodt: error: --runs: expected a positive integer"},
+           {"experiment --threads 0" + c, "hodt: error: --threads: expected a positive integer"},
+           {"experiment --seed x" + c, "hodt: error: --seed: expected a non-negative integer"},
+           {"experiment --bogus" + c, "hodt: error: "},
+       }) {
+    expect_error(run(args), prefix, args);
+    EXPECT_FALSE(fs::exists(out_path("e.csv"))) << args;
+  }
+  const CliRun h = run("experiment --help");
+  EXPECT_EQ(h.status, 0);
+  for (const char* word : {"Example", "--csv", "--svg", "--threads", "--seed",
+                           "n,k,runs,avg_components,max_components,avg_size,max_size"})
+    EXPECT_TRUE(Contains(h.out, word)) << word;
 }
 
 }  // namespace

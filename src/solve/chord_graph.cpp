@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "hodt/error.hpp"
@@ -40,23 +41,16 @@ using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predi
 }  // namespace
 
 struct DiagonalOracle::Impl {
+  // Every point a vertex; the polygon's edges constrained; faces marked inside / outside.
   Impl(const std::vector<Point2>& pts, const std::vector<int>& boundary) : pts_(pts) {
-    std::vector<std::pair<K::Point_2, int>> input;
-    input.reserve(pts.size());
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      input.emplace_back(K::Point_2(pts[i].x, pts[i].y), static_cast<int>(i));
-    cdt_.insert(input.begin(), input.end());
-    HODT_ASSERT(cdt_.number_of_vertices() == pts.size());
-    vh_.resize(pts.size());
-    for (auto v = cdt_.finite_vertices_begin(); v != cdt_.finite_vertices_end(); ++v)
-      vh_[static_cast<std::size_t>(v->info())] = v;
+    std::vector<int> all(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) all[i] = static_cast<int>(i);
+    std::vector<std::array<int, 2>> cons;
     const std::size_t n = boundary.size();
-    for (std::size_t i = 0; i < n; ++i)
-      cdt_.insert_constraint(vh_[static_cast<std::size_t>(boundary[i])],
-                             vh_[static_cast<std::size_t>(boundary[(i + 1) % n])]);
-    HODT_ASSERT(cdt_.number_of_vertices() == pts.size());  // no constraint intersections
+    cons.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) cons.push_back({boundary[i], boundary[(i + 1) % n]});
+    init(all, cons);
     // Outside: reachable from the infinite face without crossing a polygon edge.
-    for (auto f = cdt_.all_faces_begin(); f != cdt_.all_faces_end(); ++f) f->info() = 1;
     std::vector<CDT::Face_handle> stack{cdt_.infinite_face()};
     cdt_.infinite_face()->info() = 0;
     while (!stack.empty()) {
@@ -71,12 +65,45 @@ struct DiagonalOracle::Impl {
       }
     }
   }
+  // Only `vertices`, the `constraints` constrained, no face outside.
+  Impl(const std::vector<Point2>& pts, const std::vector<int>& vertices,
+       const std::vector<std::array<int, 2>>& constraints)
+      : pts_(pts) {
+    init(vertices, constraints);
+  }
+
+  void init(const std::vector<int>& vertices, const std::vector<std::array<int, 2>>& cons) {
+    std::vector<std::pair<K::Point_2, int>> input;
+    input.reserve(vertices.size());
+    for (const int v : vertices)
+      input.emplace_back(K::Point_2(pts_[static_cast<std::size_t>(v)].x,
+                                    pts_[static_cast<std::size_t>(v)].y),
+                         v);
+    cdt_.insert(input.begin(), input.end());
+    HODT_ASSERT(cdt_.number_of_vertices() == vertices.size());
+    vh_.clear();
+    vh_.reserve(vertices.size());
+    for (auto v = cdt_.finite_vertices_begin(); v != cdt_.finite_vertices_end(); ++v)
+      vh_.emplace_back(v->info(), v);
+    std::sort(vh_.begin(), vh_.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [a, b] : cons) cdt_.insert_constraint(handle(a), handle(b));
+    HODT_ASSERT(cdt_.number_of_vertices() == vertices.size());  // no constraint intersections
+    for (auto f = cdt_.all_faces_begin(); f != cdt_.all_faces_end(); ++f) f->info() = 1;
+  }
+
+  CDT::Vertex_handle handle(int v) const {
+    const auto it = std::lower_bound(vh_.begin(), vh_.end(), v,
+                                     [](const auto& p, int x) { return p.first < x; });
+    HODT_ASSERT(it != vh_.end() && it->first == v);
+    return it->second;
+  }
 
   /// True when segment (u, v) (vertex indices, not a polygon edge) is a diagonal: inside the
   /// polygon, crossing no boundary edge, no vertex in its relative interior.
   bool is_diagonal(int u, int v) const {
-    const CDT::Vertex_handle a = vh_[static_cast<std::size_t>(u)];
-    const CDT::Vertex_handle target = vh_[static_cast<std::size_t>(v)];
+    const CDT::Vertex_handle a = handle(u);
+    const CDT::Vertex_handle target = handle(v);
     const Point2& pa = pts_[static_cast<std::size_t>(u)];
     const Point2& q = pts_[static_cast<std::size_t>(v)];
     const auto P = [&](CDT::Vertex_handle h) -> const Point2& {
@@ -123,12 +150,15 @@ struct DiagonalOracle::Impl {
 
   const std::vector<Point2>& pts_;
   CDT cdt_;
-  std::vector<CDT::Vertex_handle> vh_;
+  std::vector<std::pair<int, CDT::Vertex_handle>> vh_;  // by input index
 };
 
 
 DiagonalOracle::DiagonalOracle(const std::vector<Point2>& pts, const std::vector<int>& boundary)
     : impl_(std::make_unique<Impl>(pts, boundary)) {}
+DiagonalOracle::DiagonalOracle(const std::vector<Point2>& pts, const std::vector<int>& vertices,
+                               const std::vector<std::array<int, 2>>& constraints)
+    : impl_(std::make_unique<Impl>(pts, vertices, constraints)) {}
 DiagonalOracle::~DiagonalOracle() = default;
 bool DiagonalOracle::is_diagonal(int u, int v) const { return impl_->is_diagonal(u, v); }
 
@@ -228,7 +258,11 @@ ChordGraph build_chord_graph(const Domain& polygon, const OrderK& ok, int k,
 
 Triangulation reconstruct(const Domain& polygon, const ChordGraph& g, int root_state,
                           const std::function<Pick(int chord, int state)>& pick) {
-  const std::vector<int>& bnd = polygon.boundary();
+  return reconstruct(polygon.boundary(), g, root_state, pick);
+}
+
+Triangulation reconstruct(const std::vector<int>& bnd, const ChordGraph& g, int root_state,
+                          const std::function<Pick(int chord, int state)>& pick) {
   Triangulation tri;
   HODT_ASSERT(g.feasible());
   tri.triangles.reserve(static_cast<std::size_t>(g.n - 2));
@@ -250,6 +284,144 @@ Triangulation reconstruct(const Domain& polygon, const ChordGraph& g, int root_s
   }
   HODT_ASSERT(static_cast<int>(tri.triangles.size()) == g.n - 2);
   return tri;
+}
+
+GraphOptimum optimum_on_graph(const std::vector<Point2>& pts, const std::vector<double>& z,
+                              const std::vector<int>& walk, const ChordGraph& g, const Measure& m,
+                              const std::function<bool(int s, int t)>& boundary) {
+  GraphOptimum out;
+  std::vector<double> val(g.chords.size(), 0.0);
+  out.choice.assign(g.chords.size(), 0);
+  for (std::size_t c = 0; c < g.chords.size(); ++c) {
+    const Chord& ch = g.chords[c];
+    bool have = false;
+    double best_val = 0;
+    for (std::uint32_t i = ch.split_begin; i < ch.split_end; ++i) {
+      const Split& sp = g.splits[i];
+      TriangleView v{&pts, &z, walk[static_cast<std::size_t>(ch.s)],
+                     walk[static_cast<std::size_t>(sp.q)], walk[static_cast<std::size_t>(ch.t)],
+                     sp.order, {}};
+      v.boundary_edge[0] = boundary(ch.s, sp.q);
+      v.boundary_edge[1] = boundary(sp.q, ch.t);
+      v.boundary_edge[2] = boundary(ch.s, ch.t);
+      double x = m.cost(v);
+      if (sp.left >= 0) x = combine(m, x, val[static_cast<std::size_t>(sp.left)]);
+      if (sp.right >= 0) x = combine(m, x, val[static_cast<std::size_t>(sp.right)]);
+      if (!have || better(m, x, best_val)) {
+        have = true;
+        out.choice[c] = i;
+        best_val = x;
+      }
+    }
+    val[c] = best_val;
+  }
+  if (!val.empty()) out.value = val.back();
+  return out;
+}
+
+ChordGraph build_walk_graph(const OrderK& ok, int k, const std::vector<int>& walk,
+                            const std::function<bool(int s, int t)>& is_chord) {
+  const int L = static_cast<int>(walk.size());
+  ChordGraph g;
+  g.n = L;
+  // Occurrences of each vertex, for the positions of third points.
+  std::vector<std::pair<int, int>> occ;  // (vertex, position), sorted
+  occ.reserve(walk.size());
+  for (int i = 0; i < L; ++i) occ.emplace_back(walk[static_cast<std::size_t>(i)], i);
+  std::sort(occ.begin(), occ.end());
+  const auto key = [L](int s, int t) { return static_cast<std::uint64_t>(s) * static_cast<std::uint64_t>(L) + static_cast<std::uint64_t>(t); };
+  constexpr std::int8_t kNew = 0, kExpanded = 1, kDone = 2;
+  struct Info {
+    std::int8_t usable = -1;  // -1 unknown, 0 no, 1 yes
+    std::int8_t state = kNew;
+    std::int32_t index = -1;  // chord index once done with a split
+    long edge = -1;           // OrderK edge
+    int side = 0;
+  };
+  // Per chord: a dense table for short walks (most regions), a hash map for long ones. Both
+  // keep their elements in place, so pointers stay valid.
+  constexpr int kDenseUpTo = 64;
+  std::vector<Info> dense(L <= kDenseUpTo ? static_cast<std::size_t>(L) * static_cast<std::size_t>(L) : 0);
+  std::unordered_map<std::uint64_t, Info> sparse;
+  const auto at = [&](int s, int t) -> Info& {
+    return L <= kDenseUpTo ? dense[key(s, t)] : sparse[key(s, t)];
+  };
+  // Chord (s, t) usable: its info, or nullptr. Walk edges (t == s + 1) are not chords.
+  const auto chord = [&](int s, int t) -> Info* {
+    Info& in = at(s, t);
+    if (in.usable < 0) {
+      in.usable = 0;
+      const int a = walk[static_cast<std::size_t>(s)], b = walk[static_cast<std::size_t>(t)];
+      if (a != b) {
+        const auto e = ok.find_edge(a, b);
+        const bool root = s == 0 && t == L - 1;
+        if (e && (root || is_chord(s, t))) {
+          in.usable = 1;
+          in.edge = static_cast<long>(*e);
+          // The sub-polygon lies right of walk[s] -> walk[t].
+          in.side = ok.edge(*e)[0] == a ? 1 : 0;
+        }
+      }
+    }
+    return in.usable ? &in : nullptr;
+  };
+  // Splits of a chord: (q, order, left, right), children as chord infos (nullptr: walk edge).
+  struct Cand {
+    int q, order;
+    Info *l, *r;
+  };
+  std::vector<Cand> cands;
+  const auto candidates = [&](int s, int t, Info& in) {
+    cands.clear();
+    for (const ThirdPoint& tp : ok.third_points(static_cast<std::size_t>(in.edge), in.side)) {
+      if (tp.order > k) continue;
+      auto it = std::lower_bound(occ.begin(), occ.end(), std::make_pair(tp.c, s + 1));
+      for (; it != occ.end() && it->first == tp.c && it->second < t; ++it) {
+        const int q = it->second;
+        Info* l = q == s + 1 ? nullptr : chord(s, q);
+        if (q != s + 1 && !l) continue;
+        Info* r = t == q + 1 ? nullptr : chord(q, t);
+        if (t != q + 1 && !r) continue;
+        cands.push_back({q, tp.order, l, r});
+      }
+    }
+  };
+  if (L < 3 || !chord(0, L - 1)) return g;
+  struct Frame {
+    int s, t;
+  };
+  std::vector<Frame> stack{{0, L - 1}};
+  while (!stack.empty()) {
+    const auto [s, t] = stack.back();
+    Info& in = at(s, t);
+    if (in.state == kDone) {
+      stack.pop_back();
+      continue;
+    }
+    candidates(s, t, in);
+    if (in.state == kNew) {
+      in.state = kExpanded;
+      for (const Cand& c : cands) {
+        if (c.l && c.l->state == kNew) stack.push_back({s, c.q});
+        if (c.r && c.r->state == kNew) stack.push_back({c.q, t});
+      }
+      continue;
+    }
+    const auto first = static_cast<std::uint32_t>(g.splits.size());
+    for (const Cand& c : cands) {
+      if ((c.l && c.l->index < 0) || (c.r && c.r->index < 0)) continue;
+      g.splits.push_back({c.q, c.order, c.l ? c.l->index : -1, c.r ? c.r->index : -1});
+    }
+    const auto last = static_cast<std::uint32_t>(g.splits.size());
+    if (last > first) {
+      in.index = static_cast<std::int32_t>(g.chords.size());
+      g.chords.push_back({s, t, first, last});
+    }
+    in.state = kDone;
+    stack.pop_back();
+  }
+  if (at(0, L - 1).index < 0) g.chords.clear(), g.splits.clear();
+  return g;
 }
 
 }  // namespace hodt::detail

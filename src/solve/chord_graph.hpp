@@ -11,6 +11,7 @@
 // at least one split, in topological order: every split's children come before the chord.
 // So every DP over the graph is a single forward pass, and every combination of splits
 // chosen top-down from the root is an order-k triangulation of the polygon (and conversely).
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -32,6 +33,12 @@ namespace hodt::detail {
 class DiagonalOracle {
  public:
   DiagonalOracle(const std::vector<Point2>& pts, const std::vector<int>& boundary);
+  /// A free-segment oracle over `vertices` only (input indices of pts, distinct) with the
+  /// `constraints` (edges between them, pairwise non-crossing): is_diagonal(u, v) is then true
+  /// when the open segment crosses no constraint and passes through no vertex (nothing is
+  /// outside: the caller knows the segment starts inside its region).
+  DiagonalOracle(const std::vector<Point2>& pts, const std::vector<int>& vertices,
+                 const std::vector<std::array<int, 2>>& constraints);
   ~DiagonalOracle();
   DiagonalOracle(const DiagonalOracle&) = delete;
   DiagonalOracle& operator=(const DiagonalOracle&) = delete;
@@ -81,6 +88,28 @@ struct Pick {
 };
 Triangulation reconstruct(const Domain& polygon, const ChordGraph& g, int root_state,
                           const std::function<Pick(int chord, int state)>& pick);
+/// The same for the boundary walk `walk` (positions index it).
+Triangulation reconstruct(const std::vector<int>& walk, const ChordGraph& g, int root_state,
+                          const std::function<Pick(int chord, int state)>& pick);
+
+/// Equation (1) over a built graph: the best value and, per chord, the split that gives it
+/// (ties: the first). `boundary(s, t)` tells whether the triangle side between positions s and
+/// t lies on the domain's boundary (TriangleView::boundary_edge).
+struct GraphOptimum {
+  double value = 0;
+  std::vector<std::uint32_t> choice;  ///< per chord
+};
+GraphOptimum optimum_on_graph(const std::vector<Point2>& pts, const std::vector<double>& z,
+                              const std::vector<int>& walk, const ChordGraph& g, const Measure& m,
+                              const std::function<bool(int s, int t)>& boundary);
+
+/// The chord graph of a weakly simple polygon given by its boundary walk (counter-clockwise,
+/// input indices; a vertex may occur several times). Chords are position pairs; `is_chord(s,
+/// t)` decides whether positions s < t, t > s + 1, may be joined (the segment is a diagonal of
+/// the walk at those two occurrences). Splits use OrderK's third points (order <= k) at every
+/// occurrence strictly between s and t.
+ChordGraph build_walk_graph(const OrderK& ok, int k, const std::vector<int>& walk,
+                            const std::function<bool(int s, int t)>& is_chord);
 
 /// The decomposable DP (Equation (1)) over a built graph; not found when infeasible.
 SolveResult solve_on_graph(const Domain& polygon, const ChordGraph& g, const Measure& m);

@@ -24,37 +24,13 @@ namespace hodt {
 SolveResult detail::solve_on_graph(const Domain& polygon, const detail::ChordGraph& g, const Measure& m) {
   SolveResult res;
   if (!g.feasible()) return res;
-  const std::vector<Point2>& pts = polygon.points();
-  const std::vector<int>& bnd = polygon.boundary();
   const int n = g.n;
-  std::vector<double> val(g.chords.size(), 0.0);
-  std::vector<std::uint32_t> choice(g.chords.size(), 0);
-  for (std::size_t c = 0; c < g.chords.size(); ++c) {
-    const detail::Chord& ch = g.chords[c];
-    const bool root_chord = ch.s == 0 && ch.t == n - 1;
-    bool have = false;
-    double best_val = 0;
-    for (std::uint32_t i = ch.split_begin; i < ch.split_end; ++i) {
-      const detail::Split& sp = g.splits[i];
-      TriangleView v{&pts, &polygon.z(), bnd[static_cast<std::size_t>(ch.s)],
-                     bnd[static_cast<std::size_t>(sp.q)], bnd[static_cast<std::size_t>(ch.t)],
-                     sp.order, {}};
-      v.boundary_edge[0] = sp.q == ch.s + 1;
-      v.boundary_edge[1] = ch.t == sp.q + 1;
-      v.boundary_edge[2] = root_chord;
-      double x = m.cost(v);
-      if (sp.left >= 0) x = combine(m, x, val[static_cast<std::size_t>(sp.left)]);
-      if (sp.right >= 0) x = combine(m, x, val[static_cast<std::size_t>(sp.right)]);
-      if (!have || better(m, x, best_val)) {
-        have = true;
-        choice[c] = i;
-        best_val = x;
-      }
-    }
-    val[c] = best_val;
-  }
+  // A triangle side is a polygon edge when its positions are consecutive or the root's.
+  const auto boundary = [n](int s, int t) { return t == s + 1 || (s == 0 && t == n - 1); };
+  const detail::GraphOptimum opt =
+      detail::optimum_on_graph(polygon.points(), polygon.z(), polygon.boundary(), g, m, boundary);
   res.triangulation = detail::reconstruct(polygon, g, 0, [&](int c, int) {
-    return detail::Pick{choice[static_cast<std::size_t>(c)], 0, 0};
+    return detail::Pick{opt.choice[static_cast<std::size_t>(c)], 0, 0};
   });
   res.found = true;
   res.value = measure_value(m, polygon, res.triangulation);

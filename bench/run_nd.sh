@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Reproduces the non-decomposable tables of bench/RESULTS.md:  bash bench/run_nd.sh [BUILD_DIR]
+set -euo pipefail
+build=${1:-build}
+bin="$build/bench/hodt_bench_nd"
+[ -x "$bin" ] || { echo "build first: make build" >&2; exit 1; }
+echo "| n | k | measure | OrderK s | solve s | solve / min-weight solve | value | peak MB |"
+echo "|---|---|---|---|---|---|---|---|"
+for n in ${HODT_BENCH_N:-10000 100000}; do
+  for k in ${HODT_BENCH_K:-1 2 3 4 5}; do
+    if [ "$n" -le 10000 ]; then
+      "$bin" "$n" "$k" 1
+    else  # min-max-degree is O(k^2 n D log n): its own table below
+      "$bin" "$n" "$k" 1 min-weight,min-local-minima,min-max-area-ratio,max-convex-edges
+    fi
+  done
+done
+echo
+echo "min-max-degree, k = 3, growth with n:"
+echo
+echo "| n | k | measure | OrderK s | solve s | solve / min-weight solve | value | peak MB |"
+echo "|---|---|---|---|---|---|---|---|"
+for n in 1000 3000 10000 30000 100000; do "$bin" "$n" 3 1 min-weight,min-max-degree; done

@@ -1,0 +1,108 @@
+// Command-line tests of `hodt triangulate` on point sets (fixed-edge regions) and on polygons
+// with points and segments inside (Theorem 5): the binary against the library, the validity
+// of the joined result, independence from the thread count, exit 3 with the lowest order.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "cli_fixture.hpp"
+#include "hodt/domain.hpp"
+#include "hodt/io.hpp"
+#include "hodt/measure.hpp"
+#include "hodt/order_k.hpp"
+#include "hodt/solve_domain.hpp"
+#include "hodt/triangulation.hpp"
+
+using namespace hodt_cli_test;
+
+namespace {
+
+class CliDomain : public Cli {};
+
+std::vector<std::array<int, 3>> triangles_of(const json& j) {
+  std::vector<std::array<int, 3>> t;
+  for (const auto& x : j["triangles"])
+    t.push_back({x[0].get<int>(), x[1].get<int>(), x[2].get<int>()});
+  return t;
+}
+
+TEST_F(CliDomain, PointSetAgreesWithTheLibrary) {
+  const std::string file = data("cli-random-30.csv");
+  const hodt::Domain d = hodt::read_domain(file);
+  ASSERT_TRUE(d.is_point_set());
+  const hodt::OrderK ok(d.points(), 4);
+  double previous = 1e300;
+  for (const char* m : {"min-weight", "max-min-angle", "min-max-edge"})
+    for (int k = 0; k <= 4; ++k) {
+      const std::string args = "triangulate " + quote(file) + " --k " + std::to_string(k) +
+                               " --measure " + m;
+      const json j = run_json(args);
+      ASSERT_TRUE(j.is_object()) << args;
+      const hodt::DomainSolveResult lib =
+          hodt::solve_domain(d, ok, k, hodt::decomposable_measure(m));
+      ASSERT_EQ(lib.status, hodt::DomainSolveResult::Status::Found) << args;
+      EXPECT_EQ(j["value"].get<double>(), lib.result.value) << args;
+      const hodt::Triangulation t = hodt::make_triangulation(d.points(), triangles_of(j));
+      EXPECT_NO_THROW(hodt::validate_triangulation(d, t.triangles)) << args;
+      EXPECT_LE(t.max_order, k) << args;
+      EXPECT_EQ(j["max_order"], t.max_order);
+      EXPECT_EQ(t.triangles.size(), lib.result.triangulation.triangles.size());
+      if (std::string(m) == "min-weight") {
+        // A larger k allows more triangulations: never worse.
+        EXPECT_LE(j["value"].get<double>(), previous + 1e-9) << args;
+        previous = j["value"].get<double>();
+      }
+    }
+}
+
+TEST_F(CliDomain, ThreadsDoNotChangeTheResult) {
+  const std::string file = data("cli-random-30.csv");
+  const std::string base = "triangulate " + quote(file) + " --k 3 --measure min-weight";
+  const CliRun one = run(base + " --threads 1");
+  const CliRun two = run(base + " --threads 2");
+  ASSERT_EQ(one.status, 0) << one.err;
+  ASSERT_EQ(two.status, 0) << two.err;
+  EXPECT_EQ(one.out, two.out);
+}
+
+TEST_F(CliDomain, PolygonWithSegmentsAndPointsInside) {
+  const std::string file = data("interior-segments.poly");
+  const hodt::Domain d = hodt::read_domain(file);
+  for (int k = 0; k <= 3; ++k) {
+    const json j = run_json("triangulate " + quote(file) + " --k " + std::to_string(k) +
+                            " --measure min-weight");
+    ASSERT_TRUE(j.is_object());
+    const auto t = triangles_of(j);
+    EXPECT_NO_THROW(hodt::validate_triangulation(d, t)) << "k = " << k;  // segments are edges
+    std::set<std::array<int, 2>> edges;
+    for (const auto& x : t)
+      for (int i = 0; i < 3; ++i) {
+        const int a = x[static_cast<std::size_t>(i)], b = x[static_cast<std::size_t>((i + 1) % 3)];
+        edges.insert({std::min(a, b), std::max(a, b)});
+      }
+    EXPECT_TRUE(edges.count({6, 7}) && edges.count({7, 8}));
+    EXPECT_EQ(j["vertices"][0].size(), 3u);  // z kept
+  }
+}
+
+TEST_F(CliDomain, NoOrderKTriangulationNamesTheLowestOrder) {
+  const std::string file = data("cli-u-with-point.poly");
+  for (int k : {0, 2, 4}) {
+    const std::string o = out_path();
+    const CliRun r = run("triangulate " + quote(file) + " --k " + std::to_string(k) +
+                         " --measure min-weight -o " + quote(o));
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_EQ(r.err, "hodt: no order-" + std::to_string(k) + " triangulation of " + file +
+                         " exists; the lowest order with one is 5\n");
+    EXPECT_FALSE(fs::exists(o));
+  }
+  const json j = run_json("triangulate " + quote(file) + " --k 5 --measure min-max-order");
+  ASSERT_TRUE(j.is_object());
+  EXPECT_EQ(j["value"], 5);
+  EXPECT_NO_THROW(hodt::validate_triangulation(hodt::read_domain(file), triangles_of(j)));
+}
+
+}  // namespace
