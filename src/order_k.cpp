@@ -29,6 +29,18 @@
 // connected chain of such moves, so starting from the Delaunay edges every pair of order <= K
 // is met. The work is O(K) expansions per pair, O(K n) pairs.
 //
+// Evaluation on a's neighbourhood (the fast path). All pairs (a, b) of one a are evaluated in a
+// row, so the points within a few Delaunay hops of a are gathered once, breadth-first, into flat
+// arrays (coordinates relative to a), and each pencil computes its keys there, two at a time,
+// hop layer by hop layer, instead of by a graph search with a heap. It stops at the first hop
+// d >= hop(b) + 1 whose layer has no point in the closed disk of the pencil that bounds what
+// the counts need (evaluate_local gives the argument); when no d up to K + 4 (or a size cap)
+// qualifies, the graph search evaluates the pencil. The keys and their error bounds are the
+// same floating-point values either way, and the counts, triangles and orders computed from
+// them are exact, so both give the same answers; the only order-dependent output, the
+// order among third points on one circle (tied in the sweep), is left to the graph search:
+// a pencil whose sorted third points have a tie is evaluated again by it.
+//
 // Exactness. s is computed in double together with an error bound; whenever two intervals
 // overlap or an orientation is uncertain, CGAL's exact filtered predicates decide. No epsilon
 // decides anything.
@@ -68,7 +80,7 @@ struct PencilPoint {
   int w;       // internal index
 };
 
-inline double abs_(double v) { return v < 0 ? -v : v; }
+inline double abs_(double v) { return std::fabs(v); }
 
 }  // namespace
 
@@ -107,13 +119,14 @@ struct OrderK::Impl {
     return o * static_cast<int>(CGAL::side_of_oriented_circle(CP[a], CP[b], CP[x], CP[w]));
   }
   // Orientation with a floating-point filter first.
-  int orient(int i, int j, int l) const {
+  [[gnu::noinline]] int orient_exact_cold(int i, int j, int l) const { return orient_exact(i, j, l); }
+  [[gnu::always_inline]] int orient(int i, int j, int l) const {
     const Point2 &p = P[i], &q = P[j], &r = P[l];
     const double t1 = (q.x - p.x) * (r.y - p.y), t2 = (q.y - p.y) * (r.x - p.x);
     const double d = t1 - t2, e = 4e-16 * (abs_(t1) + abs_(t2));
     if (d > e) return 1;
     if (d < -e) return -1;
-    return orient_exact(i, j, l);
+    return orient_exact_cold(i, j, l);
   }
 
   void build(const std::vector<Point2>& points, int K);
@@ -268,6 +281,305 @@ static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, 
                    : std::max(keep, sd.near.size() + sd.uncertain.size());
   }
   return on_segment;
+}
+
+// The neighbourhood of a point a: every point within h Delaunay hops of a (breadth-first, so
+// local index 0 is a and the points of hop h come last), with the coordinates the pencils of
+// a use. All pencils (a, b) of a are evaluated on these arrays instead of by a graph search
+// (see evaluate_local).
+struct Local {
+  int a = -1;
+  int h = 0;                             // hops gathered
+  std::vector<int> id;                   // internal index of each local point
+  std::vector<double> X, Y;              // P[w] - P[a], rounded (as search_pencil computes it)
+  std::vector<double> PX, PY;            // P[w]
+  std::vector<int> layer_end;            // points of hop d: [layer_end[d-1], layer_end[d])
+  std::vector<int> stamp, index;         // stamp[w] == a + 1: w is local, at index[w]
+  // per-pencil scratch
+  std::vector<double> v, e;
+  std::vector<double> dcls;              // 0 left, 1 right, 2 unknown side, 3 b
+  std::vector<double> lo[2], hi[2];      // key -/+ err on side s, +infinity off side s
+  void reserve_scratch() {
+    const std::size_t need = id.size() + 2;
+    if (v.size() >= need) return;
+    const std::size_t sz = std::max<std::size_t>(64, 2 * need);
+    v.resize(sz);
+    e.resize(sz);
+    dcls.resize(sz);
+    for (int s = 0; s < 2; ++s) {
+      lo[s].resize(sz);
+      hi[s].resize(sz);
+    }
+  }
+  std::vector<PencilPoint> empty;        // frontier of a local evaluation (none needed)
+
+  explicit Local(int n) : stamp(n, 0), index(n, 0) {}
+
+  void add(const OrderK::Impl& I, int w) {
+    stamp[w] = a + 1;
+    index[w] = static_cast<int>(id.size());
+    const std::size_t j = id.size();
+    id.push_back(w);
+    const Point2 &p = I.P[w], &pa = I.P[a];
+    if (X.size() < j + 2) {  // one spare entry: the keys are computed two at a time
+      const std::size_t sz = std::max<std::size_t>(64, 2 * (j + 2));
+      X.resize(sz);
+      Y.resize(sz);
+      PX.resize(sz);
+      PY.resize(sz);
+    }
+    X[j] = p.x - pa.x;
+    Y[j] = p.y - pa.y;
+    PX[j] = p.x;
+    PY[j] = p.y;
+  }
+  void start(const OrderK::Impl& I, int a_) {
+    a = a_;
+    h = 0;
+    id.clear();
+    layer_end.assign(1, 1);
+    add(I, a);
+  }
+  // Adds hop h + 1, unless that would exceed `cap` points; false then (nothing added).
+  bool grow(const OrderK::Impl& I, std::size_t cap) {
+    const int lo = h == 0 ? 0 : layer_end[h - 1], hi = layer_end[h];
+    std::size_t extra = 0;
+    for (int j = lo; j < hi; ++j) {
+      const int w = id[j];
+      extra += static_cast<std::size_t>(I.adj_begin[w + 1] - I.adj_begin[w]);
+    }
+    if (id.size() + extra > cap) {
+      // exact check: count the new points
+      std::size_t fresh = 0;
+      std::vector<int> seen_now;
+      for (int j = lo; j < hi; ++j)
+        for (int q = I.adj_begin[id[j]]; q < I.adj_begin[id[j] + 1]; ++q) {
+          const int u = I.adj[q];
+          if (stamp[u] != a + 1 && stamp[u] != -(a + 1)) {
+            stamp[u] = -(a + 1);
+            seen_now.push_back(u);
+            ++fresh;
+          }
+        }
+      for (int u : seen_now) stamp[u] = 0;
+      if (id.size() + fresh > cap) return false;
+    }
+    for (int j = lo; j < hi; ++j)
+      for (int q = I.adj_begin[id[j]]; q < I.adj_begin[id[j] + 1]; ++q) {
+        const int u = I.adj[q];
+        if (stamp[u] != a + 1) add(I, u);
+      }
+    layer_end.push_back(static_cast<int>(id.size()));
+    ++h;
+    return true;
+  }
+  bool contains(int w) const { return stamp[w] == a + 1; }
+  // Hop of local index j.
+  int hop(int j) const {
+    int d = 0;
+    while (j >= layer_end[d]) ++d;
+    return d;
+  }
+};
+
+// Local outcome of a pencil evaluation.
+enum class LocalResult { ok, fail };
+
+// Evaluates the pencil of (a, b) on the neighbourhood L of a (b in L, hop(b) < h), giving the
+// same information as search_pencil:
+//  - near[s]: every local point of side s with a known key and key - err <= T_s, sorted by key,
+//    where T_s is the (K + 1)-th smallest key + err of side s (+infinity with fewer points);
+//  - uncertain[s]: the local points of side s whose key is unknown (nearly on the line ab);
+//  - the number of points on the open segment ab.
+// The keys and errors are computed by the very same floating-point operations as in
+// search_pencil. This is complete when no point of the last hop h lies in the closed region
+// R_s of side s: the closed disk C(T_s) of the pencil (the side-s half-plane and the closed
+// segment when T_s is infinite). R_s holds every side-s point of key <= T_s and every point of
+// the open segment; its points induce a connected subgraph of the Delaunay triangulation that
+// contains a, so a point of R_s outside L would be reached by a path in R_s leaving L through
+// a point of hop h. A point of hop h is outside R_s when it is on side s with key - err > T_s,
+// on the other side with key - err > -T_s, or on the line ab outside the closed segment; b
+// itself (in every R_s) must have hop < h. When this certificate fails the caller evaluates
+// the pencil by the graph search instead.
+// Then every side-s point that is not in near[s] or uncertain[s] has key > T_s, which is all
+// that the exact counts (PencilCounter) and the visit of the candidates rely on: a point of
+// key > T_s is inside a circle only when K + 1 points of near[s] are.
+// Keys of the local points [lo, hi) for the pencil (a, b), by the operations of search_pencil;
+// cls 2 when the side is uncertain.
+// Keys of the local points [lo, hi) for the pencil (a, b): the operations of search_pencil's
+// `meet`, two points at a time (IEEE double operations, so the values are the same); cls 2 when
+// the side is uncertain. The arrays are padded to an even length.
+using V2d = double __attribute__((vector_size(16)));
+using V2i = long long __attribute__((vector_size(16)));
+static inline V2d load2(const double* p) {
+  V2d v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+static inline void store2(double* p, V2d v) { __builtin_memcpy(p, &v, sizeof v); }
+static inline V2d vabs(V2d x) {
+  const V2i mask = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+  return reinterpret_cast<V2d>(reinterpret_cast<V2i>(x) & mask);
+}
+static void local_keys(Local& L, int lo, int hi, double bx, double by, double pbx, double pby) {
+  const double* X = L.X.data();
+  const double* Y = L.Y.data();
+  const double* PX = L.PX.data();
+  const double* PY = L.PY.data();
+  double* V = L.v.data();
+  double* E = L.e.data();
+  double* C = L.dcls.data();
+  double* LO0 = L.lo[0].data();
+  double* LO1 = L.lo[1].data();
+  double* HI0 = L.hi[0].data();
+  double* HI1 = L.hi[1].data();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const V2d vbx = {bx, bx}, vby = {by, by}, vpbx = {pbx, pbx}, vpby = {pby, pby};
+  const V2d c6 = {6e-16, 6e-16}, c4 = {4.0, 4.0}, c15 = {1e-15, 1e-15}, c300 = {1e-300, 1e-300};
+  const V2d one = {1.0, 1.0}, two = {2.0, 2.0}, zero = {0.0, 0.0}, vinf = {inf, inf};
+  const V2i vinfi = reinterpret_cast<V2i>(vinf);
+  for (int j = lo & ~1; j < hi; j += 2) {
+    const V2d wx = load2(X + j), wy = load2(Y + j);
+    const V2d t1 = vbx * wy, t2 = vby * wx;
+    const V2d D = t1 - t2;
+    const V2d eD = c6 * (vabs(t1) + vabs(t2));
+    const V2d aD = vabs(D);
+    const V2d ux = load2(PX + j) - vpbx, uy = load2(PY + j) - vpby;
+    const V2d n1 = wx * ux, n2 = wy * uy;
+    const V2d N = n1 + n2;
+    const V2d eN = c6 * (vabs(n1) + vabs(n2));
+    const V2d inv = one / aD;
+    const V2d v = N * inv;
+    const V2d av = vabs(v);
+    const V2d e = c4 * (eN + av * eD) * inv + c15 * av + c300;
+    store2(V + j, v);
+    store2(E + j, e);
+    const V2i sure = aD > two * eD, left = D > zero;
+    const V2i is0 = sure & left, is1 = sure & ~left;
+    const V2i side = (reinterpret_cast<V2i>(one) & ~left) | (reinterpret_cast<V2i>(zero) & left);
+    store2(C + j, reinterpret_cast<V2d>((side & sure) | (reinterpret_cast<V2i>(two) & ~sure)));
+    const V2i l = reinterpret_cast<V2i>(v - e), h = reinterpret_cast<V2i>(v + e);
+    store2(LO0 + j, reinterpret_cast<V2d>((l & is0) | (vinfi & ~is0)));
+    store2(LO1 + j, reinterpret_cast<V2d>((l & is1) | (vinfi & ~is1)));
+    store2(HI0 + j, reinterpret_cast<V2d>((h & is0) | (vinfi & ~is0)));
+    store2(HI1 + j, reinterpret_cast<V2d>((h & is1) | (vinfi & ~is1)));
+  }
+}
+
+// Inserts h into the sorted k smallest values t[0..k) (t[k-1] = the k-th smallest so far).
+static inline void keep_smallest(double* t, std::size_t k, double h) {
+  std::size_t i = k - 1;
+  while (i > 0 && t[i - 1] > h) {
+    t[i] = t[i - 1];
+    --i;
+  }
+  t[i] = h;
+}
+
+static LocalResult evaluate_local(const OrderK::Impl& I, Local& L, int jb, int K, Pencil& pen,
+                                  int& on_segment, std::size_t cap, int max_hops) {
+  const std::size_t keep = static_cast<std::size_t>(K) + 1;
+  const int a = L.a, b = L.id[jb];
+  const double bx = L.X[jb], by = L.Y[jb];
+  const double pbx = L.PX[jb], pby = L.PY[jb];
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double top[2][64];
+  double* tp[2] = {top[0], top[1]};
+  std::vector<double> big[2];
+  if (keep > 64) {
+    big[0].resize(keep);
+    big[1].resize(keep);
+    tp[0] = big[0].data();
+    tp[1] = big[1].data();
+  }
+  for (int s = 0; s < 2; ++s) std::fill(tp[s], tp[s] + keep, inf);
+  on_segment = 0;
+  for (int s = 0; s < 2; ++s) pen.side[s].uncertain.clear();
+  const Point2 &pa = I.P[a], &pb = I.P[b];
+  const int d0 = std::max(2, L.hop(jb) + 1);
+  int d = 0;  // hops processed
+  for (;;) {
+    if (d == L.h && (d >= max_hops || !L.grow(I, cap))) return LocalResult::fail;
+    ++d;
+    const int lo = L.layer_end[d - 1], hi = L.layer_end[d];
+    L.reserve_scratch();
+    local_keys(L, lo, hi, bx, by, pbx, pby);
+    L.dcls[jb] = 3;  // b itself
+    L.lo[0][jb] = L.lo[1][jb] = L.hi[0][jb] = L.hi[1][jb] = inf;
+    bool badB = false;  // a point of hop d on the segment or of unknown side
+    const double* C = L.dcls.data();
+    double minB[2] = {inf, inf};
+    bool hasB[2] = {false, false};
+    for (int s = 0; s < 2; ++s) {
+      const double* H = L.hi[s].data();
+      const double* LO = L.lo[s].data();
+      double* t = tp[s];
+      double thr = t[keep - 1], m = inf;
+      for (int j = lo; j < hi; ++j) {
+        if (H[j] < thr) [[unlikely]] {
+          keep_smallest(t, keep, H[j]);
+          thr = t[keep - 1];
+        }
+        m = LO[j] < m ? LO[j] : m;
+      }
+      minB[s] = m;
+    }
+    int sides[2] = {0, 0};
+    for (int j = lo; j < hi; ++j) {
+      const double cd = C[j];
+      sides[0] += cd == 0;
+      sides[1] += cd == 1;
+      if (cd == 2) [[unlikely]] {
+        const int w = L.id[j];
+        const int o = I.orient_exact(a, b, w);
+        if (o == 0) {
+          const Point2& pw = I.P[w];
+          const bool between = (pa.x != pb.x) ? ((pw.x > pa.x) != (pw.x > pb.x))
+                                              : ((pw.y > pa.y) != (pw.y > pb.y));
+          if (between) {
+            badB = true;
+            ++on_segment;
+          }
+          continue;
+        }
+        badB = true;
+        pen.side[o > 0 ? 0 : 1].uncertain.push_back({0, inf, w});
+      }
+    }
+    hasB[0] = sides[0] > 0;
+    hasB[1] = sides[1] > 0;
+    if (d < d0 || badB) continue;
+    double T[2];
+    for (int s = 0; s < 2; ++s) T[s] = tp[s][keep - 1];  // infinite with fewer than K + 1
+    bool ok = true;
+    for (int s = 0; s < 2 && ok; ++s) {
+      const int o = 1 - s;
+      // R_s holds side-s points of key <= T_s and other-side points of key <= -T_s.
+      if (hasB[s] && !(minB[s] > T[s])) ok = false;
+      if (hasB[o] && !(minB[o] > -T[s])) ok = false;
+    }
+    if (!ok) continue;
+    const int end = hi;
+    const double* V = L.v.data();
+    const double* E = L.e.data();
+    for (int s = 0; s < 2; ++s) {
+      Side& sd = pen.side[s];
+      auto& nr = sd.near;
+      nr.clear();
+      const double* LO = L.lo[s].data();
+      // (off-side entries are +infinity; an infinite T_s takes every side-s point)
+      const double t = T[s] < inf ? T[s] : std::numeric_limits<double>::max();
+      for (int j = 1; j < end; ++j) {
+        if (!(LO[j] <= t)) continue;
+        nr.push_back({V[j], E[j], L.id[j]});
+        for (std::size_t q = nr.size() - 1; q > 0 && nr[q].s < nr[q - 1].s; --q)
+          std::swap(nr[q], nr[q - 1]);
+      }
+      sd.total = sd.near.size() + sd.uncertain.size();
+      pen.frontier[s] = &L.empty;
+    }
+    return LocalResult::ok;
+  }
 }
 
 namespace {
@@ -451,7 +763,7 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
   };
   std::vector<SideTri> side_tris;
   std::vector<int> inside, breaks;
-  std::vector<double> pre_hi, suf_lo;
+  std::vector<double> pre_hi, suf_lo, opre_hi, osuf_lo;
   // Results of a's pencils, buffered to be stored sorted by b.
   struct PairResult {
     int b;
@@ -474,6 +786,12 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
     third.reserve(static_cast<std::size_t>(n) * (6 + 11 * k));
   }
 
+  // Neighbourhoods: at most K + 4 hops, gathered on demand, and at most local_cap points
+  // (a point of huge degree, e.g. the centre of many cocircular points, leaves it to the search).
+  const int local_hops = K + 4;
+  const std::size_t local_cap = 64 + 24 * static_cast<std::size_t>(K + 2) * (K + 2);
+  Local L(n);
+
   auto add_pending = [&](int u, int v) {  // v becomes a partner of u (u < v)
     auto& p = pending[u];
     if (std::find(p.begin(), p.end(), v) == p.end()) p.push_back(v);
@@ -495,16 +813,33 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
     results.clear();
     pair_third.clear();
 
+    // The neighbourhood of a, gathered once for all its pencils (grown on demand).
+    bool local_ok = local_hops > 0;
+    if (local_ok) {
+      L.start(*this, a);
+      local_ok = L.grow(*this, local_cap);
+    }
+
     for (std::size_t pi = 0; pi < partners.size(); ++pi) {
       const int b = partners[pi];
       // Points on the open segment ab are inside every circle through a and b; the edge is
       // then in no triangulation, but its circles still lead to other partners.
-      const int c0 = search_pencil(*this, a, b, K, S, pen);
+      // First on the neighbourhood of a; by the graph search when its certificate fails (see
+      // evaluate_local) or when the sweep order has ties (the order among tied third points
+      // is the search's).
+      bool local = false;
+      int c0 = 0;
+      if (local_ok && L.contains(b))
+        local = evaluate_local(*this, L, L.index[b], K, pen, c0, local_cap, local_hops) ==
+                LocalResult::ok;
+      if (!local) c0 = search_pencil(*this, a, b, K, S, pen);
+    evaluate:
       const PencilCounter pc{*this, pen, a, b};
       int side_useful[2] = {0, 0};
       breaks.clear();
       PairResult r{b, kNone, pair_third.size(), 0, 0};
-      for (int s = 0; s < 2; ++s) {
+      bool tie = false;
+      for (int s = 0; s < 2 && !tie; ++s) {
         const Side& sd = pen.side[s];
         int first_count = -1;  // count at the side's first touching point (Lemma 1)
         const Side& ot = pen.side[1 - s];
@@ -519,34 +854,44 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
         suf_lo[nn] = std::numeric_limits<double>::infinity();
         for (std::size_t j = nn; j > 0; --j)
           suf_lo[j - 1] = std::min(suf_lo[j], sd.near[j - 1].s - sd.near[j - 1].err);
+        // the same along ot.near
+        const std::size_t on = ot.near.size();
+        opre_hi.resize(on + 1);
+        osuf_lo.resize(on + 1);
+        opre_hi[0] = -std::numeric_limits<double>::infinity();
+        for (std::size_t j = 0; j < on; ++j)
+          opre_hi[j + 1] = std::max(opre_hi[j], ot.near[j].s + ot.near[j].err);
+        osuf_lo[on] = std::numeric_limits<double>::infinity();
+        for (std::size_t j = on; j > 0; --j)
+          osuf_lo[j - 1] = std::min(osuf_lo[j], ot.near[j - 1].s - ot.near[j - 1].err);
         std::size_t idx = 0;  // position of x in sd.near (fast path)
         auto visit = [&](const PencilPoint& x) {
-          inside.clear();
           int ns = -1, no = -1;
+          bool listed = false;  // the points inside are sd.near[0, ns) (else in `inside`)
           if (fast) {
-            // Keys well apart from x's: the counts are read off the sorted lists.
-            const auto& nr = sd.near;
+            // Keys well apart from x's: the counts are read off the sorted lists (a point of
+            // sd.near before idx with s + err < s(x) - err(x) is strictly inside, one after it
+            // with s - err > s(x) + err(x) is not; likewise on the other side against -s(x)).
             const std::size_t i = idx;
             if (pre_hi[i] < x.s - x.err && suf_lo[i + 1] > x.s + x.err) {
               ns = static_cast<int>(i);
-              for (std::size_t j = 0; j < i; ++j) inside.push_back(nr[j].w);
+              listed = true;
+              if (ns + c0 > K) return;
             }
-            const double t = -x.s;
-            int certain_in = 0;
-            bool unsure = false;
-            for (const auto& p : ot.near) {
-              if (p.s + p.err < t - x.err)
-                ++certain_in;
-              else if (p.s - p.err <= t + x.err)
-                unsure = true;
-            }
-            if (!unsure) no = certain_in;
           }
           if (ns < 0) {
             inside.clear();
             ns = pc.count(s, x, x.s, x.err, &inside);
+            if (ns + c0 > K) return;
           }
-          if (ns + c0 > K) return;
+          if (fast) {
+            const double t = -x.s;
+            const auto& onr = ot.near;
+            // j = number of other-side keys below t (by the approximate keys, which are sorted)
+            std::size_t j = 0;
+            while (j < on && onr[j].s < t) ++j;
+            if (opre_hi[j] < t - x.err && osuf_lo[j] > t + x.err) no = static_cast<int>(j);
+          }
           if (no < 0) no = pc.count(1 - s, x, -x.s, x.err, nullptr);
           const int order = ns + no + c0;
           if (ns == 0 && first_count < 0) first_count = order;
@@ -554,25 +899,43 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
           breaks.push_back(x.w);  // the circle through a, b, x holds at most K points
           if (c0 > 0) return;
           // Empty: no same-side point inside the circle lies in the closed triangle.
-          for (int w : inside)
-            if (s == 0 ? (orient(b, x.w, w) >= 0 && orient(x.w, a, w) >= 0)
-                       : (orient(a, x.w, w) >= 0 && orient(x.w, b, w) >= 0))
-              return;
+          auto in_triangle = [&](int w) {
+            return s == 0 ? (orient(b, x.w, w) >= 0 && orient(x.w, a, w) >= 0)
+                          : (orient(a, x.w, w) >= 0 && orient(x.w, b, w) >= 0);
+          };
+          if (listed) {
+            for (int q = 0; q < ns; ++q)
+              if (in_triangle(sd.near[q].w)) return;
+          } else {
+            for (int w : inside)
+              if (in_triangle(w)) return;
+          }
           side_tris.push_back({x, order});
         };
         side_tris.clear();
         for (idx = 0; idx < sd.near.size(); ++idx) visit(sd.near[idx]);
         for (const auto& u : sd.uncertain) visit(u);
         // Sweep order, exactly: p before q when p is strictly inside C(a, b, q).
-        std::sort(side_tris.begin(), side_tris.end(), [&](const SideTri& p, const SideTri& q) {
+        auto before = [&](const SideTri& p, const SideTri& q) {
           const PencilPoint &x = p.x, &y = q.x;
           if (!std::isinf(x.err) && !std::isinf(y.err) && abs_(x.s - y.s) > x.err + y.err)
             return x.s < y.s;
           return inside_exact(a, b, y.w, x.w) > 0;
-        });
+        };
+        std::sort(side_tris.begin(), side_tris.end(), before);
+        if (local)
+          for (std::size_t j = 1; j < side_tris.size() && !tie; ++j)
+            tie = !before(side_tris[j - 1], side_tris[j]);
         for (const auto& t : side_tris) pair_third.push_back({to_input[t.x.w], t.order});
         side_useful[s] = sd.total == 0 ? 0 : (first_count < 0 ? K + 1 : first_count);
         if (s == 0) r.left_end = pair_third.size();
+      }
+      if (tie) {
+        // Third points on one circle: their order is the one the graph search gives.
+        pair_third.resize(r.left_begin);
+        local = false;
+        c0 = search_pencil(*this, a, b, K, S, pen);
+        goto evaluate;
       }
       r.right_end = pair_third.size();
       for (int x : breaks) {
