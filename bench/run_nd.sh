@@ -8,11 +8,7 @@ echo "| n | k | measure | OrderK s | solve s | solve / min-weight solve | value 
 echo "|---|---|---|---|---|---|---|---|"
 for n in ${HODT_BENCH_N:-10000 100000}; do
   for k in ${HODT_BENCH_K:-1 2 3 4 5}; do
-    if [ "$n" -le 10000 ]; then
-      "$bin" "$n" "$k" 1
-    else  # min-max-degree is O(k^2 n D log n): its own table below
-      "$bin" "$n" "$k" 1 min-weight,min-local-minima,min-max-area-ratio,max-convex-edges
-    fi
+    "$bin" "$n" "$k" 1
   done
 done
 echo

@@ -5,7 +5,8 @@
 #   bash examples/demo.sh BUILD/hodt OUTDIR
 #
 # Terrain: writes OUTDIR/edges-k2.json (useful and fixed order-2 edges), OUTDIR/analyze-k2.json
-# (their counts) and OUTDIR/edges-k2.svg (a picture: useful edges light, fixed edges heavy). The
+# (their counts and regions), OUTDIR/edges-k2.svg (a picture: useful edges light, fixed edges
+# heavy) and OUTDIR/terrain-k2.json / .svg (the order-2 TIN of least total edge length). The
 # input, examples/data/terrain-200.xyz, is made by examples/data/make_terrain.py (fixed seed).
 # Polygon: writes OUTDIR/polygon-k2.json and OUTDIR/polygon-k2.svg (the order-2 triangulation of
 # least total edge length, triangles shaded by order) and OUTDIR/polygon-k2-angle.svg (the one
@@ -48,6 +49,12 @@ echo "  useful order-$k edges:  $edges (edges of at least one order-$k triangula
 echo "  fixed order-$k edges:   $fixed ($((100 * fixed / edges))% of the useful ones; in every order-$k triangulation)"
 echo "  useful order-$k triangles: $triangles"
 echo "  wrote $out/edges-k$k.json, $out/analyze-k$k.json, $out/edges-k$k.svg"
+# The whole terrain: its fixed order-k edges cut it into regions, each solved, joined.
+"$hodt" triangulate "$input" --k "$k" --measure min-weight -o "$out/terrain-k$k.json"
+"$hodt" triangulate "$input" --k "$k" --measure min-weight --format svg -o "$out/terrain-k$k.svg"
+tv() { sed -n 's/.*"value":\([^,]*\),.*/\1/p' <<<"$("$hodt" triangulate "$input" --k "$1" --measure min-weight)"; }
+echo "  optimal min-weight TIN: k = 0 $(LC_ALL=C printf '%.1f' "$(tv 0)"), k = $k $(LC_ALL=C printf '%.1f' "$(tv "$k")") (total edge length)"
+echo "  wrote $out/terrain-k$k.json, $out/terrain-k$k.svg"
 
 # ---- polygon: optimal order-k triangulations --------------------------------------------------
 poly="$here/data/polygon-60.poly"
