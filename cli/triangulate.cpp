@@ -273,7 +273,6 @@ struct TriangulateCmd {
       throw UsageError("triangulate: " + common.input +
                        " has holes: polygons with holes (and cycles of interior segments) are "
                        "not supported yet");
-    const int n = static_cast<int>(domain.size());
     progress.begin("OrderK (k = " + karg.text() + ")");
     const OrderK ok(domain.points(), karg.value);
     progress.end();
@@ -299,22 +298,6 @@ struct TriangulateCmd {
                        "lower --k");
     }
     SolveResult r = std::move(d.result);
-    if (!r.found) {
-      // The lowest order: the min-max-order optimum of structures of doubling order.
-      const Measure& mo = decomposable_measure("min-max-order");
-      for (int K = std::max(1, 2 * karg.value);; K = std::min(std::max(0, n - 3), 2 * K)) {
-        const OrderK big(domain.points(), K);
-        DomainSolveOptions o2 = opt;
-        o2.progress = nullptr;
-        o2.max_components = std::max<std::size_t>(opt.max_components, 64);
-        const DomainSolveResult lo = solve_domain(domain, big, K, mo, o2);
-        if (lo.result.found) {
-          r.lowest_order = lo.result.triangulation.max_order;
-          break;
-        }
-        if (K >= n - 3) break;
-      }
-    }
     return r;
   }
 

@@ -108,6 +108,7 @@ struct OrderK::Impl {
   std::vector<ThirdPoint> third;
 
   OrderKStats stats;
+  DelaunayTriangulation delaunay_out;  // the Delaunay triangulation built, in input indices
 
   // ---- exact predicates on internal indices ----
   int orient_exact(int i, int j, int l) const {
@@ -648,6 +649,31 @@ void OrderK::Impl::build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh) {
     } while (++c != done);
     adj_begin[i + 1] = static_cast<int>(adj.size());
   }
+  // The same triangulation for users, in input indices (hodt::delaunay's layout).
+  DelaunayTriangulation& D = delaunay_out;
+  D.triangles.clear();
+  D.triangles.reserve(dt.number_of_faces());
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
+    D.triangles.push_back({to_input[f->vertex(0)->info()], to_input[f->vertex(1)->info()],
+                           to_input[f->vertex(2)->info()]});
+  D.adjacency_begin.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    const int v = to_internal[i];
+    D.adjacency_begin[i + 1] = D.adjacency_begin[i] + (adj_begin[v + 1] - adj_begin[v]);
+  }
+  D.adjacency.resize(adj.size());
+  for (int i = 0; i < n; ++i) {
+    const int v = to_internal[i];
+    std::transform(adj.begin() + adj_begin[v], adj.begin() + adj_begin[v + 1],
+                   D.adjacency.begin() + D.adjacency_begin[i], [&](int w) { return to_input[w]; });
+  }
+  D.hull.clear();
+  auto c = dt.incident_vertices(dt.infinite_vertex()), done = c;
+  do {
+    D.hull.push_back(to_input[c->info()]);
+  } while (++c != done);
+  // incident_vertices of the infinite vertex turns clockwise as seen from the hull's inside.
+  std::reverse(D.hull.begin(), D.hull.end());
 }
 
 std::optional<std::size_t> OrderK::Impl::find_internal(int a, int b) const {
@@ -989,7 +1015,10 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
                 (adj_begin.size() + adj.size()) * sizeof(int) +
                 edge_begin.size() * sizeof(std::size_t) + (from.size() + to.size()) * sizeof(int) +
                 (useful.size() + cross.size()) * sizeof(Order) + is_dt.size() +
-                tri_begin.size() * sizeof(std::size_t) + third.size() * sizeof(ThirdPoint);
+                tri_begin.size() * sizeof(std::size_t) + third.size() * sizeof(ThirdPoint) +
+                delaunay_out.triangles.size() * sizeof(std::array<int, 3>) +
+                (delaunay_out.adjacency_begin.size() + delaunay_out.adjacency.size() +
+                 delaunay_out.hull.size()) * sizeof(int);
   stats.build_seconds = std::chrono::duration<double>(t2 - t0).count();
 }
 
@@ -1007,6 +1036,7 @@ std::size_t OrderK::size() const noexcept { return static_cast<std::size_t>(impl
 const std::vector<Point2>& OrderK::points() const noexcept { return impl_->input_points; }
 std::size_t OrderK::edge_count() const noexcept { return impl_->from.size(); }
 const OrderKStats& OrderK::stats() const noexcept { return impl_->stats; }
+const DelaunayTriangulation& OrderK::delaunay() const noexcept { return impl_->delaunay_out; }
 
 std::array<int, 2> OrderK::edge(std::size_t e) const {
   const int a = impl_->to_input[impl_->from[e]], b = impl_->to_input[impl_->to[e]];

@@ -78,8 +78,7 @@ struct FixedEdgePartition::Labels {
   int components = 0;
 };
 
-FixedEdgePartition::FixedEdgePartition(const OrderK& ok)
-    : FixedEdgePartition(ok, hodt::delaunay(ok.points())) {}
+FixedEdgePartition::FixedEdgePartition(const OrderK& ok) : FixedEdgePartition(ok, ok.delaunay()) {}
 
 FixedEdgePartition::FixedEdgePartition(const OrderK& ok, DelaunayTriangulation dt)
     : ok_(&ok), dt_(std::move(dt)) {

@@ -18,6 +18,7 @@
 #include <span>
 #include <vector>
 
+#include "hodt/delaunay.hpp"
 #include "hodt/predicates.hpp"
 
 namespace hodt {
@@ -96,6 +97,9 @@ class OrderK {
   std::optional<int> triangle_order(int a, int b, int c) const;
 
   const OrderKStats& stats() const noexcept;
+  /// The Delaunay triangulation the structure was built on (input indices; CGAL's choice when
+  /// points are cocircular), as hodt::delaunay gives it.
+  const DelaunayTriangulation& delaunay() const noexcept;
 
   struct Impl;  ///< opaque (keeps CGAL out of this header)
 

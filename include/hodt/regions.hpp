@@ -63,7 +63,8 @@ struct RegionFigures {
 /// OrderK, which must outlive it and stay where it is (not be moved from).
 class FixedEdgePartition {
  public:
-  /// Partitions for the points of `ok`, over their Delaunay triangulation (hodt::delaunay).
+  /// Partitions for the points of `ok`, over the Delaunay triangulation it was built on
+  /// (ok.delaunay()).
   explicit FixedEdgePartition(const OrderK& ok);
   /// The same over a given Delaunay triangulation of ok.points() (any of them, when points
   /// are cocircular); its triangles (counter-clockwise) and the size of its hull are read.

@@ -34,6 +34,10 @@ struct DomainSolveOptions {
   std::size_t max_components = 6;
   /// Worker threads for the regions (0: all cores).
   unsigned threads = 0;
+  /// When no order-k triangulation exists (a polygon with points), find the lowest order that
+  /// has one (result.lowest_order): min-max-order over OrderKs of doubling order, which may
+  /// cost much more than the solve itself.
+  bool find_lowest_order = true;
   /// Called now and then with (regions done, regions in all); may be empty.
   std::function<void(std::size_t, std::size_t)> progress;
 };

@@ -383,7 +383,10 @@ std::vector<RegionComponent> polygon_components(const Domain& d) {
   return out;
 }
 
-void fill_neighbours(Context& cx, std::vector<int> need) {
+/// The OrderK neighbours of the vertices `need`: edges of order-<=k triangles; for a point set
+/// only the useful order-k edges (a region's triangulation is part of an order-k triangulation
+/// of the whole set, so its edges are useful), which are fewer.
+void fill_neighbours(Context& cx, std::vector<int> need, bool useful_only) {
   std::sort(need.begin(), need.end());
   need.erase(std::unique(need.begin(), need.end()), need.end());
   cx.nb_vertex = need;
@@ -393,6 +396,7 @@ void fill_neighbours(Context& cx, std::vector<int> need) {
     return it != need.end() && *it == v ? static_cast<long>(it - need.begin()) : -1;
   };
   for (std::size_t e = 0; e < cx.ok.edge_count(); ++e) {
+    if (useful_only && cx.ok.useful_order(e) > cx.k) continue;
     const auto [a, b] = cx.ok.edge(e);
     if (const long i = slot(a); i >= 0) lists[static_cast<std::size_t>(i)].push_back(b);
     if (const long i = slot(b); i >= 0) lists[static_cast<std::size_t>(i)].push_back(a);
@@ -403,6 +407,8 @@ void fill_neighbours(Context& cx, std::vector<int> need) {
     cx.nb_begin.push_back(static_cast<int>(cx.nb.size()));
   }
 }
+
+int lowest_domain_order(const Domain& domain, int k, const DomainSolveOptions& options);
 
 }  // namespace
 
@@ -463,7 +469,7 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
     for (const auto& c : comps) need.push_back(highest(cx.pts, c));
   }
   if (res.status == DomainSolveResult::Status::TooManyComponents) return res;
-  fill_neighbours(cx, std::move(need));
+  fill_neighbours(cx, std::move(need), domain.is_point_set());
 
   // Solve the regions in parallel, largest first (they take longest).
   std::vector<std::size_t> order(in.size());
@@ -499,6 +505,7 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
     if (!o.found) {
       res.status = DomainSolveResult::Status::NoTriangulation;
       res.result = {};
+      if (options.find_lowest_order) res.result.lowest_order = lowest_domain_order(domain, k, options);
       return res;
     }
     t.triangles.insert(t.triangles.end(), o.triangles.begin(), o.triangles.end());
@@ -510,5 +517,26 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
   res.status = DomainSolveResult::Status::Found;
   return res;
 }
+
+namespace {
+
+/// The lowest order with a triangulation of a domain that has none of order k: the
+/// min-max-order optimum over OrderKs of doubling order (K = n - 3 has every triangle).
+int lowest_domain_order(const Domain& domain, int k, const DomainSolveOptions& options) {
+  const Measure& mo = decomposable_measure("min-max-order");
+  const int top = std::max(0, static_cast<int>(domain.size()) - 3);
+  DomainSolveOptions o = options;
+  o.progress = nullptr;
+  o.find_lowest_order = false;
+  o.max_components = std::max<std::size_t>(options.max_components, 64);
+  for (int K = std::min(top, std::max(1, 2 * k));; K = std::min(top, 2 * K)) {
+    const OrderK big(domain.points(), K);
+    const DomainSolveResult r = solve_domain(domain, big, K, mo, o);
+    if (r.result.found) return r.result.triangulation.max_order;
+    if (K >= top) throw InternalError("solve_domain: no triangulation at k = n - 3");
+  }
+}
+
+}  // namespace
 
 }  // namespace hodt
