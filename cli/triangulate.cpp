@@ -193,8 +193,12 @@ struct TriangulateCmd {
         "  Elevations (z) come from the first vertex attribute of a .poly; the SVG of a\n"
         "  measure that needs z marks the local minima (red).\n\n" +
         kFormatsHelp +
-        "This version triangulates simple polygons: a .poly whose segments form one boundary\n"
-        "cycle through all its vertices (no points, segments or holes inside).\n\n"
+        "Domains: a simple polygon (.poly); a polygon with points, segments and holes inside\n"
+        "(each face of the segments solved on its own, holes left out; the components inside\n"
+        "a face are joined to its boundary by every combination of candidate edges, at most\n"
+        "--max-components of them per face); a point set (.xyz, .node, ...: its convex hull,\n"
+        "cut by the fixed order-k edges into regions solved in parallel and joined). On the\n"
+        "last two, the decomposable measures only, and a finite k.\n\n"
         "Output (--format):\n"
         "  json  (default) {\"k\":K,\"measure\":M,\"value\":V,\"vertices\":[[x,y] or "
         "[x,y,z],...],\n"
@@ -269,10 +273,6 @@ struct TriangulateCmd {
                        " (only for simple polygons); the decomposable measures are");
     if (karg.inf)
       throw UsageError("--k inf is for simple polygons; give a finite --k for " + what);
-    if (!domain.holes().empty())
-      throw UsageError("triangulate: " + common.input +
-                       " has holes: polygons with holes (and cycles of interior segments) are "
-                       "not supported yet");
     progress.begin("OrderK (k = " + karg.text() + ")");
     const OrderK ok(domain.points(), karg.value);
     progress.end();

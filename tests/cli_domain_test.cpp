@@ -3,6 +3,7 @@
 // of the joined result, independence from the thread count, exit 3 with the lowest order.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <set>
 #include <string>
@@ -85,6 +86,25 @@ TEST_F(CliDomain, PolygonWithSegmentsAndPointsInside) {
       }
     EXPECT_TRUE(edges.count({6, 7}) && edges.count({7, 8}));
     EXPECT_EQ(j["vertices"][0].size(), 3u);  // z kept
+  }
+}
+
+TEST_F(CliDomain, HolesAreLeftOut) {
+  const std::string file = data("polygon-with-hole.poly");
+  const hodt::Domain d = hodt::read_domain(file);
+  ASSERT_EQ(d.holes().size(), 1u);
+  for (int k = 0; k <= 2; ++k) {
+    const json j = run_json("triangulate " + quote(file) + " --k " + std::to_string(k) +
+                            " --measure min-weight");
+    ASSERT_TRUE(j.is_object());
+    const auto t = triangles_of(j);
+    // A triangulation of exactly the domain: the hole (the square 4-7) uncovered.
+    EXPECT_NO_THROW(hodt::validate_triangulation(d, t)) << "k = " << k;
+    for (const auto& x : t) {
+      std::array<int, 3> s = x;
+      std::sort(s.begin(), s.end());
+      EXPECT_FALSE(s[0] >= 4 && s[2] <= 7) << "a triangle of the hole";
+    }
   }
 }
 

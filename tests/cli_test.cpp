@@ -748,8 +748,6 @@ TEST_F(Cli, TriangulateBadInputs) {
       {"triangulate " + quote(data("interior-segments.poly")) + " --k 1 --measure min-max-degree" + o,
        "hodt: error: --measure: 'min-max-degree' is not supported yet for polygons with points "
        "inside", ""},
-      {"triangulate " + quote(data("polygon-with-hole.poly")) + " --k 1 --measure min-weight" + o,
-       "hodt: error: triangulate: " + data("polygon-with-hole.poly") + " has holes", ""},
       {"triangulate " + quote(data("grid5.xyz")) + " --k 4 --measure min-weight --max-components 2" + o,
        "hodt: error: a region of " + data("grid5.xyz") + " (boundary ",
        "has 9 components inside, more than --max-components 2"},

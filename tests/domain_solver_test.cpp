@@ -4,10 +4,16 @@
 // for a larger k, the same for any thread count; integer grids (cocircular, collinear) too.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <vector>
+
+#include "hodt/error.hpp"
+#include "hodt/predicates.hpp"
 
 #include "hodt/domain.hpp"
 #include "hodt/generate.hpp"
@@ -108,3 +114,123 @@ TEST(DomainSolver, TooManyComponentsNamesTheRegion) {
 }
 
 }  // namespace
+
+// ---- inner cycles and holes (faces of the constraint graph) --------------------------------
+
+#include "reference/domain_brute_force.hpp"
+
+namespace {
+
+struct CycleCase {
+  std::vector<hodt::Point2> pts;
+  std::vector<std::pair<int, int>> segments;  // the hexagon (0..5) and the inner triangle
+  std::vector<int> boundary;
+  std::vector<std::array<int, 2>> inner;      // the triangle's segments
+};
+
+/// An integer hexagon with an inner triangle (a cycle of segments) and up to 3 more points,
+/// inside or outside the triangle: collinear and cocircular points are common.
+std::optional<CycleCase> cycle_case(std::uint64_t seed) {
+  CycleCase c;
+  c.pts = {{2, 0}, {8, 0}, {10, 5}, {8, 10}, {2, 10}, {0, 5}};
+  for (int i = 0; i < 6; ++i) {
+    c.boundary.push_back(i);
+    c.segments.emplace_back(i, (i + 1) % 6);
+  }
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ull + 7;
+  const auto next = [&](int lo, int hi) {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    return lo + static_cast<int>(x % static_cast<std::uint64_t>(hi - lo + 1));
+  };
+  for (int i = 0; i < 3; ++i) c.pts.push_back({double(next(3, 7)), double(next(3, 7))});
+  for (int i = 0; i < 3; ++i) c.inner.push_back({6 + i, 6 + (i + 1) % 3});
+  for (const auto& e : c.inner) c.segments.emplace_back(e[0], e[1]);
+  const int extra = next(0, 3);
+  for (int i = 0; i < extra; ++i) c.pts.push_back({double(next(2, 8)), double(next(2, 8))});
+  try {
+    (void)hodt::Domain::from_segments(c.pts, {}, c.segments, {});
+  } catch (const hodt::InputError&) {
+    return std::nullopt;  // duplicate, collinear triangle, point on a segment...
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(DomainSolver, InnerCyclesAgreeWithTheBruteForce) {
+  std::size_t cases = 0, with_inside = 0;
+  for (std::uint64_t seed = 1; cases < 60 && seed < 400; ++seed) {
+    const auto c = cycle_case(seed);
+    if (!c) continue;
+    const hodt::Domain d = hodt::Domain::from_segments(c->pts, {}, c->segments, {});
+    hodt::reference::BruteDomain brute(c->pts, c->boundary, c->inner);
+    const hodt::OrderK ok(d.points(), 4);
+    ++cases;
+    for (const char* name : {"min-weight", "max-min-angle", "min-max-edge"})
+      for (int k = 0; k <= 4; ++k) {
+        const auto ref = brute.optimum(hodt::reference::reference_measure(name), k);
+        const auto r = hodt::solve_domain(d, ok, k, hodt::decomposable_measure(name));
+        ASSERT_EQ(r.result.found, ref.found) << "seed " << seed << " " << name << " k " << k;
+        if (!ref.found) {
+          ASSERT_TRUE(r.result.lowest_order.has_value());
+          EXPECT_EQ(*r.result.lowest_order, brute.lowest_order()) << "seed " << seed;
+          continue;
+        }
+        EXPECT_NEAR(r.result.value, ref.value, 1e-9 * std::max(1.0, std::fabs(ref.value)))
+            << "seed " << seed << " " << name << " k " << k;
+        EXPECT_TRUE(brute.find(r.result.triangulation.triangles).has_value()) << "seed " << seed;
+        EXPECT_NO_THROW(hodt::validate_triangulation(d, r.result.triangulation.triangles));
+        if (r.regions > 1) ++with_inside;
+      }
+  }
+  EXPECT_GE(cases, 40u);
+  EXPECT_GT(with_inside, 0u);  // the inner face is its own region
+}
+
+TEST(DomainSolver, AHoleLeavesItsFaceOutAndTheRestUnchanged) {
+  std::size_t cases = 0;
+  for (std::uint64_t seed = 1; cases < 30 && seed < 400; ++seed) {
+    const auto c = cycle_case(seed);
+    if (!c) continue;
+    // The hole point: the centroid of the inner triangle (inside it, on no segment unless a
+    // point sits there: then the Domain refuses it and the case is skipped).
+    const hodt::Point2 h{(c->pts[6].x + c->pts[7].x + c->pts[8].x) / 3,
+                         (c->pts[6].y + c->pts[7].y + c->pts[8].y) / 3};
+    std::optional<hodt::Domain> holed;
+    try {
+      holed = hodt::Domain::from_segments(c->pts, {}, c->segments, {h});
+    } catch (const hodt::InputError&) {
+      continue;
+    }
+    const hodt::Domain whole = hodt::Domain::from_segments(c->pts, {}, c->segments, {});
+    const hodt::OrderK ok(whole.points(), 3);
+    ++cases;
+    for (int k = 0; k <= 3; ++k) {
+      const auto a = hodt::solve_domain(*holed, ok, k, hodt::decomposable_measure("min-max-edge"));
+      const auto b = hodt::solve_domain(whole, ok, k, hodt::decomposable_measure("min-max-edge"));
+      // Without the hole its face must be triangulated too: found there implies found here.
+      if (b.result.found) ASSERT_TRUE(a.result.found) << "seed " << seed << " k " << k;
+      if (!a.result.found || !b.result.found) continue;
+      ASSERT_NO_THROW(hodt::validate_triangulation(*holed, a.result.triangulation.triangles));
+      // The holed result is the whole result without the triangles inside the triangle cycle
+      // (the regions are solved independently).
+      std::set<std::array<int, 3>> ta, tb;
+      const auto key = [](std::array<int, 3> t) {
+        std::sort(t.begin(), t.end());
+        return t;
+      };
+      for (const auto& t : a.result.triangulation.triangles) ta.insert(key(t));
+      for (const auto& t : b.result.triangulation.triangles) {
+        const hodt::Point2 g{(c->pts[t[0]].x + c->pts[t[1]].x + c->pts[t[2]].x) / 3,
+                             (c->pts[t[0]].y + c->pts[t[1]].y + c->pts[t[2]].y) / 3};
+        const bool inside = hodt::orientation(c->pts[6], c->pts[7], g) ==
+                                hodt::orientation(c->pts[7], c->pts[8], g) &&
+                            hodt::orientation(c->pts[7], c->pts[8], g) ==
+                                hodt::orientation(c->pts[8], c->pts[6], g);
+        if (!inside) tb.insert(key(t));
+      }
+      EXPECT_EQ(ta, tb) << "seed " << seed << " k " << k;
+    }
+  }
+  EXPECT_GE(cases, 20u);
+}

@@ -1,7 +1,7 @@
 #pragma once
 /// \file solve_domain.hpp
 /// Optimal order-k triangulations of domains that are not simple polygons (Silveira & van
-/// Kreveld, Sections 5 and 6): a polygon with points and segment trees inside (Theorem 5), and
+/// Kreveld, Sections 5 and 6): a polygon with points, segments and holes inside (Theorem 5), and
 /// a whole point set, cut by its fixed order-k edges into regions that are solved one by one
 /// and joined.
 ///
@@ -60,13 +60,13 @@ struct DomainSolveResult {
 
 /// Optimal order-k triangulation of `domain` for a decomposable measure:
 ///  - a simple polygon: solve_polygon;
-///  - a polygon with interior points and interior segments forming trees (no cycle, so no
-///    holes): one region (Theorem 5);
+///  - a polygon with interior points, segments and holes: every face of the constraint graph
+///    (boundary and segments) inside the boundary and without a hole point is a region
+///    (Theorem 5 for each), the hole faces are left out;
 ///  - a point set: the regions of the fixed order-k edges of `ok`, solved independently (in
 ///    parallel) and joined; every input point is a vertex of the result.
 /// \param ok the OrderK of domain.points() with ok.max_k() >= min(k, n - 3)
-/// \throws InputError for a domain with interior cycles or holes (not supported yet), a
-///         measure needing z without z, k < 0, or an OrderK that does not fit
+/// \throws InputError for a measure needing z without z, k < 0, or an OrderK that does not fit
 DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, const Measure& m,
                                const DomainSolveOptions& options = {});
 

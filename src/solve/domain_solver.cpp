@@ -16,9 +16,15 @@
 // of connections is optimal: every order-k triangulation has, for each component, an edge from
 // u to a higher vertex (u is surrounded by its neighbours), which is one of the candidates.
 //
-// Point sets: fixed edges are in every order-k triangulation, so an order-k triangulation is
+// Polygons with points, segments and holes: every face of the constraint graph (a
+// constrained Delaunay triangulation labels them) is a region; faces with a hole point are left
+// out. Point sets: fixed edges are in every order-k triangulation, so an order-k triangulation is
 // the union of order-k triangulations of the regions, which are independent; orders count
 // every input point (the OrderK's), triangle sides on the convex hull are the domain boundary.
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -349,37 +355,121 @@ RegionOut solve_region(const Context& cx, const RegionIn& r) {
   return best;
 }
 
-/// Components of a polygon domain: interior segments (trees) and interior points.
-std::vector<RegionComponent> polygon_components(const Domain& d) {
-  const std::size_t n = d.size();
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  const auto find = [&](int v) {
-    while (parent[static_cast<std::size_t>(v)] != v) v = parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
-    return v;
-  };
-  for (const auto& [a, b] : d.segments()) {
-    const int ra = find(a), rb = find(b);
-    if (ra == rb)
-      throw InputError("triangulate: the interior segments close a cycle (at segment " +
-                       std::to_string(a) + "-" + std::to_string(b) +
-                       "): inner faces and holes are not supported yet");
-    parent[static_cast<std::size_t>(ra)] = rb;
-  }
-  std::vector<int> inner = d.interior_vertices();
-  std::sort(inner.begin(), inner.end());
-  std::vector<RegionComponent> out;
-  std::vector<int> slot(n, -1);
-  for (const int v : inner) {
-    const int r = find(v);
-    if (slot[static_cast<std::size_t>(r)] < 0) {
-      slot[static_cast<std::size_t>(r)] = static_cast<int>(out.size());
-      out.emplace_back();
+/// The faces of a polygon domain's constraint graph (the boundary and the interior segments):
+/// every face inside the boundary that holds no hole point becomes a region, with its outer
+/// walk and its components (segment pieces and points strictly inside it). A constrained
+/// Delaunay triangulation of all points labels its triangles by face (a flood across the
+/// unconstrained edges); `domain_boundary` gets the edges with the domain on one side only.
+std::vector<Region> constraint_faces(const Domain& d, std::vector<Edge>& domain_boundary) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+  using Fbc = CGAL::Constrained_triangulation_face_base_2<K>;
+  using Fb = CGAL::Triangulation_face_base_with_info_2<int, K, Fbc>;  // face label, -1 outside
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+  const auto& pts = d.points();
+  CDT cdt;
+  std::vector<std::pair<K::Point_2, int>> input;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    input.emplace_back(K::Point_2(pts[i].x, pts[i].y), static_cast<int>(i));
+  cdt.insert(input.begin(), input.end());
+  std::vector<CDT::Vertex_handle> vh(pts.size());
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    vh[static_cast<std::size_t>(v->info())] = v;
+  std::vector<Edge> cons;
+  const auto& b = d.boundary();
+  for (std::size_t i = 0; i < b.size(); ++i) cons.push_back(sorted_edge(b[i], b[(i + 1) % b.size()]));
+  for (const auto& [u, v] : d.segments()) cons.push_back(sorted_edge(u, v));
+  for (const auto& [u, v] : cons) cdt.insert_constraint(vh[static_cast<std::size_t>(u)], vh[static_cast<std::size_t>(v)]);
+  HODT_ASSERT(cdt.number_of_vertices() == pts.size());
+  // Label faces: flood fills across unconstrained edges; the outside first (label -1).
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -2;
+  const auto flood = [&](CDT::Face_handle start, int label) {
+    std::vector<CDT::Face_handle> stack{start};
+    start->info() = label;
+    while (!stack.empty()) {
+      const CDT::Face_handle f = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i) {
+        if (f->is_constrained(i)) continue;
+        const CDT::Face_handle g = f->neighbor(i);
+        if (g->info() != -2) continue;
+        g->info() = label;
+        stack.push_back(g);
+      }
     }
-    out[static_cast<std::size_t>(slot[static_cast<std::size_t>(r)])].vertices.push_back(v);
+  };
+  flood(cdt.infinite_face(), -1);
+  for (const Point2& h : d.holes()) {
+    const CDT::Face_handle f = cdt.locate(K::Point_2(h.x, h.y));
+    if (f->info() == -2) flood(f, -1);  // a hole point on a segment is rejected by Domain
   }
-  for (const auto& [a, b] : d.segments())
-    out[static_cast<std::size_t>(slot[static_cast<std::size_t>(find(a))])].edges.push_back(sorted_edge(a, b));
+  int faces = 0;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (f->info() == -2) flood(f, faces++);
+  // Per face: its constrained edges (with the face on the left, for the walk), its vertices.
+  std::vector<std::vector<std::pair<int, int>>> sides(static_cast<std::size_t>(faces));
+  std::vector<std::vector<int>> verts(static_cast<std::size_t>(faces));
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    const int label = f->info();
+    if (label < 0) continue;
+    for (int i = 0; i < 3; ++i) {
+      verts[static_cast<std::size_t>(label)].push_back(f->vertex(i)->info());
+      if (!f->is_constrained(i)) continue;
+      const int a = f->vertex(CDT::ccw(i))->info(), c = f->vertex(CDT::cw(i))->info();
+      sides[static_cast<std::size_t>(label)].emplace_back(a, c);  // a -> c has f on its left
+      if (f->neighbor(i)->info() < 0) domain_boundary.push_back(sorted_edge(a, c));
+    }
+  }
+  std::vector<Region> out;
+  for (int label = 0; label < faces; ++label) {
+    auto& vs = verts[static_cast<std::size_t>(label)];
+    std::sort(vs.begin(), vs.end());
+    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    const auto& sd = sides[static_cast<std::size_t>(label)];
+    std::vector<Edge> edges;
+    for (const auto& [a, c] : sd) edges.push_back(sorted_edge(a, c));
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    // The lowest-leftmost vertex is on the outer walk; start there, the face on the left.
+    const auto lower = [&](int x, int y) {
+      const Point2 &p = pts[static_cast<std::size_t>(x)], &q = pts[static_cast<std::size_t>(y)];
+      return p.x < q.x || (p.x == q.x && p.y < q.y);
+    };
+    const int v0 = *std::min_element(vs.begin(), vs.end(), lower);
+    const auto st = std::find_if(sd.begin(), sd.end(), [&](const auto& e) { return e.first == v0; });
+    HODT_ASSERT(st != sd.end());
+    Region r;
+    r.boundary = face_walk(pts, edges, st->first, st->second);
+    // Components: the other pieces of the face's constrained edges, and its free vertices.
+    std::vector<int> parent(vs.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto id = [&](int v) {
+      return static_cast<int>(std::lower_bound(vs.begin(), vs.end(), v) - vs.begin());
+    };
+    const auto find = [&](int x) {
+      while (parent[static_cast<std::size_t>(x)] != x)
+        x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+      return x;
+    };
+    for (const auto& e : edges) parent[static_cast<std::size_t>(find(id(e[0])))] = find(id(e[1]));
+    const int outer = find(id(v0));
+    std::vector<int> slot(vs.size(), -1);
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      const int root = find(static_cast<int>(i));
+      if (root == outer) continue;
+      if (slot[static_cast<std::size_t>(root)] < 0) {
+        slot[static_cast<std::size_t>(root)] = static_cast<int>(r.components.size());
+        r.components.emplace_back();
+      }
+      r.components[static_cast<std::size_t>(slot[static_cast<std::size_t>(root)])].vertices.push_back(vs[i]);
+    }
+    for (const auto& e : edges) {
+      const int root = find(id(e[0]));
+      if (root != outer) r.components[static_cast<std::size_t>(slot[static_cast<std::size_t>(root)])].edges.push_back(e);
+    }
+    out.push_back(std::move(r));
+  }
   return out;
 }
 
@@ -434,13 +524,9 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
                                   : DomainSolveResult::Status::NoTriangulation;
     return res;
   }
-  if (!domain.holes().empty())
-    throw InputError("triangulate: holes are not supported yet");
-
   Context cx{domain.points(), domain.z(), ok, k, m, {}, {}, {}, {}};
   // The regions to solve.
   std::vector<Region> regions;
-  std::vector<RegionComponent> poly_comps;
   std::vector<RegionIn> in;
   if (domain.is_point_set()) {
     const std::vector<int> hull = convex_hull_with_collinear(domain.points());
@@ -449,13 +535,12 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
     regions = FixedEdgePartition(ok).regions(k);
     for (const auto& r : regions) in.push_back({&r.boundary, &r.components});
   } else {
-    const auto& b = domain.boundary();
-    for (std::size_t i = 0; i < b.size(); ++i)
-      cx.domain_boundary.push_back(sorted_edge(b[i], b[(i + 1) % b.size()]));
-    poly_comps = polygon_components(domain);
-    in.push_back({&domain.boundary(), &poly_comps});
+    regions = constraint_faces(domain, cx.domain_boundary);
+    for (const auto& r : regions) in.push_back({&r.boundary, &r.components});
   }
   std::sort(cx.domain_boundary.begin(), cx.domain_boundary.end());
+  cx.domain_boundary.erase(std::unique(cx.domain_boundary.begin(), cx.domain_boundary.end()),
+                           cx.domain_boundary.end());
   res.regions = in.size();
   std::vector<int> need;
   for (std::size_t i = 0; i < in.size(); ++i) {
