@@ -247,6 +247,26 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
     for (std::size_t i = 0; i < cycle.size(); ++i) s << (i == 0 ? 'M' : 'L') << xy(cycle[i]);
     s << "Z\"/>\n";
   }
+  if (!d.is_simple_polygon()) {
+    // The rest of the domain's boundary (a point set's hull, the sides of holes): the edges of
+    // one triangle only; and the interior segments, which every triangulation keeps.
+    std::vector<std::pair<int, int>> all;
+    for (const auto& tri : t.triangles)
+      for (int e = 0; e < 3; ++e) {
+        const int a = tri[static_cast<std::size_t>(e)], b = tri[static_cast<std::size_t>((e + 1) % 3)];
+        all.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    std::sort(all.begin(), all.end());
+    s << "<path class=\"domain-boundary\" fill=\"none\" stroke=\"#111\" stroke-width=\""
+      << boundary_w << "\" stroke-linecap=\"round\" d=\"";
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const bool once = (i == 0 || all[i - 1] != all[i]) && (i + 1 == all.size() || all[i + 1] != all[i]);
+      if (once && !std::binary_search(boundary.begin(), boundary.end(), all[i]))
+        s << 'M' << xy(all[i].first) << 'L' << xy(all[i].second);
+    }
+    for (const auto& [a, b] : d.segments()) s << 'M' << xy(a) << 'L' << xy(b);
+    s << "\"/>\n";
+  }
   if (dots) {
     s << "<g fill=\"#111\">\n";
     for (std::size_t i = 0; i < n; ++i)

@@ -106,6 +106,13 @@ TEST_F(CliDomain, HolesAreLeftOut) {
       EXPECT_FALSE(s[0] >= 4 && s[2] <= 7) << "a triangle of the hole";
     }
   }
+  // The SVG draws the hole's sides with the domain's boundary.
+  const std::string svg = out_path("hole.svg");
+  ASSERT_EQ(run("triangulate " + quote(file) + " --k 1 --measure min-weight --format svg -o " +
+                quote(svg))
+                .status,
+            0);
+  EXPECT_NE(slurp(svg).find("class=\"domain-boundary\""), std::string::npos);
 }
 
 TEST_F(CliDomain, NoOrderKTriangulationNamesTheLowestOrder) {
