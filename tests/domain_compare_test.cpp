@@ -41,6 +41,7 @@
 #include "hodt/solve.hpp"
 #include "hodt/solve_domain.hpp"
 #include "hodt/triangulation.hpp"
+#include "test_util.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/domain_brute_force.hpp"
 #include "reference/polygon_brute_force.hpp"
@@ -198,15 +199,8 @@ std::string describe(const hodt::DomainSolveResult& d) {
   const auto& r = d.result;
   if (d.status == hodt::DomainSolveResult::Status::TooManyComponents) {
     s << "TooManyComponents (" << d.culprit_components << " components)";
-  } else if (d.status != hodt::DomainSolveResult::Status::Found) {
-    s << "none, lowest order " << (r.lowest_order ? std::to_string(*r.lowest_order) : "unset");
   } else {
-    s << "value " << r.value << ", triangles";
-    for (std::size_t i = 0; i < r.triangulation.triangles.size(); ++i) {
-      const auto& t = r.triangulation.triangles[i];
-      s << " (" << t[0] << "," << t[1] << "," << t[2] << ")";
-      if (i < r.triangulation.orders.size()) s << "o" << r.triangulation.orders[i];
-    }
+    s << hodt::test::describe(r);
   }
   s << " [regions " << d.regions << ", max components " << d.max_components << "]";
   return s.str();

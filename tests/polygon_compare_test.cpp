@@ -28,6 +28,7 @@
 #include "hodt/order_k.hpp"
 #include "hodt/solve.hpp"
 #include "hodt/triangulation.hpp"
+#include "test_util.hpp"
 #include "reference/polygon_brute_force.hpp"
 
 namespace {
@@ -61,21 +62,7 @@ struct Failure {
   std::string text;
 };
 
-std::string describe(const hodt::SolveResult& r) {
-  std::ostringstream s;
-  s.precision(17);
-  if (!r.found) {
-    s << "none, lowest order " << (r.lowest_order ? std::to_string(*r.lowest_order) : "unset");
-  } else {
-    s << "value " << r.value << ", triangles";
-    for (std::size_t i = 0; i < r.triangulation.triangles.size(); ++i) {
-      const auto& t = r.triangulation.triangles[i];
-      s << " (" << t[0] << "," << t[1] << "," << t[2] << ")";
-      if (i < r.triangulation.orders.size()) s << "o" << r.triangulation.orders[i];
-    }
-  }
-  return s.str();
-}
+using hodt::test::describe;
 
 std::string describe(const BruteResult& r) {
   std::ostringstream s;

@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <string>
+
 #include "hodt/error.hpp"
+#include "hodt/solve.hpp"
 
 namespace hodt::test {
 
@@ -18,6 +22,24 @@ InputError input_error(F&& f) {
   }
   ADD_FAILURE() << "no InputError thrown";
   return InputError("none");
+}
+
+/// A solver's answer on one line for failure messages: "none, lowest order L" or "value V,
+/// triangles (a,b,c)oORDER ...", with 17 significant digits.
+inline std::string describe(const SolveResult& r) {
+  std::ostringstream s;
+  s.precision(17);
+  if (!r.found) {
+    s << "none, lowest order " << (r.lowest_order ? std::to_string(*r.lowest_order) : "unset");
+  } else {
+    s << "value " << r.value << ", triangles";
+    for (std::size_t i = 0; i < r.triangulation.triangles.size(); ++i) {
+      const auto& t = r.triangulation.triangles[i];
+      s << " (" << t[0] << "," << t[1] << "," << t[2] << ")";
+      if (i < r.triangulation.orders.size()) s << "o" << r.triangulation.orders[i];
+    }
+  }
+  return s.str();
 }
 
 }  // namespace hodt::test
