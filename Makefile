@@ -36,6 +36,8 @@ bench: build
 	bash bench/run_polygon.sh $(BUILD)
 	bash bench/run_nd.sh $(BUILD)
 	bash bench/run_points.sh $(BUILD)
+	bash bench/run_triangulate.sh $(BUILD)
+	bash bench/run_nd_points.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-asan demo-out

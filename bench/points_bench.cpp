@@ -7,10 +7,12 @@
 // CPU times are process CPU seconds (std::clock: all threads); the regions are solved with
 // THREADS threads (default 1, so CPU and wall agree); the Delaunay time is CGAL's on the same
 // points, in the same run; the ratio uses CPU seconds.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <vector>
 
 #include "bench_util.hpp"
 #include "hodt/delaunay.hpp"
@@ -51,6 +53,37 @@ int main(int argc, char** argv) {
   const double tr = seconds_since(t);
   const double wr = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   const hodt::RegionFigures f = hodt::FixedEdgePartition(ok).figures(k);
+  // HODT_BENCH_BREAKDOWN=R: to stderr, the region phase's parts (CPU s, best of R runs):
+  // partition construction, regions(k), and solve_domain repeated R times (profiling aid).
+  if (const char* env = std::getenv("HODT_BENCH_BREAKDOWN")) {
+    const int reps = std::max(1, std::atoi(env));
+    double best_ctor = 1e30, best_regions = 1e30, best_solve = 1e30;
+    for (int i = 0; i < reps; ++i) {
+      t = std::clock();
+      const hodt::FixedEdgePartition part(ok);
+      best_ctor = std::min(best_ctor, seconds_since(t));
+      t = std::clock();
+      const auto regs = part.regions(k);
+      best_regions = std::min(best_regions, seconds_since(t));
+      t = std::clock();
+      const auto again = hodt::solve_domain(d, ok, k, hodt::decomposable_measure("min-weight"), opt);
+      best_solve = std::min(best_solve, seconds_since(t));
+      if (again.result.value != r.result.value) std::fprintf(stderr, "value differs\n");
+      if (i == 0 && std::getenv("HODT_BENCH_HISTOGRAM")) {  // boundary lengths (components)
+        std::vector<std::size_t> hist(66, 0);
+        std::size_t with_components = 0;
+        for (const auto& g : regs) {
+          ++hist[std::min<std::size_t>(g.boundary.size(), 65)];
+          with_components += !g.components.empty();
+        }
+        for (std::size_t L = 0; L < hist.size(); ++L)
+          if (hist[L]) std::fprintf(stderr, "walk %zu: %zu\n", L, hist[L]);
+        std::fprintf(stderr, "with components: %zu\n", with_components);
+      }
+    }
+    std::fprintf(stderr, "breakdown n=%zu k=%d: partition ctor %.3f s, regions(k) %.3f s, solve_domain %.3f s, value %.17g\n",
+                 n, k, best_ctor, best_regions, best_solve, r.result.value);
+  }
   std::printf("| %zu | %d | %.3f | %.3f | %.3f | %.3f | %.1f | %zu | %zu | %zu | %s | %.0f |\n", n,
               k, td, tk, tr, wr, (tk + tr) / td, r.regions, f.max_size, r.max_components,
               r.result.found ? "found" : "none", peak_mb());

@@ -155,7 +155,8 @@ struct CompleteCmd {
 #endif
     TriangulateInfo info{Json(r.order), std::to_string(r.order), "min-max-order",
                          static_cast<double>(r.order),
-                         std::filesystem::path(common.input).filename().string(), {}};
+                         std::filesystem::path(common.input).filename().string(), {}, {}, {},
+                         std::nullopt};
     info.title = "Lowest-order completion (order " + std::to_string(r.order) + ") of " +
                  info.input_name + " with " + std::to_string(df.pairs.size()) + " diagonals";
     info.given = df.pairs;

@@ -198,7 +198,12 @@ struct TriangulateCmd {
         "a face are joined to its boundary by every combination of candidate edges, at most\n"
         "--max-components of them per face); a point set (.xyz, .node, ...: its convex hull,\n"
         "cut by the fixed order-k edges into regions solved in parallel and joined). On the\n"
-        "last two, the decomposable measures only, and a finite k.\n\n"
+        "last two, a finite k, the decomposable measures exactly, and min-max-degree and\n"
+        "min-local-minima with a proven bound: the regions share the vertices on their sides,\n"
+        "which couples them for these two measures, so each region is solved on a relaxation\n"
+        "that bounds the optimum from below. The answer is a valid order-k triangulation with\n"
+        "its exact value; when that value is above the bound, stderr says so and the JSON has\n"
+        "\"optimal\":false and \"lower_bound\":B (the optimum lies in [B, value]).\n\n"
         "Output (--format):\n"
         "  json  (default) {\"k\":K,\"measure\":M,\"value\":V,\"vertices\":[[x,y] or "
         "[x,y,z],...],\n"
@@ -232,8 +237,9 @@ struct TriangulateCmd {
     SolveResult r;
     const int n = static_cast<int>(domain.size());
     if (!domain.is_simple_polygon()) {
-      r = solve_general(domain, m, karg, progress);
-      finish(domain, r, m, karg, progress);
+      std::optional<double> bound;
+      r = solve_general(domain, m, karg, progress, bound);
+      finish(domain, r, m, karg, progress, bound);
       return;
     }
     // No order limit for a non-decomposable measure builds the structure for k = n - 3 (every
@@ -264,13 +270,16 @@ struct TriangulateCmd {
     finish(domain, r, m, karg, progress);
   }
 
-  /// A point set or a polygon with components inside (decomposable measures).
+  /// A point set or a polygon with components inside: decomposable measures exactly,
+  /// min-max-degree and min-local-minima with a proven bound (`bound` is set when the value
+  /// is not proven optimal).
   SolveResult solve_general(const Domain& domain, const ChosenMeasure& m, const KArg& karg,
-                            Progress& progress) const {
+                            Progress& progress, std::optional<double>& bound) const {
     const std::string what = domain.is_point_set() ? "point sets" : "polygons with points inside";
-    if (!m.dec)
-      throw UsageError("--measure: '" + m.name + "' is not supported yet for " + what +
-                       " (only for simple polygons); the decomposable measures are");
+    if (!m.dec && m.name != "min-max-degree" && m.name != "min-local-minima")
+      throw UsageError("--measure: '" + m.name + "' is not supported for " + what +
+                       " (only for simple polygons); point sets and polygons with points take " +
+                       "the decomposable measures, min-max-degree and min-local-minima");
     if (karg.inf)
       throw UsageError("--k inf is for simple polygons; give a finite --k for " + what);
     progress.begin("OrderK (k = " + karg.text() + ")");
@@ -283,7 +292,8 @@ struct TriangulateCmd {
       progress.begin("regions");
       opt.progress = [&progress](std::size_t done, std::size_t all) { progress.bar(done, all); };
     }
-    DomainSolveResult d = solve_domain(domain, ok, karg.value, *m.dec, opt);
+    DomainSolveResult d = m.dec ? solve_domain(domain, ok, karg.value, *m.dec, opt)
+                                : solve_domain_nondecomposable(domain, ok, karg.value, m.name, opt);
     progress.end();
     if (d.status == DomainSolveResult::Status::TooManyComponents) {
       std::string walk;
@@ -297,12 +307,20 @@ struct TriangulateCmd {
                        " (the work grows like O(k)^components); raise --max-components or "
                        "lower --k");
     }
+    if (d.status == DomainSolveResult::Status::Found && !d.proven_optimal) {
+      bound = d.lower_bound;
+      std::cerr << "hodt: note: " << m.name << " on " << what << ": the value "
+                << exact_number(d.result.value) << " is not proven optimal; the optimum is at least "
+                << exact_number(d.lower_bound)
+                << " (the regions share vertices; see --help)\n";
+    }
     SolveResult r = std::move(d.result);
     return r;
   }
 
   void finish(const Domain& domain, const SolveResult& r, const ChosenMeasure& m,
-              const KArg& karg, Progress& progress) const {
+              const KArg& karg, Progress& progress,
+              std::optional<double> bound = std::nullopt) const {
     if (!r.found) {
       std::string lowest = r.lowest_order ? std::to_string(*r.lowest_order) : "unknown";
       throw NoTriangulationError("no order-" + karg.text() + " triangulation of " + common.input +
@@ -311,7 +329,8 @@ struct TriangulateCmd {
     check_result(domain, r, m, karg);
 
     TriangulateInfo info{karg.json(), karg.text(), m.name, r.value,
-                         std::filesystem::path(common.input).filename().string(), {}};
+                         std::filesystem::path(common.input).filename().string(), {}, {}, {},
+                         bound};
     if (m.needs_z) info.marked = local_minima(domain, r.triangulation);
     progress.begin("write");
     write_triangulation(format, common, domain, r.triangulation, info,

@@ -44,6 +44,13 @@ Json triangulation_json(const Domain& d, const Triangulation& t, const Triangula
   j["triangles"] = std::move(tris);
   j["orders"] = t.orders;
   j["max_order"] = t.max_order;
+  if (info.lower_bound) {
+    j["optimal"] = false;
+    if (count && std::fabs(*info.lower_bound) < 9e15)
+      j["lower_bound"] = static_cast<long long>(*info.lower_bound);
+    else
+      j["lower_bound"] = *info.lower_bound;
+  }
   return j;
 }
 
@@ -327,8 +334,11 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
       << info.marked.size() << ")</text>\n";
   }
   s << "<text x=\"" << margin << "\" y=\"" << ly + 34 << "\">k = " << xml_escape(info.k_text)
-    << "  \u00b7  " << xml_escape(info.measure) << " = " << xml_escape(short_number(info.value))
-    << "</text>\n";
+    << "  \u00b7  " << xml_escape(info.measure) << " = " << xml_escape(short_number(info.value));
+  if (info.lower_bound)
+    s << " (not proven optimal: optimum \u2265 " << xml_escape(short_number(*info.lower_bound))
+      << ")";
+  s << "</text>\n";
   s << "</g>\n</svg>\n";
   return s.str();
 }

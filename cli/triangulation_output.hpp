@@ -4,6 +4,7 @@
 /// .ele/.node pair, and an SVG picture with the triangles shaded by order.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct TriangulateInfo {
   std::vector<int> marked; ///< vertices the SVG marks as local minima (terrain measures)
   std::string title;       ///< the SVG's title when not the default "Optimal order-k ..."
   std::vector<std::array<int, 2>> given;  ///< edges the SVG draws as given (hodt complete)
+  /// When the solver could not prove `value` optimal: the lower bound it proved (JSON
+  /// "optimal":false, "lower_bound"; the SVG legend says "optimum >= ...").
+  std::optional<double> lower_bound;
 };
 
 /// A number written so that reading it back gives the same double (shortest such text).

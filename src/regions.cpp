@@ -78,12 +78,19 @@ struct FixedEdgePartition::Labels {
   int components = 0;
 };
 
-FixedEdgePartition::FixedEdgePartition(const OrderK& ok) : FixedEdgePartition(ok, ok.delaunay()) {}
+FixedEdgePartition::FixedEdgePartition(const OrderK& ok) : ok_(&ok) { init(); }
 
 FixedEdgePartition::FixedEdgePartition(const OrderK& ok, DelaunayTriangulation dt)
-    : ok_(&ok), dt_(std::move(dt)) {
+    : ok_(&ok), own_dt_(true), dt_(std::move(dt)) {
+  init();
+}
+
+void FixedEdgePartition::init() {
+  const OrderK& ok = *ok_;
+  const bool trusted = !own_dt_;
+  const DelaunayTriangulation& dt = delaunay();
   const int n = static_cast<int>(ok.size());
-  const auto& tri = dt_.triangles;
+  const auto& tri = dt.triangles;
   const int H = static_cast<int>(3 * tri.size());
   auto from = [&](int h) { return tri[h / 3][h % 3]; };
   auto to = [&](int h) { return tri[h / 3][(h % 3 + 1) % 3]; };
@@ -93,41 +100,56 @@ FixedEdgePartition::FixedEdgePartition(const OrderK& ok, DelaunayTriangulation d
       if (v < 0 || v >= n)
         throw std::invalid_argument("FixedEdgePartition: triangle vertex " + std::to_string(v) +
                                     " out of range");
-    if (orientation(P[t[0]], P[t[1]], P[t[2]]) != Sign::Positive)
+    if (!trusted && orientation(P[t[0]], P[t[1]], P[t[2]]) != Sign::Positive)
       throw std::invalid_argument("FixedEdgePartition: triangle (" + std::to_string(t[0]) + ", " +
                                   std::to_string(t[1]) + ", " + std::to_string(t[2]) +
                                   ") is not counter-clockwise");
   }
-  // Half-edges grouped by their first vertex, sorted by the second: twins by binary search.
-  std::vector<int> key(static_cast<std::size_t>(H));
-  for (int h = 0; h < H; ++h) key[h] = from(h);
-  Groups out(key, n);
-  for (int v = 0; v < n; ++v)
-    std::sort(out.items.begin() + out.begin[v], out.items.begin() + out.begin[v + 1],
-              [&](int g, int h) { return to(g) < to(h); });
   twin_.assign(static_cast<std::size_t>(H), -1);
+  {
+    // Half-edges grouped by their first vertex (a vertex has few): twins by a scan of the
+    // group of the second vertex, over the second vertices stored alongside.
+    std::vector<int> key(static_cast<std::size_t>(H));
+    for (int h = 0; h < H; ++h) key[h] = from(h);
+    const Groups out(key, n);
+    std::vector<int> out_to(out.items.size());
+    for (std::size_t i = 0; i < out.items.size(); ++i) out_to[i] = to(out.items[i]);
+    for (int h = 0; h < H; ++h) {
+      const int a = from(h), b = to(h);
+      if (!trusted) {
+        int count = 0;  // half-edges a -> b
+        for (int i = out.begin[a]; i < out.begin[a + 1]; ++i) count += out_to[i] == b;
+        if (count != 1)
+          throw std::invalid_argument("FixedEdgePartition: half-edge " + std::to_string(a) +
+                                      "->" + std::to_string(b) + " in two triangles");
+      }
+      if (twin_[h] >= 0) continue;
+      for (int i = out.begin[b]; i < out.begin[b + 1]; ++i)
+        if (out_to[i] == a) {
+          twin_[h] = out.items[i];
+          twin_[out.items[i]] = h;
+          break;
+        }
+    }
+  }
   ok_edge_.assign(static_cast<std::size_t>(H), 0);
   int hull_half_edges = 0;
   for (int h = 0; h < H; ++h) {
+    const int g = twin_[h];
+    if (g < 0) ++hull_half_edges;
+    if (g >= 0 && g < h) continue;  // the OrderK edge was set with the twin
     const int a = from(h), b = to(h);
-    const auto lo = out.items.begin() + out.begin[b], hi = out.items.begin() + out.begin[b + 1];
-    const auto it = std::lower_bound(lo, hi, a, [&](int g, int v) { return to(g) < v; });
-    if (it != hi && to(*it) == a) twin_[h] = *it;
-    const auto dup = std::lower_bound(out.items.begin() + out.begin[a],
-                                      out.items.begin() + out.begin[a + 1], b,
-                                      [&](int g, int v) { return to(g) < v; });
-    if (*dup != h || (dup + 1 != out.items.begin() + out.begin[a + 1] && to(dup[1]) == b))
-      throw std::invalid_argument("FixedEdgePartition: half-edge " + std::to_string(a) + "->" +
-                                  std::to_string(b) + " in two triangles");
-    if (twin_[h] < 0) ++hull_half_edges;
     const auto e = ok.find_edge(a, b);
     if (!e)
       throw std::invalid_argument("FixedEdgePartition: Delaunay edge " + std::to_string(a) + "-" +
                                   std::to_string(b) + " is not an edge of the OrderK");
-    ok_edge_[h] = *e;
+    HODT_ASSERT(*e <= UINT32_MAX);
+    ok_edge_[h] = static_cast<std::uint32_t>(*e);
+    if (g >= 0) ok_edge_[g] = ok_edge_[h];
   }
-  if (hull_half_edges != static_cast<int>(dt_.hull.size()))
+  if (hull_half_edges != static_cast<int>(dt.hull.size()))
     throw std::invalid_argument("FixedEdgePartition: not a triangulation of the convex hull");
+  if (trusted) return;  // ok's own Delaunay triangulation has every fixed edge
   // Every fixed edge of ok must be an edge of dt (it is when dt is a Delaunay triangulation).
   std::size_t fixed_in_dt = 0, fixed_in_ok = 0;
   for (int h = 0; h < H; ++h)
@@ -144,7 +166,7 @@ int FixedEdgePartition::max_k() const noexcept { return ok_->max_k(); }
 FixedEdgePartition::Labels FixedEdgePartition::label(int k) const {
   HODT_ASSERT(k >= 0 && k <= ok_->max_k());
   const int n = static_cast<int>(ok_->size());
-  const auto& tri = dt_.triangles;
+  const auto& tri = delaunay().triangles;
   const int T = static_cast<int>(tri.size());
   const int H = 3 * T;
   Labels L;
@@ -180,7 +202,7 @@ FixedEdgePartition::Labels FixedEdgePartition::label(int k) const {
 
 RegionFigures FixedEdgePartition::figures(int k) const {
   const Labels L = label(k);
-  const auto& tri = dt_.triangles;
+  const auto& tri = delaunay().triangles;
   const Groups by_region(L.region, L.regions);
   std::vector<int> seen(static_cast<std::size_t>(L.components), -1);
   RegionFigures f;
@@ -214,34 +236,21 @@ RegionFigures FixedEdgePartition::figures(int k) const {
 std::vector<Region> FixedEdgePartition::regions(int k, std::vector<int>* triangle_region) const {
   const Labels L = label(k);
   const auto& P = ok_->points();
-  const auto& tri = dt_.triangles;
-  const int n = static_cast<int>(P.size());
+  const auto& tri = delaunay().triangles;
   const int H = static_cast<int>(3 * tri.size());
   auto from = [&](int h) { return tri[h / 3][h % 3]; };
-  auto to = [&](int h) { return tri[h / 3][(h % 3 + 1) % 3]; };
 
-  // The components' vertices and fixed edges.
-  const Groups comp_vertices(L.component, L.components);
-  std::vector<std::vector<std::array<int, 2>>> comp_edges(static_cast<std::size_t>(L.components));
-  for (int h = 0; h < H; ++h)
-    if (L.fixed[h] && (twin_[h] < 0 || h < twin_[h])) {
-      const int a = from(h), b = to(h);
-      comp_edges[L.component[a]].push_back({std::min(a, b), std::max(a, b)});
-    }
-  std::vector<int> comp_lowest(static_cast<std::size_t>(L.components), -1);  // lowest-leftmost
-  for (int v = 0; v < n; ++v) {
-    int& c = comp_lowest[L.component[v]];
-    if (c < 0 || point_less(P[v], P[c])) c = v;
-  }
-
+  // The regions' triangles; per region, the components met at its corners (the outer one
+  // among them) and its lowest-leftmost vertex.
   const Groups by_region(L.region, L.regions);
   std::vector<int> seen(static_cast<std::size_t>(L.components), -1);
-  std::vector<Region> out(static_cast<std::size_t>(L.regions));
+  std::vector<int> lowest_of(static_cast<std::size_t>(L.regions), -1);
+  std::vector<int> inner_begin(static_cast<std::size_t>(L.regions) + 1, 0);  // CSR of inner
+  std::vector<int> inner;  // components met, other than the outer one
+  std::vector<int> met;
   for (int r = 0; r < L.regions; ++r) {
-    Region& R = out[r];
-    R.size = static_cast<std::size_t>(by_region.begin[r + 1] - by_region.begin[r]);
     int lowest = -1;
-    std::vector<int> met;
+    met.clear();
     for (int i = by_region.begin[r]; i < by_region.begin[r + 1]; ++i)
       for (int v : tri[by_region.items[i]]) {
         if (lowest < 0 || point_less(P[v], P[lowest])) lowest = v;
@@ -251,7 +260,45 @@ std::vector<Region> FixedEdgePartition::regions(int k, std::vector<int>* triangl
           met.push_back(c);
         }
       }
+    lowest_of[r] = lowest;
     const int outer = L.component[lowest];
+    for (int c : met)
+      if (c != outer) inner.push_back(c);
+    inner_begin[r + 1] = static_cast<int>(inner.size());
+  }
+
+  // Vertices, fixed edges and lowest-leftmost vertex of the components inside some region only
+  // (the others are not listed): `slot` numbers them.
+  std::vector<int> slot(static_cast<std::size_t>(L.components), -1);
+  int inside = 0;
+  for (int c : inner)
+    if (slot[c] < 0) slot[c] = inside++;
+  std::vector<std::vector<int>> comp_vertices(static_cast<std::size_t>(inside));
+  std::vector<std::vector<std::array<int, 2>>> comp_edges(static_cast<std::size_t>(inside));
+  std::vector<int> comp_lowest(static_cast<std::size_t>(inside), -1);
+  if (inside > 0) {
+    for (int v = 0; v < static_cast<int>(P.size()); ++v) {
+      const int c = slot[L.component[v]];
+      if (c < 0) continue;
+      comp_vertices[c].push_back(v);  // increasing
+      int& low = comp_lowest[c];
+      if (low < 0 || point_less(P[v], P[low])) low = v;
+    }
+    for (int h = 0; h < H; ++h)
+      if (L.fixed[h] && (twin_[h] < 0 || h < twin_[h])) {
+        const int a = from(h), b = tri[h / 3][(h % 3 + 1) % 3];
+        const int c = slot[L.component[a]];
+        if (c >= 0) comp_edges[c].push_back({std::min(a, b), std::max(a, b)});
+      }
+    for (auto& e : comp_edges) std::sort(e.begin(), e.end());
+  }
+
+  // The outer walks, one after the other in `walks` (region r at walk_begin[r]).
+  std::vector<int> walks;
+  walks.reserve(static_cast<std::size_t>(H) / 2 + 3 * static_cast<std::size_t>(L.regions));
+  std::vector<int> walk_begin(static_cast<std::size_t>(L.regions) + 1, 0);
+  for (int r = 0; r < L.regions; ++r) {
+    const int lowest = lowest_of[r];
     // The walk starts on a fixed half-edge of R leaving the lowest vertex.
     int start = -1;
     for (int i = by_region.begin[r]; i < by_region.begin[r + 1] && start < 0; ++i)
@@ -263,24 +310,26 @@ std::vector<Region> FixedEdgePartition::regions(int k, std::vector<int>* triangl
         }
       }
     HODT_ASSERT(start >= 0);
+    const std::size_t b0 = walks.size();
     int h = start;
     do {
-      R.boundary.push_back(from(h));
+      walks.push_back(from(h));
       int g = next_in_triangle(h);
       while (!L.fixed[g]) g = next_in_triangle(twin_[g]);
       HODT_ASSERT(L.region[g / 3] == r);
       h = g;
-      HODT_ASSERT(R.boundary.size() <= static_cast<std::size_t>(H));
+      HODT_ASSERT(walks.size() - b0 <= static_cast<std::size_t>(H));
     } while (h != start);
     // Canonical start when the lowest vertex is visited more than once: the rotation that is
     // lexicographically least by coordinates.
-    const std::size_t m = R.boundary.size();
+    const int* w = walks.data() + b0;
+    const std::size_t m = walks.size() - b0;
     std::size_t best = 0;
     for (std::size_t i = 1; i < m; ++i) {
-      if (R.boundary[i] != lowest) continue;
+      if (w[i] != lowest) continue;
       for (std::size_t s = 1; s < m; ++s) {
-        const Point2& p = P[R.boundary[(i + s) % m]];
-        const Point2& q = P[R.boundary[(best + s) % m]];
+        const Point2& p = P[w[(i + s) % m]];
+        const Point2& q = P[w[(best + s) % m]];
         if (point_less(p, q)) {
           best = i;
           break;
@@ -288,39 +337,47 @@ std::vector<Region> FixedEdgePartition::regions(int k, std::vector<int>* triangl
         if (point_less(q, p)) break;
       }
     }
-    std::rotate(R.boundary.begin(), R.boundary.begin() + static_cast<std::ptrdiff_t>(best),
-                R.boundary.end());
-    // Components strictly inside: every other component met.
-    std::vector<int> inner;
-    for (int c : met)
-      if (c != outer) inner.push_back(c);
-    std::sort(inner.begin(), inner.end(),
-              [&](int a, int b) { return point_less(P[comp_lowest[a]], P[comp_lowest[b]]); });
-    for (int c : inner) {
-      RegionComponent rc;
-      rc.vertices.assign(comp_vertices.items.begin() + comp_vertices.begin[c],
-                         comp_vertices.items.begin() + comp_vertices.begin[c + 1]);
-      rc.edges = comp_edges[c];
-      std::sort(rc.edges.begin(), rc.edges.end());
-      R.components.push_back(std::move(rc));
-    }
+    std::rotate(walks.begin() + static_cast<std::ptrdiff_t>(b0),
+                walks.begin() + static_cast<std::ptrdiff_t>(b0 + best), walks.end());
+    walk_begin[r + 1] = static_cast<int>(walks.size());
   }
 
-  // Sort by the boundary walks, point by point.
-  std::vector<int> order(out.size());
+  // Sort by the boundary walks, point by point (they start at their lowest vertex, so most
+  // comparisons end at the first points, compared from a packed copy).
+  std::vector<Point2> first_point(static_cast<std::size_t>(L.regions));
+  for (int r = 0; r < L.regions; ++r) first_point[r] = P[lowest_of[r]];
+  std::vector<int> order(static_cast<std::size_t>(L.regions));
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const auto& x = out[a].boundary;
-    const auto& y = out[b].boundary;
-    return std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(),
+    const Point2 &pa = first_point[a], &pb = first_point[b];
+    if (point_less(pa, pb)) return true;
+    if (point_less(pb, pa)) return false;
+    return std::lexicographical_compare(walks.begin() + walk_begin[a], walks.begin() + walk_begin[a + 1],
+                                        walks.begin() + walk_begin[b], walks.begin() + walk_begin[b + 1],
                                         [&](int u, int v) { return point_less(P[u], P[v]); });
   });
-  std::vector<Region> sorted;
-  sorted.reserve(out.size());
-  std::vector<int> rank(out.size());
+
+  std::vector<Region> sorted(static_cast<std::size_t>(L.regions));
+  std::vector<int> rank(static_cast<std::size_t>(L.regions));
   for (std::size_t i = 0; i < order.size(); ++i) {
-    rank[order[i]] = static_cast<int>(i);
-    sorted.push_back(std::move(out[order[i]]));
+    const int r = order[i];
+    rank[r] = static_cast<int>(i);
+    Region& R = sorted[i];
+    R.size = static_cast<std::size_t>(by_region.begin[r + 1] - by_region.begin[r]);
+    R.boundary.assign(walks.begin() + walk_begin[r], walks.begin() + walk_begin[r + 1]);
+    // Components strictly inside: every other component met, by lowest-leftmost vertex.
+    const auto first = inner.begin() + inner_begin[r], last = inner.begin() + inner_begin[r + 1];
+    if (first == last) continue;
+    std::sort(first, last, [&](int a, int b) {
+      return point_less(P[comp_lowest[slot[a]]], P[comp_lowest[slot[b]]]);
+    });
+    R.components.reserve(static_cast<std::size_t>(last - first));
+    for (auto it = first; it != last; ++it) {
+      RegionComponent rc;
+      rc.vertices = comp_vertices[slot[*it]];
+      rc.edges = comp_edges[slot[*it]];
+      R.components.push_back(std::move(rc));
+    }
   }
   if (triangle_region != nullptr) {
     triangle_region->resize(tri.size());

@@ -13,6 +13,7 @@
 #include "hodt/domain.hpp"
 #include "hodt/io.hpp"
 #include "hodt/measure.hpp"
+#include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/solve_domain.hpp"
 #include "hodt/triangulation.hpp"
@@ -57,6 +58,42 @@ TEST_F(CliDomain, PointSetAgreesWithTheLibrary) {
         previous = j["value"].get<double>();
       }
     }
+}
+
+TEST_F(CliDomain, NonDecomposableMeasuresOnATerrainPointSet) {
+  // The binary against solve_domain_nondecomposable: same value; "optimal":false and the
+  // lower bound exactly when the library cannot prove the value optimal (then also a note on
+  // stderr).
+  const std::string file = data("terrain-150.xyz");
+  const hodt::Domain d = hodt::read_domain(file);
+  ASSERT_TRUE(d.is_point_set() && d.has_z());
+  const hodt::OrderK ok(d.points(), 3);
+  std::size_t unproven = 0;
+  for (const char* m : {"min-max-degree", "min-local-minima"})
+    for (int k = 0; k <= 3; ++k) {
+      const std::string args = "triangulate " + quote(file) + " --k " + std::to_string(k) +
+                               " --measure " + m;
+      const CliRun r = run(args);
+      ASSERT_EQ(r.status, 0) << args << ": " << r.err;
+      const json j = json::parse(r.out);
+      const hodt::DomainSolveResult lib = hodt::solve_domain_nondecomposable(d, ok, k, m);
+      ASSERT_EQ(lib.status, hodt::DomainSolveResult::Status::Found) << args;
+      EXPECT_EQ(j["value"].get<double>(), lib.result.value) << args;
+      const hodt::Triangulation t = hodt::make_triangulation(d.points(), triangles_of(j));
+      EXPECT_NO_THROW(hodt::validate_triangulation(d, t.triangles)) << args;
+      EXPECT_LE(t.max_order, k) << args;
+      EXPECT_EQ(j.contains("optimal"), !lib.proven_optimal) << args;
+      EXPECT_EQ(j.contains("lower_bound"), !lib.proven_optimal) << args;
+      EXPECT_EQ(Contains(r.err, "is not proven optimal"), !lib.proven_optimal) << args;
+      if (!lib.proven_optimal) {
+        ++unproven;
+        EXPECT_EQ(j["optimal"], false) << args;
+        EXPECT_EQ(j["lower_bound"].get<double>(), lib.lower_bound) << args;
+        EXPECT_LT(lib.lower_bound, lib.result.value) << args;
+      }
+    }
+  EXPECT_GT(unproven, 0u) << "this file has unproven cases (the JSON fields are tested)";
+  EXPECT_LT(unproven, 8u);
 }
 
 TEST_F(CliDomain, ThreadsDoNotChangeTheResult) {

@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "hodt/delaunay.hpp"
@@ -64,7 +65,7 @@ struct RegionFigures {
 class FixedEdgePartition {
  public:
   /// Partitions for the points of `ok`, over the Delaunay triangulation it was built on
-  /// (ok.delaunay()).
+  /// (ok.delaunay(), read in place: not copied, not re-validated).
   explicit FixedEdgePartition(const OrderK& ok);
   /// The same over a given Delaunay triangulation of ok.points() (any of them, when points
   /// are cocircular); its triangles (counter-clockwise) and the size of its hull are read.
@@ -73,8 +74,9 @@ class FixedEdgePartition {
   FixedEdgePartition(const OrderK& ok, DelaunayTriangulation dt);
 
   int max_k() const noexcept;
-  /// The Delaunay triangulation the sizes count.
-  const DelaunayTriangulation& delaunay() const noexcept { return dt_; }
+  /// The Delaunay triangulation the sizes count (ok.delaunay() itself for the first
+  /// constructor).
+  const DelaunayTriangulation& delaunay() const noexcept { return own_dt_ ? dt_ : ok_->delaunay(); }
 
   /// The regions of the fixed order-k edges, sorted by their boundary walks (compared point
   /// by point, lexicographically by coordinates: an order independent of the input order).
@@ -88,11 +90,16 @@ class FixedEdgePartition {
  private:
   struct Labels;  // region of each triangle, component of each vertex
   Labels label(int k) const;
+  /// Twins and OrderK edges of the half-edges. Without own_dt_ the triangulation is
+  /// ok.delaunay() (valid by construction, its adjacency too): only the checks that cost
+  /// nothing are made.
+  void init();
 
   const OrderK* ok_;
-  DelaunayTriangulation dt_;
+  bool own_dt_ = false;         // dt_ holds the triangulation, else it is ok_->delaunay()
+  DelaunayTriangulation dt_;    // empty unless own_dt_
   std::vector<int> twin_;              // half-edge 3t + i (tri[i] -> tri[i+1]); -1 on the hull
-  std::vector<std::size_t> ok_edge_;   // OrderK edge of each half-edge
+  std::vector<std::uint32_t> ok_edge_;  // OrderK edge of each half-edge
 };
 
 /// The figures of a list of regions.

@@ -53,6 +53,11 @@ struct DomainSolveResult {
   SolveResult result;
   std::size_t regions = 0;         ///< regions solved (1 for a polygon with components)
   std::size_t max_components = 0;  ///< most components inside one region
+  /// Found: a proven lower bound on the optimum. Equal to result.value except for the
+  /// non-decomposable measures on domains with several regions (solve_domain_nondecomposable).
+  double lower_bound = 0;
+  /// Found: result.value is the optimum (always, except as said for lower_bound).
+  bool proven_optimal = true;
   /// TooManyComponents: the region's outer boundary walk (input indices) and its count.
   std::vector<int> culprit_boundary;
   std::size_t culprit_components = 0;
@@ -69,5 +74,27 @@ struct DomainSolveResult {
 /// \throws InputError for a measure needing z without z, k < 0, or an OrderK that does not fit
 DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, const Measure& m,
                                const DomainSolveOptions& options = {});
+
+/// The non-decomposable measures `min-max-degree` and `min-local-minima` on any domain (a
+/// simple polygon: solve_polygon_by_name, exact; any other measure only there).
+///
+/// Regions share the vertices on their sides, and both measures couple the regions through
+/// them (a vertex's degree sums over its regions; it is a minimum only if it is one in each),
+/// so the regions cannot be optimised one by one. Each region (each combination of
+/// connections) is solved by the DP of Theorem 2 or 3 on a relaxation, per occurrence of a
+/// vertex on the region's boundary walk, which gives a proven lower bound:
+///  - min-max-degree: the least D with every occurrence of degree <= D, maximised over the
+///    regions, and the number of fixed edges (region sides, segments) at any vertex;
+///  - min-local-minima: the fewest minima among the vertices that occur once in one region,
+///    summed over the regions, plus the shared vertices that are minima in every
+///    triangulation (every OrderK or fixed edge at them goes up).
+/// result is the joined triangulation of those DPs (for minima the better of it and the one
+/// whose regions count every occurrence), result.value its exact value, lower_bound the bound,
+/// and proven_optimal says whether they meet (then result is optimal).
+/// \throws InputError for an unknown measure, a measure needing z without z, k < 0, an OrderK
+///         that does not fit, or a pair measure on a domain that is not a simple polygon
+DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const OrderK& ok, int k,
+                                               const std::string& measure,
+                                               const DomainSolveOptions& options = {});
 
 }  // namespace hodt

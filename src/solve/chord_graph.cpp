@@ -319,6 +319,11 @@ GraphOptimum optimum_on_graph(const std::vector<Point2>& pts, const std::vector<
   return out;
 }
 
+bool& force_walk_graph() {
+  static bool force = false;
+  return force;
+}
+
 ChordGraph build_walk_graph(const OrderK& ok, int k, const std::vector<int>& walk,
                             const std::function<bool(int s, int t)>& is_chord) {
   const int L = static_cast<int>(walk.size());

@@ -30,6 +30,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <climits>
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -40,6 +41,9 @@
 #include <vector>
 
 #include "chord_graph.hpp"
+#include "orient_filter.hpp"
+#include "nd_walk.hpp"
+#include "hodt/nondecomposable.hpp"
 #include "hodt/error.hpp"
 #include "hodt/regions.hpp"
 #include "hodt/solve_domain.hpp"
@@ -51,6 +55,11 @@ namespace {
 using Edge = std::array<int, 2>;
 
 Edge sorted_edge(int a, int b) { return a < b ? Edge{a, b} : Edge{b, a}; }
+
+/// hodt::orientation, with its floating-point filter inlined (orient_filter.hpp; exact).
+inline Sign orient(const Point2& a, const Point2& b, const Point2& c) {
+  return detail::orientation_filtered(a, b, c);
+}
 
 /// a is higher than b: larger y, then larger x.
 bool higher(const Point2& a, const Point2& b) { return a.y > b.y || (a.y == b.y && a.x > b.x); }
@@ -65,10 +74,10 @@ bool same_ray(const Point2& v, const Point2& a, const Point2& b) {
 /// (interior on the left: counter-clockwise from the ray v->x to the ray v->p). `tip`: p and x
 /// are the same vertex (v ends an edge dangling into the interior: all but that ray).
 bool inside_angle(const Point2& v, const Point2& p, const Point2& x, bool tip, const Point2& d) {
-  const Sign ox = orientation(v, x, d);
+  const Sign ox = orient(v, x, d);
   if (tip) return !(ox == Sign::Zero && same_ray(v, x, d));
-  const Sign turn = orientation(v, x, p);
-  const Sign op = orientation(v, p, d);
+  const Sign turn = orient(v, x, p);
+  const Sign op = orient(v, p, d);
   if (turn == Sign::Positive) return ox == Sign::Positive && op == Sign::Negative;
   if (turn == Sign::Negative) return ox == Sign::Positive || op == Sign::Negative;
   // p, v, x collinear, p opposite x (a straight angle): the left half-plane of v->x.
@@ -80,7 +89,7 @@ bool ccw_before(const Point2& o, const Point2& a, const Point2& b) {
   const bool ha = a.y > o.y || (a.y == o.y && a.x > o.x);
   const bool hb = b.y > o.y || (b.y == o.y && b.x > o.x);
   if (ha != hb) return ha;
-  return orientation(o, a, b) == Sign::Positive;
+  return orient(o, a, b) == Sign::Positive;
 }
 
 /// The walk around the face of the planar graph `edges` that has the directed edge
@@ -152,14 +161,14 @@ class WalkChords {
     if (oracle_) return oracle_->is_diagonal(a, b);
     if (std::binary_search(edges_.begin(), edges_.end(), sorted_edge(a, b))) return false;
     for (const int w : verts_)
-      if (w != a && w != b && orientation(P(a), P(b), P(w)) == Sign::Zero &&
+      if (w != a && w != b && orient(P(a), P(b), P(w)) == Sign::Zero &&
           on_segment(P(a), P(b), P(w)))
         return false;
     for (const auto& [u, v] : edges_) {
       if (u == a || u == b || v == a || v == b) continue;
-      const Sign o1 = orientation(P(a), P(b), P(u)), o2 = orientation(P(a), P(b), P(v));
+      const Sign o1 = orient(P(a), P(b), P(u)), o2 = orient(P(a), P(b), P(v));
       if (o1 == Sign::Zero || o2 == Sign::Zero || o1 == o2) continue;
-      const Sign o3 = orientation(P(u), P(v), P(a)), o4 = orientation(P(u), P(v), P(b));
+      const Sign o3 = orient(P(u), P(v), P(a)), o4 = orient(P(u), P(v), P(b));
       if (o3 != Sign::Zero && o4 != Sign::Zero && o3 != o4) return false;
     }
     return true;
@@ -178,6 +187,7 @@ class WalkChords {
 struct RegionIn {
   const std::vector<int>* boundary;
   const std::vector<RegionComponent>* components;
+  int id = -1;  // index among the domain's regions
 };
 
 struct RegionOut {
@@ -185,16 +195,43 @@ struct RegionOut {
   double value = 0;
   std::vector<std::array<int, 3>> triangles;
   std::vector<int> orders;
+  // Degree lower-bound mode: per shared vertex of the region (sorted), the fewest diagonals
+  // at it over the region's triangulations (0 where it is repeated in a walk).
+  std::vector<std::pair<int, int>> min_diagonals;
+  // Degree mode: per vertex with diagonals in the returned triangulation, how many (sorted).
+  std::vector<std::pair<int, int>> used_diagonals;
 };
 
 /// Shared, read-only context of one solve_domain call.
 struct Context {
+  Context(const std::vector<Point2>& p, const std::vector<double>& zz, const OrderK& o, int kk,
+          const Measure& mm)
+      : pts(p), z(zz), ok(o), k(kk), m(mm) {}
   const std::vector<Point2>& pts;
   const std::vector<double>& z;
   const OrderK& ok;
   int k;
   const Measure& m;
   std::vector<Edge> domain_boundary;  // sorted: triangle sides on the domain's boundary
+  // Non-decomposable measures (solve_domain_nondecomposable): the per-occurrence DPs of
+  // nd_walk.hpp replace Equation (1) and a region's value is the DP's. Minima: vertices in
+  // more than one region (`shared`) and vertices repeated in a walk are not counted in the
+  // lower-bound mode, all occurrences are in the upper-bound mode.
+  // Minima: a shared vertex with exactly one region that can give it a lower neighbour is
+  // decided there alone, so that region counts it (owner, -1 for none). Degree: with caps,
+  // the most diagonals a region may put at each of its shared vertices (per region, sorted).
+  // DegreeProbe: with the budgets as caps (relaxed: an occurrence may take all of its vertex's
+  // budget its other occurrences do not need) and degree_bound everywhere, is the region
+  // feasible, and how few diagonals must each vertex then get (min_diagonals)?
+  // MinimaGiven: one region re-solved with the rest fixed: an occurrence counts unless its
+  // vertex already has a neighbour at most as high outside the region (`given`, per vertex).
+  enum class Nd { None, MinimaLower, MinimaUpper, MinimaGiven, Degree, DegreeProbe } nd = Nd::None;
+  const std::vector<char>* given = nullptr;
+  int degree_bound = 0;
+  const std::vector<char>* shared = nullptr;  // per input vertex
+  const std::vector<int>* owner = nullptr;    // per input vertex
+  const std::vector<std::vector<std::pair<int, int>>>* diagonal_caps = nullptr;  // per region
+  const std::vector<Edge>* fixed_edges = nullptr;  // sorted: edges every triangulation has
   // OrderK neighbours of the vertices that are the highest of some component (CSR).
   std::vector<int> nb_vertex, nb_begin, nb;
 
@@ -216,8 +253,185 @@ int highest(const std::vector<Point2>& pts, const RegionComponent& c) {
   return u;
 }
 
+/// Walks up to this length are solved by solve_small_walk (the dense table and the edge scan
+/// of WalkChords); longer ones through build_walk_graph.
+constexpr std::size_t kSmallWalk = 48;
+
+/// Per-thread scratch of solve_small_walk: one cell per position pair (s, t), row-major.
+struct SmallWalkCell {
+  std::int8_t state;  // 0 unknown, 1 no triangulation (or not a usable chord), 2 solved
+  std::int8_t side;   // cx.on_boundary(walk[s], walk[t]): -1 not asked yet, else 0 or 1
+  int q, order;       // the best split
+  double value;
+};
+
+/// The result of solve_walk for a walk of at most kSmallWalk positions, in one pass without
+/// building the chord graph: the same chords (WalkChords' test, evaluated on the walk directly:
+/// the deduplicated edge and vertex lists of WalkChords give the same answers), the same
+/// splits in the same order (OrderK's third points of order <= k, each at its occurrences
+/// strictly between s and t, by position), the same values (cost, then the left, then the right
+/// child combined) and ties broken the same way (the first best split); the triangles are
+/// listed in the order of detail::reconstruct (a chord's triangle, then its left sub-chord's,
+/// then its right one's).
+RegionOut solve_small_walk(const Context& cx, const std::vector<int>& walk) {
+  const int L = static_cast<int>(walk.size());
+  HODT_ASSERT(L >= 3 && static_cast<std::size_t>(L) <= kSmallWalk);
+  // Per-thread scratch; a nested call on the same thread (a measure that runs parallel work
+  // may let this worker take another region meanwhile) gets its own.
+  thread_local std::vector<SmallWalkCell> shared_cells;
+  thread_local std::vector<Sign> shared_side_of;
+  thread_local bool in_use = false;
+  std::vector<SmallWalkCell> own_cells;
+  std::vector<Sign> own_side_of;
+  const bool nested = in_use;
+  std::vector<SmallWalkCell>& cells = nested ? own_cells : shared_cells;
+  std::vector<Sign>& side_of = nested ? own_side_of : shared_side_of;  // of walk vertices w.r.t. a chord
+  in_use = true;
+  struct Release {
+    bool nested;
+    ~Release() {
+      if (!nested) in_use = false;
+    }
+  } release{nested};
+  cells.assign(static_cast<std::size_t>(L) * static_cast<std::size_t>(L), SmallWalkCell{0, -1, 0, 0, 0.0});
+  side_of.resize(static_cast<std::size_t>(L));
+  const auto cell = [&](int s, int t) -> SmallWalkCell& {
+    return cells[static_cast<std::size_t>(s) * static_cast<std::size_t>(L) + static_cast<std::size_t>(t)];
+  };
+  const auto P = [&](int v) -> const Point2& { return cx.pts[static_cast<std::size_t>(v)]; };
+  const auto W = [&](int i) { return walk[static_cast<std::size_t>((i + L) % L)]; };
+  // cx.on_boundary between the vertices at positions s < t, asked once per pair.
+  const auto on_boundary = [&](int s, int t) {
+    std::int8_t& b = cell(s, t).side;
+    if (b < 0) b = cx.on_boundary(walk[static_cast<std::size_t>(s)], walk[static_cast<std::size_t>(t)]) ? 1 : 0;
+    return b == 1;
+  };
+  // WalkChords::operator() for a short walk (the scan), on the walk's own edges and vertices.
+  const auto is_chord = [&](int s, int t) {
+    const int a = walk[static_cast<std::size_t>(s)], b = walk[static_cast<std::size_t>(t)];
+    if (!inside_angle(P(a), P(W(s - 1)), P(W(s + 1)), W(s - 1) == W(s + 1), P(b))) return false;
+    if (!inside_angle(P(b), P(W(t - 1)), P(W(t + 1)), W(t - 1) == W(t + 1), P(a))) return false;
+    const Edge ab = sorted_edge(a, b);
+    for (int i = 0, j = 1; i < L; ++i, j = j + 1 == L ? 0 : j + 1)
+      if (sorted_edge(walk[static_cast<std::size_t>(i)], walk[static_cast<std::size_t>(j)]) == ab)
+        return false;  // a walk edge
+    // Through a vertex of the walk?
+    for (int i = 0; i < L; ++i) {
+      const int w = walk[static_cast<std::size_t>(i)];
+      if (w == a || w == b) continue;
+      const Sign o = orient(P(a), P(b), P(w));
+      side_of[static_cast<std::size_t>(i)] = o;
+      if (o == Sign::Zero && on_segment(P(a), P(b), P(w))) return false;
+    }
+    // Crossing a walk edge (u, v) that touches neither end?
+    for (int i = 0; i < L; ++i) {
+      const int j = i + 1 == L ? 0 : i + 1;
+      const int u = walk[static_cast<std::size_t>(i)], v = walk[static_cast<std::size_t>(j)];
+      if (u == a || u == b || v == a || v == b) continue;
+      const Sign o1 = side_of[static_cast<std::size_t>(i)], o2 = side_of[static_cast<std::size_t>(j)];
+      if (o1 == Sign::Zero || o2 == Sign::Zero || o1 == o2) continue;
+      const Sign o3 = orient(P(u), P(v), P(a)), o4 = orient(P(u), P(v), P(b));
+      if (o3 != Sign::Zero && o4 != Sign::Zero && o3 != o4) return false;
+    }
+    return true;
+  };
+  // Best triangulation of the sub-polygon of chord (s, t), t > s + 1; false when it has none
+  // (or (s, t) is not a usable chord). Depth at most L.
+  const auto solve = [&](const auto& self, int s, int t) -> bool {
+    SmallWalkCell& c = cell(s, t);
+    if (c.state != 0) return c.state == 2;
+    c.state = 1;
+    const int a = walk[static_cast<std::size_t>(s)], b = walk[static_cast<std::size_t>(t)];
+    if (a == b) return false;
+    const auto e = cx.ok.find_edge(a, b);
+    if (!e) return false;
+    // The sub-polygon lies right of a -> b: side 1 of edge (min, max) when a is its first end
+    // (OrderK::edge lists the smaller index first). Its third points are fetched before the
+    // chord test, which hides the memory latency behind the test's arithmetic.
+    const int side = a < b ? 1 : 0;
+    const std::span<const ThirdPoint> third = cx.ok.third_points(*e, side);
+    if (!third.empty()) __builtin_prefetch(third.data());
+    if (!(s == 0 && t == L - 1) && !is_chord(s, t)) return false;
+    const bool ab_boundary = on_boundary(s, t);
+    bool have = false;
+    double best = 0;
+    int best_q = 0, best_order = 0;
+    for (const ThirdPoint& tp : third) {
+      if (tp.order > cx.k) continue;
+      for (int q = s + 1; q < t; ++q) {
+        if (walk[static_cast<std::size_t>(q)] != tp.c) continue;
+        if (q != s + 1 && !self(self, s, q)) continue;
+        if (t != q + 1 && !self(self, q, t)) continue;
+        TriangleView v{&cx.pts, &cx.z, a, tp.c, b, tp.order,
+                       {on_boundary(s, q), on_boundary(q, t), ab_boundary}};
+        double x = cx.m.cost(v);
+        if (q != s + 1) x = combine(cx.m, x, cell(s, q).value);
+        if (t != q + 1) x = combine(cx.m, x, cell(q, t).value);
+        if (!have || better(cx.m, x, best)) {
+          have = true;
+          best = x;
+          best_q = q;
+          best_order = tp.order;
+        }
+      }
+    }
+    if (!have) return false;
+    SmallWalkCell& d = cell(s, t);
+    d.state = 2;
+    d.q = best_q;
+    d.order = best_order;
+    d.value = best;
+    return true;
+  };
+  RegionOut out;
+  if (!solve(solve, 0, L - 1)) return out;
+  out.found = true;
+  out.value = cell(0, L - 1).value;
+  out.triangles.reserve(static_cast<std::size_t>(L - 2));
+  out.orders.reserve(static_cast<std::size_t>(L - 2));
+  // Pre-order: a chord's triangle, then its left sub-chord, then its right one.
+  const auto emit = [&](const auto& self, int s, int t) -> void {
+    const SmallWalkCell& c = cell(s, t);
+    out.triangles.push_back({walk[static_cast<std::size_t>(s)], walk[static_cast<std::size_t>(c.q)],
+                             walk[static_cast<std::size_t>(t)]});
+    out.orders.push_back(c.order);
+    const int q = c.q;
+    if (q != s + 1) self(self, s, q);
+    if (t != q + 1) self(self, q, t);
+  };
+  emit(emit, 0, L - 1);
+  return out;
+}
+
+/// measure_value(cx.m, domain, t) of the joined triangulation, bitwise equal: the same costs
+/// folded in the same triangle order. For a point set the edges on exactly one triangle of a
+/// triangulation of its convex hull are the hull's sides between consecutive hull points,
+/// `cx.domain_boundary`, so the boundary flags need no edge sort; other domains go through
+/// measure_value.
+double joined_value(const Context& cx, const Domain& domain, const Triangulation& t) {
+  if (!domain.is_point_set() || t.triangles.empty() || t.orders.size() != t.triangles.size() ||
+      &cx.pts != &domain.points() || &cx.z != &domain.z())
+    return measure_value(cx.m, domain, t);
+  // An edge of cx.domain_boundary joins two of its vertices: the others need no search.
+  std::vector<char> on_hull(cx.pts.size(), 0);
+  for (const Edge& e : cx.domain_boundary) on_hull[static_cast<std::size_t>(e[0])] = on_hull[static_cast<std::size_t>(e[1])] = 1;
+  double value = 0;
+  for (std::size_t i = 0; i < t.triangles.size(); ++i) {
+    const auto& tr = t.triangles[i];
+    TriangleView v{&cx.pts, &cx.z, tr[0], tr[1], tr[2], t.orders[i], {}};
+    for (int e = 0; e < 3; ++e) {
+      const int a = tr[static_cast<std::size_t>(e)], b = tr[static_cast<std::size_t>((e + 1) % 3)];
+      v.boundary_edge[e] = on_hull[static_cast<std::size_t>(a)] && on_hull[static_cast<std::size_t>(b)] && cx.on_boundary(a, b);
+    }
+    const double c = cx.m.cost(v);
+    value = i == 0 ? c : combine(cx.m, value, c);
+  }
+  return value;
+}
+
 /// Best triangulation of one walk, or not found.
 RegionOut solve_walk(const Context& cx, const std::vector<int>& walk) {
+  if (walk.size() <= kSmallWalk && !detail::force_walk_graph()) return solve_small_walk(cx, walk);
   RegionOut out;
   const WalkChords chords(cx.pts, walk);
   const detail::ChordGraph g =
@@ -237,6 +451,194 @@ RegionOut solve_walk(const Context& cx, const std::vector<int>& walk) {
   return out;
 }
 
+/// The non-decomposable DPs over one walk of region `region` (see Context::nd).
+RegionOut solve_walk_nd(const Context& cx, const std::vector<int>& walk, int region) {
+  RegionOut out;
+  const WalkChords chords(cx.pts, walk);
+  const detail::ChordGraph g =
+      detail::build_walk_graph(cx.ok, cx.k, walk, [&](int s, int t) { return chords(s, t); });
+  if (!g.feasible()) return out;
+  const auto shared = [&](int v) { return (*cx.shared)[static_cast<std::size_t>(v)] != 0; };
+  detail::WalkNdResult w;
+  if (cx.nd == Context::Nd::Degree || cx.nd == Context::Nd::DegreeProbe) {
+    // Per vertex of the walk: its positions, and its connection edges (walk edges that are not
+    // fixed: the region's diagonals that the combination of connections chose).
+    const std::size_t L = walk.size();
+    std::vector<std::pair<int, int>> at;  // (vertex, position)
+    for (std::size_t p = 0; p < L; ++p) at.emplace_back(walk[p], static_cast<int>(p));
+    std::sort(at.begin(), at.end());
+    std::vector<Edge> conn;
+    for (std::size_t p = 0; p < L; ++p) {
+      const Edge e = sorted_edge(walk[p], walk[(p + 1) % L]);
+      if (!std::binary_search(cx.fixed_edges->begin(), cx.fixed_edges->end(), e)) conn.push_back(e);
+    }
+    std::sort(conn.begin(), conn.end());
+    conn.erase(std::unique(conn.begin(), conn.end()), conn.end());
+    const auto connections = [&](int v) {
+      return static_cast<int>(std::count_if(conn.begin(), conn.end(),
+                                            [&](const Edge& e) { return e[0] == v || e[1] == v; }));
+    };
+    std::vector<int> all(L);
+    std::iota(all.begin(), all.end(), 0);
+    const std::vector<int> mc = detail::min_chords_at(g, all);
+    // For each vertex with a budget in this region: its occurrences at[i, j) and what the
+    // budget leaves beyond its connections and its occurrences' fewest chords; false when
+    // that is negative (no triangulation of this walk keeps to the budget).
+    const auto budgets = [&](const auto& assign) {
+      const auto& caps = (*cx.diagonal_caps)[static_cast<std::size_t>(region)];
+      for (std::size_t i = 0; i < at.size();) {
+        std::size_t j = i;
+        while (j < at.size() && at[j].first == at[i].first) ++j;
+        const int v = at[i].first;
+        const auto it = std::lower_bound(caps.begin(), caps.end(), std::pair<int, int>{v, INT_MIN});
+        if (it != caps.end() && it->first == v) {
+          int rest = it->second - connections(v);
+          for (std::size_t x = i; x < j; ++x) rest -= mc[static_cast<std::size_t>(at[x].second)];
+          if (rest < 0) return false;
+          assign(i, j, rest);
+        }
+        i = j;
+      }
+      return true;
+    };
+    std::vector<int> cap;
+    if (cx.nd == Context::Nd::DegreeProbe) {
+      // Relaxed: each occurrence may take all the rest.
+      cap.assign(L, static_cast<int>(L));
+      std::vector<int> chord_cap(L, static_cast<int>(L));
+      const bool fits = budgets([&](std::size_t i, std::size_t j, int rest) {
+        for (std::size_t x = i; x < j; ++x) {
+          const std::size_t p = static_cast<std::size_t>(at[x].second);
+          chord_cap[p] = mc[p] + rest;
+          cap[p] = 2 + chord_cap[p];
+        }
+      });
+      if (!fits) return out;
+      const int D = cx.degree_bound;
+      if (!detail::degree_feasible(walk, g, D, &cap)) return out;
+      std::vector<int> least_at(L);
+      for (std::size_t p = 0; p < L; ++p) {
+        // The fewest chords at p with the others' caps: feasibility grows with p's cap.
+        int lo = mc[p], hi = std::min(chord_cap[p], static_cast<int>(L));
+        const int keep = cap[p];
+        while (lo < hi) {
+          const int mid = lo + (hi - lo) / 2;
+          cap[p] = 2 + mid;
+          if (detail::degree_feasible(walk, g, D, &cap))
+            hi = mid;
+          else
+            lo = mid + 1;
+        }
+        cap[p] = keep;
+        least_at[p] = lo;
+      }
+      for (std::size_t i = 0; i < at.size();) {
+        std::size_t j = i;
+        const int v = at[i].first;
+        int least = connections(v);
+        while (j < at.size() && at[j].first == v) least += least_at[static_cast<std::size_t>(at[j++].second)];
+        out.min_diagonals.emplace_back(v, least);
+        i = j;
+      }
+      out.found = true;
+      return out;
+    }
+    if (cx.diagonal_caps) {
+      // The vertex's budget of diagonals in this region, less its connections, shared among
+      // its occurrences (each at least its fewest chords); an occurrence's degree is its two
+      // walk edges and its chords.
+      cap.assign(L, static_cast<int>(L));
+      const bool fits = budgets([&](std::size_t i, std::size_t j, int rest) {
+        const int m = static_cast<int>(j - i);
+        for (std::size_t x = i; x < j; ++x) {
+          const std::size_t p = static_cast<std::size_t>(at[x].second);
+          cap[p] = 2 + mc[p] + rest / m + (static_cast<int>(x - i) < rest % m);
+        }
+      });
+      if (!fits) return out;
+    }
+    w = detail::max_degree_on_walk(walk, g, static_cast<int>(L) - 1, cx.diagonal_caps ? &cap : nullptr);
+    if (w.found) {
+      // Fewest diagonals per vertex (a lower bound: the sum of each occurrence's fewest) and,
+      // with caps, the diagonals the solution uses.
+      std::vector<Edge> used;
+      for (const auto& t : w.triangulation.triangles)
+        for (int e = 0; e < 3; ++e) used.push_back(sorted_edge(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]));
+      std::sort(used.begin(), used.end());
+      used.erase(std::unique(used.begin(), used.end()), used.end());
+      std::vector<int> diag_used(0);
+      for (std::size_t i = 0; i < at.size();) {
+        std::size_t j = i;
+        const int v = at[i].first;
+        int least = connections(v);
+        while (j < at.size() && at[j].first == v) least += mc[static_cast<std::size_t>(at[j++].second)];
+        out.min_diagonals.emplace_back(v, least);
+        i = j;
+      }
+      for (const Edge& e : used)
+        if (!std::binary_search(cx.fixed_edges->begin(), cx.fixed_edges->end(), e)) {
+          out.used_diagonals.emplace_back(e[0], 1);
+          out.used_diagonals.emplace_back(e[1], 1);
+        }
+      std::sort(out.used_diagonals.begin(), out.used_diagonals.end());
+      std::vector<std::pair<int, int>> counts;
+      for (const auto& [v, one] : out.used_diagonals) {
+        if (!counts.empty() && counts.back().first == v)
+          ++counts.back().second;
+        else
+          counts.emplace_back(v, one);
+      }
+      out.used_diagonals = std::move(counts);
+    }
+  } else {
+    std::vector<char> counted(walk.size(), 1);
+    const std::size_t L = walk.size();
+    const auto Z = [&](std::size_t p) { return cx.z[static_cast<std::size_t>(walk[p])]; };
+    // Occurrences that may get a neighbour at most as high: a walk edge or a chord of the
+    // graph (every diagonal of a triangulation is one) to such a vertex.
+    std::vector<char> killer(L, 0);
+    for (std::size_t p = 0; p < L; ++p)
+      killer[p] = Z((p + L - 1) % L) <= Z(p) || Z((p + 1) % L) <= Z(p);
+    for (const detail::Chord& c : g.chords) {
+      const std::size_t a = static_cast<std::size_t>(c.s), b = static_cast<std::size_t>(c.t);
+      if (Z(b) <= Z(a)) killer[a] = 1;
+      if (Z(a) <= Z(b)) killer[b] = 1;
+    }
+    for (std::size_t p = 0; p < L; ++p) {
+      const int v = walk[p];
+      const int own = (*cx.owner)[static_cast<std::size_t>(v)];
+      if (cx.nd == Context::Nd::MinimaLower) {
+        // A vertex is decided at one occurrence when no other occurrence (here, or in another
+        // region) can give it a lower neighbour: counted there, exactly.
+        counted[p] = 0;
+        if (shared(v) && own != region) continue;
+        std::size_t first = L, kill = L, kills = 0;
+        for (std::size_t q = 0; q < L; ++q)
+          if (walk[q] == v) {
+            first = std::min(first, q);
+            if (killer[q]) ++kills, kill = q;
+          }
+        counted[p] = kills == 0 ? p == first : kills == 1 && p == kill;
+      } else if (cx.nd == Context::Nd::MinimaGiven) {
+        counted[p] = !(*cx.given)[static_cast<std::size_t>(v)];
+      } else {
+        counted[p] = own < 0 || own == region;
+      }
+    }
+    w = detail::local_minima_on_walk(cx.z, walk, g, counted);
+  }
+  out.found = w.found;
+  out.value = w.value;
+  out.triangles = std::move(w.triangulation.triangles);
+  out.orders = std::move(w.triangulation.orders);
+  return out;
+}
+
+/// Region values: the measure's order for a decomposable one, smaller first otherwise.
+bool better_region(const Context& cx, double a, double b) {
+  return cx.nd == Context::Nd::None ? better(cx.m, a, b) : a < b;
+}
+
 /// A region of four boundary vertices (distinct, no component): one of its two diagonals.
 RegionOut solve_quadrilateral(const Context& cx, const std::vector<int>& q) {
   RegionOut best;
@@ -244,12 +646,21 @@ RegionOut solve_quadrilateral(const Context& cx, const std::vector<int>& q) {
   for (int d = 0; d < 2; ++d) {
     // Diagonal q[d] - q[d + 2] of the simple quadrilateral: inside iff both triangles are
     // counter-clockwise (the two other corners convex); and both of order <= k.
-    if (orientation(P(d), P(d + 1), P(d + 2)) != Sign::Positive ||
-        orientation(P(d), P(d + 2), P(d + 3)) != Sign::Positive)
+    if (orient(P(d), P(d + 1), P(d + 2)) != Sign::Positive ||
+        orient(P(d), P(d + 2), P(d + 3)) != Sign::Positive)
       continue;
     const int a = q[static_cast<std::size_t>(d)], b = q[static_cast<std::size_t>(d + 1)],
               c = q[static_cast<std::size_t>(d + 2)], e = q[static_cast<std::size_t>((d + 3) % 4)];
-    const auto o1 = cx.ok.triangle_order(a, b, c), o2 = cx.ok.triangle_order(a, c, e);
+    // OrderK::triangle_order(a, b, c) and (a, c, e), both from the diagonal's third points
+    // (an empty triangle of order <= max_k is listed at each of its edges; without the
+    // diagonal stored, neither triangle is one).
+    std::optional<int> o1, o2;
+    if (const auto diag = cx.ok.find_edge(a, c))
+      for (int side = 0; side < 2; ++side)
+        for (const ThirdPoint& tp : cx.ok.third_points(*diag, side)) {
+          if (tp.c == b && !o1) o1 = tp.order;
+          if (tp.c == e && !o2) o2 = tp.order;
+        }
     if (!o1 || !o2 || *o1 > cx.k || *o2 > cx.k) continue;
     TriangleView t1{&cx.pts, &cx.z, a, b, c, *o1, {cx.on_boundary(a, b), cx.on_boundary(b, c), false}};
     TriangleView t2{&cx.pts, &cx.z, a, c, e, *o2, {false, cx.on_boundary(c, e), cx.on_boundary(e, a)}};
@@ -269,10 +680,10 @@ bool segments_cross(const std::vector<Point2>& pts, const Edge& e, const Edge& f
     // Sharing an end: they overlap only when collinear in the same direction.
     int c = e[0] == f[0] || e[0] == f[1] ? e[0] : e[1];
     const int a = e[0] == c ? e[1] : e[0], b = f[0] == c ? f[1] : f[0];
-    return orientation(P(c), P(a), P(b)) == Sign::Zero && same_ray(P(c), P(a), P(b));
+    return orient(P(c), P(a), P(b)) == Sign::Zero && same_ray(P(c), P(a), P(b));
   }
-  const Sign o1 = orientation(P(e[0]), P(e[1]), P(f[0])), o2 = orientation(P(e[0]), P(e[1]), P(f[1]));
-  const Sign o3 = orientation(P(f[0]), P(f[1]), P(e[0])), o4 = orientation(P(f[0]), P(f[1]), P(e[1]));
+  const Sign o1 = orient(P(e[0]), P(e[1]), P(f[0])), o2 = orient(P(e[0]), P(e[1]), P(f[1]));
+  const Sign o3 = orient(P(f[0]), P(f[1]), P(e[0])), o4 = orient(P(f[0]), P(f[1]), P(e[1]));
   if (o1 != o2 && o3 != o4 && o1 != Sign::Zero && o2 != Sign::Zero && o3 != Sign::Zero &&
       o4 != Sign::Zero)
     return true;
@@ -287,6 +698,7 @@ bool segments_cross(const std::vector<Point2>& pts, const Edge& e, const Edge& f
 RegionOut solve_region(const Context& cx, const RegionIn& r) {
   const std::vector<int>& bnd = *r.boundary;
   if (r.components->empty()) {
+    if (cx.nd != Context::Nd::None) return solve_walk_nd(cx, bnd, r.id);
     if (bnd.size() == 3) {  // a triangle: itself, if its order is <= k
       RegionOut out;
       const auto o = cx.ok.triangle_order(bnd[0], bnd[1], bnd[2]);
@@ -345,8 +757,24 @@ RegionOut solve_region(const Context& cx, const RegionIn& r) {
       edges = base;
       for (std::size_t i = 0; i < comps.size(); ++i) edges.push_back(sorted_edge(cand[i][pick[i]][0], cand[i][pick[i]][1]));
       const std::vector<int> walk = face_walk(cx.pts, edges, bnd[0], bnd[1]);
-      RegionOut o = solve_walk(cx, walk);
-      if (o.found && (!best.found || better(cx.m, o.value, best.value))) best = std::move(o);
+      RegionOut o = cx.nd == Context::Nd::None ? solve_walk(cx, walk) : solve_walk_nd(cx, walk, r.id);
+      if (o.found) {
+        // The fewest diagonals at a shared vertex over all combinations.
+        if (best.found) {
+          std::vector<std::pair<int, int>> merged;
+          std::size_t x = 0;
+          for (const auto& [v, d] : o.min_diagonals) {
+            while (x < best.min_diagonals.size() && best.min_diagonals[x].first < v) ++x;
+            const bool both = x < best.min_diagonals.size() && best.min_diagonals[x].first == v;
+            merged.emplace_back(v, both ? std::min(d, best.min_diagonals[x].second) : 0);
+          }
+          o.min_diagonals = std::move(merged);
+        }
+        if (!best.found || better_region(cx, o.value, best.value))
+          best = std::move(o);
+        else
+          best.min_diagonals = std::move(o.min_diagonals);
+      }
     }
     std::size_t i = 0;
     while (i < comps.size() && ++pick[i] == cand[i].size()) pick[i++] = 0;
@@ -477,6 +905,12 @@ std::vector<Region> constraint_faces(const Domain& d, std::vector<Edge>& domain_
 /// only the useful order-k edges (a region's triangulation is part of an order-k triangulation
 /// of the whole set, so its edges are useful), which are fewer.
 void fill_neighbours(Context& cx, std::vector<int> need, bool useful_only) {
+  if (need.empty()) {  // no component anywhere: no list (the loop below would scan every edge)
+    cx.nb_vertex.clear();
+    cx.nb_begin.assign(1, 0);
+    cx.nb.clear();
+    return;
+  }
   std::sort(need.begin(), need.end());
   need.erase(std::unique(need.begin(), need.end()), need.end());
   cx.nb_vertex = need;
@@ -502,42 +936,24 @@ int lowest_domain_order(const Domain& domain, int k, const DomainSolveOptions& o
 
 }  // namespace
 
-DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, const Measure& m,
-                               const DomainSolveOptions& options) {
-  if (!m.cost) throw InputError("measure '" + m.name + "' has no cost function");
-  if (m.needs_z && !domain.has_z())
-    throw InputError("measure '" + m.name + "' needs elevations (z) and the input has none");
-  if (k < 0) throw InputError("solve_domain: k must be non-negative, got " + std::to_string(k));
-  const int n = static_cast<int>(domain.size());
-  if (ok.size() != domain.size())
-    throw InputError("solve_domain: the OrderK was built on " + std::to_string(ok.size()) +
-                     " points, the domain has " + std::to_string(n));
-  k = std::min(k, std::max(0, n - 3));
-  if (ok.max_k() < k)
-    throw InputError("solve_domain: k = " + std::to_string(k) + " exceeds the OrderK's max_k " +
-                     std::to_string(ok.max_k()));
-  DomainSolveResult res;
-  if (domain.is_simple_polygon()) {
-    res.result = solve_polygon(domain, ok, k, m);
-    res.regions = 1;
-    res.status = res.result.found ? DomainSolveResult::Status::Found
-                                  : DomainSolveResult::Status::NoTriangulation;
-    return res;
-  }
-  Context cx{domain.points(), domain.z(), ok, k, m, {}, {}, {}, {}};
-  // The regions to solve.
-  std::vector<Region> regions;
-  std::vector<RegionIn> in;
+namespace {
+
+/// The regions of a domain that is not a simple polygon, with the context's domain boundary
+/// and component neighbours filled in; false (and `res` says why) when a region has more
+/// components than the options allow.
+bool prepare_regions(const Domain& domain, Context& cx, std::vector<Region>& regions,
+                     std::vector<RegionIn>& in, DomainSolveResult& res,
+                     const DomainSolveOptions& options) {
   if (domain.is_point_set()) {
     const std::vector<int> hull = convex_hull_with_collinear(domain.points());
     for (std::size_t i = 0; i < hull.size(); ++i)
       cx.domain_boundary.push_back(sorted_edge(hull[i], hull[(i + 1) % hull.size()]));
-    regions = FixedEdgePartition(ok).regions(k);
-    for (const auto& r : regions) in.push_back({&r.boundary, &r.components});
+    regions = FixedEdgePartition(cx.ok).regions(cx.k);
   } else {
     regions = constraint_faces(domain, cx.domain_boundary);
-    for (const auto& r : regions) in.push_back({&r.boundary, &r.components});
   }
+  for (const auto& r : regions)
+    in.push_back({&r.boundary, &r.components, static_cast<int>(in.size())});
   std::sort(cx.domain_boundary.begin(), cx.domain_boundary.end());
   cx.domain_boundary.erase(std::unique(cx.domain_boundary.begin(), cx.domain_boundary.end()),
                            cx.domain_boundary.end());
@@ -553,10 +969,14 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
     }
     for (const auto& c : comps) need.push_back(highest(cx.pts, c));
   }
-  if (res.status == DomainSolveResult::Status::TooManyComponents) return res;
+  if (res.status == DomainSolveResult::Status::TooManyComponents) return false;
   fill_neighbours(cx, std::move(need), domain.is_point_set());
+  return true;
+}
 
-  // Solve the regions in parallel, largest first (they take longest).
+/// Every region solved, in parallel, largest first (they take longest).
+std::vector<RegionOut> solve_regions(const Context& cx, const std::vector<RegionIn>& in,
+                                     const DomainSolveOptions& options) {
   std::vector<std::size_t> order(in.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -583,22 +1003,412 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
   } else {
     work();
   }
+  return out;
+}
 
-  // Join (in region order, so the output does not depend on the threads).
-  Triangulation& t = res.result.triangulation;
+/// The union of the regions' triangulations (in region order, so the output does not depend
+/// on the threads); false when a region has none.
+bool join_regions(const std::vector<RegionOut>& out, Triangulation& t) {
+  t = {};
   for (const RegionOut& o : out) {
-    if (!o.found) {
-      res.status = DomainSolveResult::Status::NoTriangulation;
-      res.result = {};
-      if (options.find_lowest_order) res.result.lowest_order = lowest_domain_order(domain, k, options);
-      return res;
-    }
+    if (!o.found) return false;
     t.triangles.insert(t.triangles.end(), o.triangles.begin(), o.triangles.end());
     t.orders.insert(t.orders.end(), o.orders.begin(), o.orders.end());
   }
   for (const int o : t.orders) t.max_order = std::max(t.max_order, o);
+  return true;
+}
+
+/// The checks of both entry points; returns k clamped to n - 3.
+int check_domain_input(const Domain& domain, const OrderK& ok, int k) {
+  if (k < 0) throw InputError("solve_domain: k must be non-negative, got " + std::to_string(k));
+  const int n = static_cast<int>(domain.size());
+  if (ok.size() != domain.size())
+    throw InputError("solve_domain: the OrderK was built on " + std::to_string(ok.size()) +
+                     " points, the domain has " + std::to_string(n));
+  k = std::min(k, std::max(0, n - 3));
+  if (ok.max_k() < k)
+    throw InputError("solve_domain: k = " + std::to_string(k) + " exceeds the OrderK's max_k " +
+                     std::to_string(ok.max_k()));
+  return k;
+}
+
+}  // namespace
+
+DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, const Measure& m,
+                               const DomainSolveOptions& options) {
+  if (!m.cost) throw InputError("measure '" + m.name + "' has no cost function");
+  if (m.needs_z && !domain.has_z())
+    throw InputError("measure '" + m.name + "' needs elevations (z) and the input has none");
+  k = check_domain_input(domain, ok, k);
+  DomainSolveResult res;
+  if (domain.is_simple_polygon()) {
+    res.result = solve_polygon(domain, ok, k, m);
+    res.regions = 1;
+    res.status = res.result.found ? DomainSolveResult::Status::Found
+                                  : DomainSolveResult::Status::NoTriangulation;
+    return res;
+  }
+  Context cx(domain.points(), domain.z(), ok, k, m);
+  std::vector<Region> regions;
+  std::vector<RegionIn> in;
+  if (!prepare_regions(domain, cx, regions, in, res, options)) return res;
+  const std::vector<RegionOut> out = solve_regions(cx, in, options);
+  Triangulation& t = res.result.triangulation;
+  if (!join_regions(out, t)) {
+    res.status = DomainSolveResult::Status::NoTriangulation;
+    res.result = {};
+    if (options.find_lowest_order) res.result.lowest_order = lowest_domain_order(domain, k, options);
+    return res;
+  }
   res.result.found = true;
-  res.result.value = measure_value(m, domain, t);
+  res.result.value = joined_value(cx, domain, t);  // = measure_value(m, domain, t)
+  res.status = DomainSolveResult::Status::Found;
+  res.lower_bound = res.result.value;
+  return res;
+}
+
+DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const OrderK& ok, int k,
+                                               const std::string& measure,
+                                               const DomainSolveOptions& options) {
+  const bool minima = measure == "min-local-minima", degree = measure == "min-max-degree";
+  const auto names = nondecomposable_measure_names();
+  if (std::find(names.begin(), names.end(), measure) == names.end())
+    throw InputError("unknown non-decomposable measure '" + measure + "'");
+  if (nondecomposable_needs_z(measure) && !domain.has_z())
+    throw InputError("measure '" + measure + "' needs elevations (z) and the input has none");
+  k = check_domain_input(domain, ok, k);
+  DomainSolveResult res;
+  if (domain.is_simple_polygon()) {
+    res.result = solve_polygon_by_name(domain, ok, k, measure, options.find_lowest_order);
+    res.regions = 1;
+    res.status = res.result.found ? DomainSolveResult::Status::Found
+                                  : DomainSolveResult::Status::NoTriangulation;
+    res.lower_bound = res.result.value;
+    return res;
+  }
+  if (!minima && !degree)
+    throw InputError("measure '" + measure + "' is supported for simple polygons only " +
+                     "(min-max-degree and min-local-minima also take point sets and polygons " +
+                     "with points inside)");
+  Context cx(domain.points(), domain.z(), ok, k, decomposable_measure("min-max-order"));
+  std::vector<Region> regions;
+  std::vector<RegionIn> in;
+  if (!prepare_regions(domain, cx, regions, in, res, options)) return res;
+  // Vertices of more than one region, and the edges every triangulation has (region sides and
+  // component edges) per vertex.
+  const std::size_t n = domain.size();
+  std::vector<int> seen_in(n, -1), regions_of(n, 0);
+  std::vector<Edge> fixed;
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    const Region& r = regions[i];
+    const auto touch = [&](int v) {
+      if (seen_in[static_cast<std::size_t>(v)] != static_cast<int>(i)) {
+        seen_in[static_cast<std::size_t>(v)] = static_cast<int>(i);
+        ++regions_of[static_cast<std::size_t>(v)];
+      }
+    };
+    for (std::size_t j = 0; j < r.boundary.size(); ++j) {
+      touch(r.boundary[j]);
+      fixed.push_back(sorted_edge(r.boundary[j], r.boundary[(j + 1) % r.boundary.size()]));
+    }
+    for (const auto& c : r.components) {
+      for (const int v : c.vertices) touch(v);
+      fixed.insert(fixed.end(), c.edges.begin(), c.edges.end());
+    }
+  }
+  std::vector<char> shared(n, 0);
+  for (std::size_t v = 0; v < n; ++v) shared[v] = regions_of[v] > 1;
+  cx.shared = &shared;
+  std::sort(fixed.begin(), fixed.end());
+  fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+
+  const auto fail = [&] {
+    res.status = DomainSolveResult::Status::NoTriangulation;
+    res.result = {};
+    if (options.find_lowest_order) res.result.lowest_order = lowest_domain_order(domain, k, options);
+    return res;
+  };
+  std::vector<int> fdeg(n, 0);  // edges every triangulation has at a vertex
+  for (const auto& [a, b] : fixed) {
+    ++fdeg[static_cast<std::size_t>(a)];
+    ++fdeg[static_cast<std::size_t>(b)];
+  }
+  Triangulation t;
+  if (degree) {
+    // Lower bound: the largest region value (an occurrence's degree is at most its vertex's),
+    // and for every vertex its fixed edges plus the fewest diagonals each region around it
+    // must put there (the regions are independent for one vertex).
+    cx.nd = Context::Nd::Degree;
+    cx.fixed_edges = &fixed;
+    const std::vector<RegionOut> out = solve_regions(cx, in, options);
+    if (!join_regions(out, t)) return fail();
+    double lb = 0;
+    for (const RegionOut& o : out) lb = std::max(lb, o.value);
+    std::vector<int> need = fdeg;  // fixed edges + the regions' fewest diagonals
+    std::vector<std::vector<int>> regions_at(n);
+    for (std::size_t i = 0; i < out.size(); ++i)
+      for (const auto& [v, d] : out[i].min_diagonals) {
+        need[static_cast<std::size_t>(v)] += d;
+        regions_at[static_cast<std::size_t>(v)].push_back(static_cast<int>(i));
+      }
+    for (const int d : need) lb = std::max(lb, static_cast<double>(d));
+    res.lower_bound = lb;
+    // Upper bound: that triangulation; then, for D from the bound up, every region gets at each
+    // of its vertices a budget of diagonals (its fewest plus a share of the vertex's slack, the
+    // budgets adding up to D less the fixed edges), so that any solution within the budgets
+    // has degree <= D everywhere. When regions fail within their budgets, the others give up
+    // what they did not use and the failed ones share it, a few rounds.
+    int best = max_vertex_degree(domain, t);
+    std::vector<std::vector<std::pair<int, int>>> caps(out.size());
+    // Raise the bound while it is proven infeasible: propagate the budgets (a region's budget
+    // at v is D less v's fixed edges and the fewest diagonals the other regions need there;
+    // each region then needs at least so many under those budgets) until they settle; a
+    // region with no triangulation within its budgets proves that no triangulation has
+    // degree <= D.
+    const auto infeasible = [&](int D) {
+      std::vector<std::vector<std::pair<int, int>>> mins(out.size());
+      for (std::size_t i = 0; i < out.size(); ++i) mins[i] = out[i].min_diagonals;
+      for (int round = 0; round < 8; ++round) {
+        std::vector<int> total = fdeg;
+        for (const auto& mr : mins)
+          for (const auto& [v, d] : mr) total[static_cast<std::size_t>(v)] += d;
+        for (std::size_t i = 0; i < mins.size(); ++i) {
+          caps[i].clear();
+          for (const auto& [v, d] : mins[i]) {
+            const int b = D - total[static_cast<std::size_t>(v)] + d;
+            if (b < d) return true;
+            caps[i].emplace_back(v, b);
+          }
+        }
+        cx.nd = Context::Nd::DegreeProbe;
+        cx.degree_bound = D;
+        cx.diagonal_caps = &caps;
+        const std::vector<RegionOut> probe = solve_regions(cx, in, options);
+        cx.diagonal_caps = nullptr;
+        cx.nd = Context::Nd::Degree;
+        bool changed = false;
+        for (std::size_t i = 0; i < probe.size(); ++i) {
+          if (!probe[i].found) return true;
+          changed = changed || probe[i].min_diagonals != mins[i];
+          mins[i] = probe[i].min_diagonals;
+        }
+        if (!changed) return false;
+      }
+      return false;
+    };
+    while (lb < best && infeasible(static_cast<int>(lb))) ++lb;
+    res.lower_bound = lb;
+    const auto least = [&](int r, int v) {
+      const auto& md = out[static_cast<std::size_t>(r)].min_diagonals;
+      return std::lower_bound(md.begin(), md.end(), std::pair<int, int>{v, INT_MIN})->second;
+    };
+    for (int D = static_cast<int>(lb); D < best; ++D) {
+      // budget[v][j]: region regions_at[v][j]'s budget at v
+      std::vector<std::vector<int>> budget(n);
+      for (std::size_t v = 0; v < n; ++v) {
+        const auto& rs = regions_at[v];
+        const int m = static_cast<int>(rs.size());
+        if (m == 0) continue;
+        const int slack = D - need[v];
+        for (int j = 0; j < m; ++j)
+          budget[v].push_back(least(rs[static_cast<std::size_t>(j)], static_cast<int>(v)) + slack / m + (j < slack % m));
+      }
+      // Regions solved within their budgets keep their solution; the others are solved again
+      // with what is left at their vertices.
+      std::vector<RegionOut> sol(out.size());
+      for (int round = 0; round < 12; ++round) {
+        for (auto& c : caps) c.clear();
+        for (std::size_t v = 0; v < n; ++v)
+          for (std::size_t j = 0; j < regions_at[v].size(); ++j)
+            caps[static_cast<std::size_t>(regions_at[v][j])].emplace_back(static_cast<int>(v), budget[v][j]);
+        std::vector<RegionIn> todo;
+        for (std::size_t i = 0; i < sol.size(); ++i)
+          if (!sol[i].found) todo.push_back(in[i]);
+        cx.diagonal_caps = &caps;
+        std::vector<RegionOut> capped = solve_regions(cx, todo, options);
+        cx.diagonal_caps = nullptr;
+        for (std::size_t x = 0; x < todo.size(); ++x)
+          if (capped[x].found) sol[static_cast<std::size_t>(todo[x].id)] = std::move(capped[x]);
+        Triangulation tc;
+        if (join_regions(sol, tc)) {
+          const int d = max_vertex_degree(domain, tc);
+          HODT_ASSERT(d <= D);
+          if (d < best) {
+            best = d;
+            t = std::move(tc);
+          }
+          break;
+        }
+        // Each vertex's slack beyond what the solved regions use goes to the unsolved ones.
+        bool changed = false;
+        for (std::size_t v = 0; v < n; ++v) {
+          const auto& rs = regions_at[v];
+          int free = D - fdeg[v];
+          std::vector<std::size_t> failed;
+          for (std::size_t j = 0; j < rs.size(); ++j) {
+            const RegionOut& o = sol[static_cast<std::size_t>(rs[j])];
+            if (o.found) {
+              const auto& u = o.used_diagonals;
+              const auto it = std::lower_bound(u.begin(), u.end(), std::pair<int, int>{static_cast<int>(v), INT_MIN});
+              free -= it != u.end() && it->first == static_cast<int>(v) ? it->second : 0;
+            } else {
+              failed.push_back(j);
+              free -= least(rs[j], static_cast<int>(v));
+            }
+          }
+          const int m = static_cast<int>(failed.size());
+          for (int x = 0; x < m; ++x) {
+            const std::size_t j = failed[static_cast<std::size_t>(x)];
+            const int b = least(rs[j], static_cast<int>(v)) + free / m + (x < free % m);
+            changed = changed || b != budget[v][j];
+            budget[v][j] = b;
+          }
+        }
+        if (!changed) {
+          // Stuck: the solved regions around an unsolved one give their diagonals at its
+          // vertices up to their fewest, and all of them are solved again.
+          std::vector<char> release(sol.size(), 0);
+          for (std::size_t v = 0; v < n; ++v) {
+            const auto& rs = regions_at[v];
+            if (!std::any_of(rs.begin(), rs.end(), [&](int r) { return !sol[static_cast<std::size_t>(r)].found; }))
+              continue;
+            const int slack = D - need[v];
+            const int m = static_cast<int>(rs.size());
+            for (int j = 0; j < m; ++j) {
+              release[static_cast<std::size_t>(rs[static_cast<std::size_t>(j)])] = 1;
+              budget[v][static_cast<std::size_t>(j)] = least(rs[static_cast<std::size_t>(j)], static_cast<int>(v)) + slack / m + (j < slack % m);
+            }
+          }
+          bool any = false;
+          for (std::size_t i = 0; i < sol.size(); ++i)
+            if (release[i] && sol[i].found) sol[i] = {}, any = true;
+          if (!any) break;
+        }
+      }
+      if (best <= D) break;
+    }
+    res.result.triangulation = std::move(t);
+  } else {
+    // A shared vertex is a minimum iff it is one in every region around it. The regions that
+    // can give it a lower neighbour (an OrderK or fixed edge to a vertex at most as high, both
+    // in the region) decide it: none, it is a minimum in every triangulation (counted in the
+    // bound); one, that region counts it alone (exactly); several, no region counts it in the
+    // lower-bound mode and every one does in the upper-bound mode.
+    const std::vector<double>& z = domain.z();
+    std::vector<std::vector<int>> low(n);  // neighbours at most as high
+    const auto note = [&](int a, int b) {
+      if (z[static_cast<std::size_t>(b)] <= z[static_cast<std::size_t>(a)]) low[static_cast<std::size_t>(a)].push_back(b);
+      if (z[static_cast<std::size_t>(a)] <= z[static_cast<std::size_t>(b)]) low[static_cast<std::size_t>(b)].push_back(a);
+    };
+    for (std::size_t e = 0; e < ok.edge_count(); ++e) {
+      const auto [a, b] = ok.edge(e);
+      note(a, b);
+    }
+    for (const auto& [a, b] : fixed) note(a, b);
+    std::vector<int> killers(n, 0), owner(n, -1), stamp(n, -1);
+    for (std::size_t i = 0; i < regions.size(); ++i) {
+      const Region& r = regions[i];
+      std::vector<int> vs = r.boundary;
+      for (const auto& c : r.components) vs.insert(vs.end(), c.vertices.begin(), c.vertices.end());
+      for (const int v : vs) stamp[static_cast<std::size_t>(v)] = static_cast<int>(i);
+      std::sort(vs.begin(), vs.end());
+      vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+      for (const int v : vs) {
+        if (!shared[static_cast<std::size_t>(v)]) continue;
+        const auto& l = low[static_cast<std::size_t>(v)];
+        if (std::any_of(l.begin(), l.end(), [&](int u) { return stamp[static_cast<std::size_t>(u)] == static_cast<int>(i); })) {
+          ++killers[static_cast<std::size_t>(v)];
+          owner[static_cast<std::size_t>(v)] = static_cast<int>(i);
+        }
+      }
+    }
+    double lb = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (killers[v] != 1) owner[v] = -1;
+      lb += shared[v] && killers[v] == 0;
+    }
+    cx.owner = &owner;
+    cx.nd = Context::Nd::MinimaLower;
+    const std::vector<RegionOut> lo = solve_regions(cx, in, options);
+    if (!join_regions(lo, t)) return fail();
+    for (const RegionOut& o : lo) lb += o.value;
+    res.lower_bound = lb;
+    // Upper bound: the better of that triangulation and the upper-bound mode's, then improved
+    // region by region: a region around a shared minimum is solved again with the others
+    // fixed (its vertices that are killed outside it count nothing) and kept when the total
+    // drops. kills[v] counts, over the regions, the edges at v to a vertex at most as high.
+    cx.nd = Context::Nd::MinimaUpper;
+    std::vector<RegionOut> cur = solve_regions(cx, in, options);
+    Triangulation t2;
+    if (!join_regions(cur, t2) || local_minima(domain, t2).size() >= local_minima(domain, t).size())
+      cur = lo;
+    const auto region_kills = [&](const RegionOut& o) {
+      std::vector<Edge> es;
+      for (const auto& tr : o.triangles)
+        for (int e = 0; e < 3; ++e) es.push_back(sorted_edge(tr[static_cast<std::size_t>(e)], tr[static_cast<std::size_t>((e + 1) % 3)]));
+      std::sort(es.begin(), es.end());
+      es.erase(std::unique(es.begin(), es.end()), es.end());
+      std::vector<std::pair<int, int>> k;  // (vertex, edges down from it), sorted, with repeats
+      for (const auto& [a, b] : es) {
+        if (z[static_cast<std::size_t>(b)] <= z[static_cast<std::size_t>(a)]) k.emplace_back(a, 1);
+        if (z[static_cast<std::size_t>(a)] <= z[static_cast<std::size_t>(b)]) k.emplace_back(b, 1);
+      }
+      std::sort(k.begin(), k.end());
+      return k;
+    };
+    std::vector<int> kills(n, 0);
+    std::vector<std::vector<int>> verts(regions.size());
+    for (std::size_t i = 0; i < regions.size(); ++i) {
+      for (const auto& [v, one] : region_kills(cur[i])) kills[static_cast<std::size_t>(v)] += one;
+      verts[i] = regions[i].boundary;
+      for (const auto& c : regions[i].components) verts[i].insert(verts[i].end(), c.vertices.begin(), c.vertices.end());
+      std::sort(verts[i].begin(), verts[i].end());
+      verts[i].erase(std::unique(verts[i].begin(), verts[i].end()), verts[i].end());
+    }
+    std::vector<char> given(n, 0);
+    cx.given = &given;
+    cx.nd = Context::Nd::MinimaGiven;
+    for (int pass = 0; pass < 3; ++pass) {
+      bool improved = false;
+      for (std::size_t i = 0; i < regions.size(); ++i) {
+        const auto& vs = verts[i];
+        if (!std::any_of(vs.begin(), vs.end(), [&](int v) {
+              return shared[static_cast<std::size_t>(v)] && killers[static_cast<std::size_t>(v)] > 0 &&
+                     kills[static_cast<std::size_t>(v)] == 0;
+            }))
+          continue;
+        const auto old_k = region_kills(cur[i]);
+        const auto here = [](const std::vector<std::pair<int, int>>& k, int v) {
+          const auto [a, b] = std::equal_range(k.begin(), k.end(), std::pair<int, int>{v, 1});
+          return static_cast<int>(b - a);
+        };
+        for (const int v : vs) given[static_cast<std::size_t>(v)] = kills[static_cast<std::size_t>(v)] - here(old_k, v) > 0;
+        RegionOut o = solve_region(cx, in[i]);
+        if (!o.found) continue;
+        const auto new_k = region_kills(o);
+        int delta = 0;
+        for (const int v : vs) {
+          const int before = kills[static_cast<std::size_t>(v)];
+          const int after = before - here(old_k, v) + here(new_k, v);
+          delta += (after == 0) - (before == 0);
+        }
+        if (delta >= 0) continue;
+        for (const int v : vs)
+          kills[static_cast<std::size_t>(v)] += here(new_k, v) - here(old_k, v);
+        cur[i] = std::move(o);
+        improved = true;
+      }
+      if (!improved) break;
+    }
+    Triangulation t3;
+    if (join_regions(cur, t3) && local_minima(domain, t3).size() <= local_minima(domain, t).size())
+      t = std::move(t3);
+    res.result.triangulation = std::move(t);
+  }
+  res.result.found = true;
+  res.result.value = nondecomposable_value(measure, domain, res.result.triangulation);
+  res.proven_optimal = res.result.value == res.lower_bound;
   res.status = DomainSolveResult::Status::Found;
   return res;
 }

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "chord_graph.hpp"
+#include "nd_walk.hpp"
 #include "hodt/error.hpp"
 #include "hodt/nondecomposable.hpp"
 
@@ -247,29 +248,29 @@ double nondecomposable_value(const std::string& name, const Domain& domain,
 // ---------------------------------------------------------------------------------------------
 // Local minima (Theorem 3)
 
-SolveResult solve_polygon_local_minima(const Domain& polygon, const OrderK& ok, int k,
-                                       bool find_lowest_order) {
-  detail::check_solver_input(polygon, ok, k, "min-local-minima", true);
-  const detail::ChordGraph g = graph_for(polygon, ok, k);
-  SolveResult res;
-  if (!g.feasible()) return with_lowest(res, polygon, ok, find_lowest_order);
-  const std::vector<int>& bnd = polygon.boundary();
-  const std::vector<double>& z = polygon.z();
+namespace detail {
+
+WalkNdResult local_minima_on_walk(const std::vector<double>& z, const std::vector<int>& bnd,
+                                  const ChordGraph& g, const std::vector<char>& counted) {
+  WalkNdResult res;
+  if (!g.feasible()) return res;
   const auto Z = [&](int pos) { return z[static_cast<std::size_t>(bnd[static_cast<std::size_t>(pos)])]; };
+  const auto C = [&](int pos) { return counted[static_cast<std::size_t>(pos)] != 0; };
   constexpr int kInf = INT_MAX / 4;
   // State st = 2 * (p_s killed) + (p_t killed).
   std::vector<std::array<int, 4>> F(g.chords.size());
-  std::vector<std::array<detail::Pick, 4>> pick(g.chords.size());
+  std::vector<std::array<Pick, 4>> pick(g.chords.size());
   static constexpr std::array<int, 4> kAll{0, 1, 2, 3};
   static constexpr std::array<int, 1> kEdge{0};
   for (std::size_t c = 0; c < g.chords.size(); ++c) {
-    const detail::Chord& ch = g.chords[c];
+    const Chord& ch = g.chords[c];
     F[c].fill(kInf);
     const double zs = Z(ch.s), zt = Z(ch.t);
     for (std::uint32_t i = ch.split_begin; i < ch.split_end; ++i) {
-      const detail::Split& sp = g.splits[i];
+      const Split& sp = g.splits[i];
       const double zq = Z(sp.q);
       const bool q_by_ends = zs <= zq || zt <= zq;
+      const int q_counts = C(sp.q) ? 1 : 0;
       const std::span<const int> ls = sp.left >= 0 ? std::span<const int>(kAll) : std::span<const int>(kEdge);
       const std::span<const int> rs = sp.right >= 0 ? std::span<const int>(kAll) : std::span<const int>(kEdge);
       for (const int l : ls) {
@@ -281,7 +282,7 @@ SolveResult solve_polygon_local_minima(const Domain& polygon, const OrderK& ok, 
           const bool q_killed = q_by_ends || (l & 1) || (r >> 1);
           const bool s_killed = (l >> 1) || zq <= zs;
           const bool t_killed = (r & 1) || zq <= zt;
-          const int v = fl + fr + (q_killed ? 0 : 1);
+          const int v = fl + fr + (q_killed ? 0 : q_counts);
           const int st = 2 * s_killed + t_killed;
           if (v < F[c][static_cast<std::size_t>(st)]) {
             F[c][static_cast<std::size_t>(st)] = v;
@@ -298,16 +299,32 @@ SolveResult solve_polygon_local_minima(const Domain& polygon, const OrderK& ok, 
   for (int st = 0; st < 4; ++st) {
     if (F[root][static_cast<std::size_t>(st)] >= kInf) continue;
     const bool k0 = (st >> 1) || z1 <= z0, k1 = (st & 1) || z0 <= z1;
-    const int v = F[root][static_cast<std::size_t>(st)] + !k0 + !k1;
+    const int v = F[root][static_cast<std::size_t>(st)] + (!k0 && C(0)) + (!k1 && C(g.n - 1));
     if (v < best_v) best_v = v, best = st;
   }
   HODT_ASSERT(best >= 0);
-  res.triangulation = detail::reconstruct(polygon, g, best, [&](int c, int st) {
+  res.triangulation = reconstruct(bnd, g, best, [&](int c, int st) {
     return pick[static_cast<std::size_t>(c)][static_cast<std::size_t>(st)];
   });
   res.found = true;
+  res.value = best_v;
+  return res;
+}
+
+}  // namespace detail
+
+SolveResult solve_polygon_local_minima(const Domain& polygon, const OrderK& ok, int k,
+                                       bool find_lowest_order) {
+  detail::check_solver_input(polygon, ok, k, "min-local-minima", true);
+  const detail::ChordGraph g = graph_for(polygon, ok, k);
+  SolveResult res;
+  if (!g.feasible()) return with_lowest(res, polygon, ok, find_lowest_order);
+  const std::vector<char> all(polygon.size(), 1);
+  detail::WalkNdResult w = detail::local_minima_on_walk(polygon.z(), polygon.boundary(), g, all);
+  res.triangulation = std::move(w.triangulation);
+  res.found = true;
   res.value = static_cast<double>(local_minima(polygon, res.triangulation).size());
-  HODT_ASSERT(res.value == best_v);
+  HODT_ASSERT(res.value == w.value);
   return res;
 }
 
@@ -324,7 +341,14 @@ struct DegEntry {
 
 /// Pareto frontiers of every chord for degree bound D; returns the root entry that fits, or -1.
 int degree_frontiers(const detail::ChordGraph& g, int D, std::vector<DegEntry>& ent,
-                     std::vector<std::uint32_t>& begin) {
+                     std::vector<std::uint32_t>& begin, const std::vector<int>* extra = nullptr,
+                     const std::vector<int>* cap = nullptr) {
+  // The bound of position p: D (plus extra[p]), and at most cap[p].
+  const auto B = [&](int p) {
+    const std::size_t i = static_cast<std::size_t>(p);
+    const int b = extra ? D + (*extra)[i] : D;
+    return cap ? std::min(b, (*cap)[i]) : b;
+  };
   ent.clear();
   begin.assign(g.chords.size() + 1, 0);
   std::vector<DegEntry> cand;
@@ -332,8 +356,10 @@ int degree_frontiers(const detail::ChordGraph& g, int D, std::vector<DegEntry>& 
   for (std::size_t c = 0; c < g.chords.size(); ++c) {
     const detail::Chord& ch = g.chords[c];
     cand.clear();
+    const int Ds = B(ch.s), Dt = B(ch.t);
     for (std::uint32_t i = ch.split_begin; i < ch.split_end; ++i) {
       const detail::Split& sp = g.splits[i];
+      const int Dq = B(sp.q);
       const DegEntry* L = &kEdgeEntry;
       std::size_t nl = 1;
       int lbase = -1;
@@ -352,12 +378,12 @@ int degree_frontiers(const detail::ChordGraph& g, int D, std::vector<DegEntry>& 
       }
       long j = -1;  // last right entry with di <= limit
       for (std::size_t x = 0; x < nl; ++x) {
-        if (L[x].di + 1 > D) break;
-        const int limit = D - 2 - L[x].dj;
+        if (L[x].di + 1 > Ds) break;
+        const int limit = Dq - 2 - L[x].dj;
         while (j + 1 < static_cast<long>(nr) && R[j + 1].di <= limit) ++j;
         if (j < 0) continue;
         const DegEntry& y = R[j];
-        if (y.dj + 1 > D) continue;
+        if (y.dj + 1 > Dt) continue;
         cand.push_back({L[x].di + 1, y.dj + 1, i, lbase < 0 ? -1 : lbase + static_cast<int>(x),
                         rbase < 0 ? -1 : rbase + static_cast<int>(j)});
       }
@@ -376,11 +402,93 @@ int degree_frontiers(const detail::ChordGraph& g, int D, std::vector<DegEntry>& 
   }
   const std::size_t root = static_cast<std::size_t>(g.root());
   for (std::uint32_t e = begin[root]; e < begin[root + 1]; ++e)
-    if (ent[e].di + 1 <= D && ent[e].dj + 1 <= D) return static_cast<int>(e);
+    if (ent[e].di + 1 <= B(0) && ent[e].dj + 1 <= B(g.n - 1)) return static_cast<int>(e);
   return -1;
 }
 
 }  // namespace
+
+namespace detail {
+
+namespace {
+// A spike tip (the walk leaves it back to where it came from) has its one edge counted twice
+// by the occurrence degree: one more is allowed there. Empty when the walk has none.
+std::vector<int> spike_extra(const std::vector<int>& walk) {
+  std::vector<int> extra(walk.size(), 0);
+  bool any_spike = false;
+  for (std::size_t p = 0; p < walk.size(); ++p) {
+    const std::size_t m = walk.size();
+    extra[p] = walk[(p + m - 1) % m] == walk[(p + 1) % m];
+    any_spike = any_spike || extra[p];
+  }
+  if (!any_spike) extra.clear();
+  return extra;
+}
+}  // namespace
+
+bool degree_feasible(const std::vector<int>& walk, const ChordGraph& g, int D,
+                     const std::vector<int>* cap) {
+  if (!g.feasible()) return false;
+  const std::vector<int> extra = spike_extra(walk);
+  std::vector<DegEntry> ent;
+  std::vector<std::uint32_t> begin;
+  return degree_frontiers(g, D, ent, begin, extra.empty() ? nullptr : &extra, cap) >= 0;
+}
+
+WalkNdResult max_degree_on_walk(const std::vector<int>& walk, const ChordGraph& g, int hi,
+                                const std::vector<int>* cap) {
+  WalkNdResult res;
+  if (!g.feasible()) return res;
+  const std::vector<int> extra = spike_extra(walk);
+  const std::vector<int>* ex = extra.empty() ? nullptr : &extra;
+  int lo = 2;
+  hi = std::max(hi, lo);
+  std::vector<DegEntry> ent;
+  std::vector<std::uint32_t> begin;
+  if (cap && degree_frontiers(g, hi, ent, begin, ex, cap) < 0) return res;  // caps too tight
+  while (lo < hi) {
+    const int mid = lo + (hi - lo) / 2;
+    if (degree_frontiers(g, mid, ent, begin, ex, cap) >= 0)
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  const int root_entry = degree_frontiers(g, hi, ent, begin, ex, cap);
+  HODT_ASSERT(root_entry >= 0);
+  res.triangulation = reconstruct(walk, g, root_entry, [&](int, int e) {
+    const DegEntry& d = ent[static_cast<std::size_t>(e)];
+    return Pick{d.split, d.li, d.ri};
+  });
+  res.found = true;
+  res.value = hi;
+  return res;
+}
+
+std::vector<int> min_chords_at(const ChordGraph& g, const std::vector<int>& positions) {
+  std::vector<int> out;
+  if (!g.feasible()) return out;
+  constexpr int kInf = INT_MAX / 4;
+  std::vector<int> F(g.chords.size());
+  for (const int p : positions) {
+    // F[c]: fewest chords at position p inside chord c's sub-polygon, its sides included.
+    for (std::size_t c = 0; c < g.chords.size(); ++c) {
+      const Chord& ch = g.chords[c];
+      int best = kInf;
+      for (std::uint32_t i = ch.split_begin; i < ch.split_end; ++i) {
+        const Split& sp = g.splits[i];
+        int v = 0;
+        if (sp.left >= 0) v += F[static_cast<std::size_t>(sp.left)] + (ch.s == p || sp.q == p);
+        if (sp.right >= 0) v += F[static_cast<std::size_t>(sp.right)] + (sp.q == p || ch.t == p);
+        best = std::min(best, v);
+      }
+      F[c] = best;
+    }
+    out.push_back(F[static_cast<std::size_t>(g.root())]);
+  }
+  return out;
+}
+
+}  // namespace detail
 
 SolveResult solve_polygon_max_degree(const Domain& polygon, const OrderK& ok, int k,
                                      bool find_lowest_order) {
@@ -390,25 +498,12 @@ SolveResult solve_polygon_max_degree(const Domain& polygon, const OrderK& ok, in
   if (!g.feasible()) return with_lowest(res, polygon, ok, find_lowest_order);
   // An upper bound: any triangulation of the graph; then the least feasible bound.
   const SolveResult any = detail::solve_on_graph(polygon, g, decomposable_measure("min-max-order"));
-  int hi = max_vertex_degree(polygon, any.triangulation), lo = 2;
-  std::vector<DegEntry> ent;
-  std::vector<std::uint32_t> begin;
-  while (lo < hi) {
-    const int mid = lo + (hi - lo) / 2;
-    if (degree_frontiers(g, mid, ent, begin) >= 0)
-      hi = mid;
-    else
-      lo = mid + 1;
-  }
-  const int root_entry = degree_frontiers(g, hi, ent, begin);
-  HODT_ASSERT(root_entry >= 0);
-  res.triangulation = detail::reconstruct(polygon, g, root_entry, [&](int, int e) {
-    const DegEntry& d = ent[static_cast<std::size_t>(e)];
-    return detail::Pick{d.split, d.li, d.ri};
-  });
+  detail::WalkNdResult w =
+      detail::max_degree_on_walk(polygon.boundary(), g, max_vertex_degree(polygon, any.triangulation));
+  res.triangulation = std::move(w.triangulation);
   res.found = true;
   res.value = max_vertex_degree(polygon, res.triangulation);
-  HODT_ASSERT(res.value == hi);
+  HODT_ASSERT(res.value == w.value);
   return res;
 }
 

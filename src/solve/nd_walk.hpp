@@ -1,0 +1,46 @@
+#pragma once
+// Internal: the non-decomposable DPs of Theorems 2 and 3 over the chord graph of a boundary
+// walk (a simple polygon's boundary, or a weakly simple region of solve_domain where a vertex
+// may occur several times). Positions are walk indices; every quantity is per occurrence: the
+// degree of an occurrence counts the edges at that occurrence, and an occurrence is a local
+// minimum when every neighbour at it is strictly higher. On a simple polygon these are the
+// vertices' degrees and minima, so the DPs are exact there; on a weakly simple walk they are a
+// relaxation (a repeated vertex's degree is at least that of each of its occurrences), which
+// solve_domain turns into bounds.
+#include <vector>
+
+#include "chord_graph.hpp"
+#include "hodt/triangulation.hpp"
+
+namespace hodt::detail {
+
+struct WalkNdResult {
+  bool found = false;
+  int value = 0;  ///< the DP's value (per-occurrence, see above)
+  Triangulation triangulation;
+};
+
+/// Fewest local minima among the counted positions (counted[p] != 0), over the triangulations
+/// of `g` (the chord graph of `walk`); z by input index. A position's vertex is a minimum when
+/// all its neighbours at that occurrence are strictly higher.
+WalkNdResult local_minima_on_walk(const std::vector<double>& z, const std::vector<int>& walk,
+                                  const ChordGraph& g, const std::vector<char>& counted);
+
+/// Least D such that some triangulation of `g` has every occurrence of degree <= D (a spike
+/// tip, where the walk turns back along the same edge, counts that edge once); `hi` is
+/// a feasible bound (any triangulation's largest occurrence degree, or walk.size() - 1).
+/// With `cap` (per position), occurrence p must also have degree <= cap[p]; not found when no
+/// triangulation fits the caps.
+WalkNdResult max_degree_on_walk(const std::vector<int>& walk, const ChordGraph& g, int hi,
+                                const std::vector<int>* cap = nullptr);
+
+/// Whether some triangulation of `g` has every occurrence p of degree <= min(D, cap[p]) (a
+/// spike tip as above).
+bool degree_feasible(const std::vector<int>& walk, const ChordGraph& g, int D,
+                     const std::vector<int>* cap = nullptr);
+
+/// For each position p of `positions`: the fewest chords (graph diagonals, not walk edges)
+/// at p over the triangulations of `g`. Empty when g is infeasible.
+std::vector<int> min_chords_at(const ChordGraph& g, const std::vector<int>& positions);
+
+}  // namespace hodt::detail

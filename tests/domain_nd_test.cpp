@@ -1,0 +1,200 @@
+// solve_domain_nondecomposable (min-max-degree and min-local-minima on point sets and on
+// polygons with points inside) against the independent brute force of
+// tests/reference/domain_brute_force (every triangulation of the domain) and the independent
+// measure code of tests/reference/polygon_nd_reference.
+//
+// Checked per (domain, measure, k): a triangulation is found iff the brute force has an
+// order-k one; the returned triangulation is valid (validate_triangulation, one of the brute
+// force's), of order <= k, and its reference value is the returned value; the lower bound is
+// at most the true optimum, the value at least; and a result said to be optimal has the
+// optimum's value. The tests also require that nearly all answers are proven optimal
+// (measured: every min-local-minima answer; min-max-degree 98 % on point sets, 92 % on
+// polygons with points), so that a weaker bound fails them.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hodt/domain.hpp"
+#include "hodt/error.hpp"
+#include "hodt/generate.hpp"
+#include "hodt/nondecomposable.hpp"
+#include "hodt/order_k.hpp"
+#include "hodt/solve_domain.hpp"
+#include "hodt/triangulation.hpp"
+#include "reference/domain_brute_force.hpp"
+#include "reference/polygon_nd_reference.hpp"
+
+namespace {
+
+using hodt::Point2;
+using hodt::reference::BruteDomain;
+
+struct Tally {
+  std::size_t cases = 0, found = 0, proven = 0, multi_region = 0, gap = 0;
+  std::size_t proven_degree = 0, proven_minima = 0;
+};
+
+std::string code(const std::vector<Point2>& p, const std::vector<double>& z,
+                 const std::vector<int>& boundary) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "points {";
+  for (std::size_t i = 0; i < p.size(); ++i) s << (i ? ", " : "") << "{" << p[i].x << ", " << p[i].y << "}";
+  s << "} z {";
+  for (std::size_t i = 0; i < z.size(); ++i) s << (i ? ", " : "") << z[i];
+  s << "} boundary {";
+  for (std::size_t i = 0; i < boundary.size(); ++i) s << (i ? ", " : "") << boundary[i];
+  return s.str() + "}";
+}
+
+/// Compares one domain for both measures and k = 0..4.
+void compare(const std::vector<Point2>& p, const std::vector<double>& z,
+             const std::vector<int>& boundary, Tally& tally) {
+  const BruteDomain brute(p, boundary);
+  hodt::Domain domain;
+  if (boundary.empty()) {
+    domain = hodt::Domain::point_set(p, z);
+  } else {
+    std::vector<std::pair<int, int>> segs;
+    for (std::size_t i = 0; i < boundary.size(); ++i)
+      segs.emplace_back(boundary[i], boundary[(i + 1) % boundary.size()]);
+    domain = hodt::Domain::from_segments(p, z, segs, {});
+  }
+  const int n = static_cast<int>(p.size());
+  const hodt::OrderK ok(p, 4);
+  for (const std::string measure : {"min-max-degree", "min-local-minima"}) {
+    for (int k = 0; k <= 4; ++k) {
+      const int kk = std::min(k, n - 3);
+      SCOPED_TRACE(code(p, z, boundary) + " measure " + measure + " k " + std::to_string(k));
+      bool any = false;
+      double opt = 0;
+      for (std::size_t i = 0; i < brute.triangulations().size(); ++i) {
+        if (brute.max_order(i) > kk) continue;
+        const double v = hodt::reference::ref_nd_value(measure, p, z, brute.triangulations()[i]);
+        if (!any || v < opt) opt = v;
+        any = true;
+      }
+      hodt::DomainSolveOptions options;
+      options.threads = 1;
+      const hodt::DomainSolveResult r = hodt::solve_domain_nondecomposable(domain, ok, k, measure, options);
+      ++tally.cases;
+      tally.multi_region += r.regions > 1;
+      ASSERT_EQ(r.status == hodt::DomainSolveResult::Status::Found, any);
+      if (!any) continue;
+      ++tally.found;
+      const auto& t = r.result.triangulation;
+      ASSERT_NO_THROW(hodt::validate_triangulation(domain, t.triangles));
+      const auto idx = brute.find(t.triangles);
+      ASSERT_TRUE(idx.has_value()) << "not one of the brute force's triangulations";
+      EXPECT_LE(brute.max_order(*idx), kk);
+      EXPECT_EQ(t.max_order, brute.max_order(*idx));
+      const double v = hodt::reference::ref_nd_value(measure, p, z, brute.triangulations()[*idx]);
+      EXPECT_EQ(v, r.result.value);
+      EXPECT_LE(r.lower_bound, opt) << "the lower bound is above the optimum";
+      EXPECT_GE(r.result.value, opt);
+      if (r.proven_optimal) {
+        ++tally.proven;
+        ++(measure == std::string("min-max-degree") ? tally.proven_degree : tally.proven_minima);
+        EXPECT_EQ(r.result.value, opt) << "said optimal, but the optimum is " << opt;
+        EXPECT_EQ(r.lower_bound, r.result.value);
+      } else {
+        EXPECT_LT(r.lower_bound, r.result.value);
+      }
+      tally.gap += r.result.value != opt;
+    }
+  }
+}
+
+std::vector<double> elevations(std::size_t n, std::uint64_t seed) {
+  // Small integers: many ties (a neighbour as high does not leave a vertex a minimum).
+  std::mt19937_64 rng(seed);
+  std::vector<double> z(n);
+  for (auto& v : z) v = static_cast<double>(rng() % 4);
+  return z;
+}
+
+void report(const char* what, const Tally& t) {
+  std::printf("[domain nd] %s: %zu cases, %zu found, %zu proven optimal (%zu degree, %zu minima), "
+              "%zu in several regions, %zu not optimal\n",
+              what, t.cases, t.found, t.proven, t.proven_degree, t.proven_minima, t.multi_region,
+              t.gap);
+}
+
+TEST(DomainNdTest, RandomPointSets) {
+  Tally tally;
+  for (std::uint64_t seed = 0; seed < 160; ++seed) {
+    const std::size_t n = 5 + seed % 5;  // 5..9
+    const auto p = hodt::random_points(n, 7000 + seed);
+    const auto z = seed % 2 ? elevations(n, seed) : hodt::terrain_elevations(p, seed);
+    compare(p, z, {}, tally);
+  }
+  report("random point sets", tally);
+  EXPECT_GT(tally.multi_region, tally.cases / 4);
+  EXPECT_GT(tally.proven, tally.found * 19 / 20);
+}
+
+TEST(DomainNdTest, GridPointSets) {
+  Tally tally;
+  for (std::uint64_t seed = 0; seed < 120; ++seed) {
+    std::vector<Point2> cells;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) cells.push_back({double(i), double(j)});
+    std::mt19937_64 rng(seed);
+    for (std::size_t i = cells.size(); i > 1; --i) std::swap(cells[i - 1], cells[rng() % i]);
+    cells.resize(5 + seed % 5);
+    bool collinear = true;
+    for (std::size_t c = 2; c < cells.size() && collinear; ++c)
+      collinear = hodt::orientation(cells[0], cells[1], cells[c]) == hodt::Sign::Zero;
+    if (collinear) continue;
+    compare(cells, elevations(cells.size(), seed), {}, tally);
+  }
+  report("grid point sets", tally);
+  EXPECT_GT(tally.multi_region, tally.cases / 5);
+  EXPECT_GT(tally.proven, tally.found * 19 / 20);
+}
+
+TEST(DomainNdTest, HullPolygonsWithPointsInside) {
+  // The convex hull as the boundary of a polygon, the other points inside it (strictly: the
+  // points on the hull's sides are boundary vertices).
+  Tally tally;
+  for (std::uint64_t seed = 0; seed < 80; ++seed) {
+    const std::size_t n = 5 + seed % 4;
+    const auto p = hodt::random_points(n, 9100 + seed);
+    const std::vector<int> hull = hodt::convex_hull_with_collinear(p);
+    if (hull.size() == p.size()) continue;
+    compare(p, elevations(n, seed), hull, tally);
+  }
+  report("hull polygons with points", tally);
+  EXPECT_GT(tally.cases, 100u);
+  EXPECT_GT(tally.proven, tally.found * 9 / 10);
+}
+
+TEST(DomainNdTest, SimplePolygonsAreExact) {
+  const auto poly = hodt::random_delaunay_polygon(12, 3);
+  const auto z = elevations(poly.size(), 3);
+  const hodt::Domain d = hodt::Domain::polygon(poly, z);
+  const hodt::OrderK ok(d.points(), 3);
+  for (const std::string m : {"min-max-degree", "min-local-minima", "min-max-area-ratio"}) {
+    const auto r = hodt::solve_domain_nondecomposable(d, ok, 2, m);
+    ASSERT_EQ(r.status, hodt::DomainSolveResult::Status::Found);
+    EXPECT_TRUE(r.proven_optimal);
+    EXPECT_EQ(r.result.value, hodt::solve_polygon_by_name(d, ok, 2, m).value);
+  }
+}
+
+TEST(DomainNdTest, PairMeasuresNeedASimplePolygon) {
+  const auto p = hodt::random_points(8, 1);
+  const hodt::Domain d = hodt::Domain::point_set(p);
+  const hodt::OrderK ok(p, 2);
+  EXPECT_THROW(hodt::solve_domain_nondecomposable(d, ok, 2, "min-max-area-ratio"), hodt::InputError);
+  EXPECT_THROW(hodt::solve_domain_nondecomposable(d, ok, 2, "min-local-minima"), hodt::InputError)
+      << "no z";
+  EXPECT_THROW(hodt::solve_domain_nondecomposable(d, ok, 2, "no-such-measure"), hodt::InputError);
+}
+
+}  // namespace
