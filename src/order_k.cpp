@@ -41,6 +41,18 @@
 // order among third points on one circle (tied in the sweep), is left to the graph search:
 // a pencil whose sorted third points have a tie is evaluated again by it.
 //
+// Parallel build (threads > 1). The pair evaluations of each point depend only on its partner
+// set, the least set closed under the rule above, so they can be split: the Hilbert order is
+// cut into one contiguous chunk per thread, and each worker runs the sequential loop over its
+// chunk with its own scratch and output, keeping the pairs (u, v) whose u lies in a later chunk
+// instead of losing them. A sequential repair pass then takes those pairs in increasing u and
+// evaluates the ones u's worker did not (with the partners and pairs they lead to, to closure;
+// every pair they report is of a later point, repaired in turn). Every partner set then equals
+// the sequential build's, so the structure is identical for every thread count. On random
+// points each worker finds almost every pair by itself (a point's pairs are connected from its
+// Delaunay edges, see above): the repair is a few points. The chunks' results are merged into
+// the global arrays in parallel, each chunk into its own range.
+//
 // Exactness. s is computed in double together with an error bound; whenever two intervals
 // overlap or an orientation is uncertain, CGAL's exact filtered predicates decide. No epsilon
 // decides anything.
@@ -51,12 +63,23 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/hilbert_sort.h>
 #include <CGAL/property_map.h>
+#include <sys/mman.h>
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <map>
+#include <new>
 #include <numeric>
+#include <type_traits>
 
 #include "hodt/error.hpp"
 
@@ -82,6 +105,33 @@ struct PencilPoint {
 
 inline double abs_(double v) { return std::fabs(v); }
 
+class Evaluator;  // evaluates the pencils of one point after another (below)
+
+// The allocator of the edge arrays: resize() leaves new elements uninitialised, since the merge
+// of a parallel build writes every one of them, each worker its own range, and a zero fill
+// first would touch all their pages a second time, on one thread.
+template <class T>
+struct NoInit : std::allocator<T> {
+  using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = NoInit<U>;
+  };
+  NoInit() = default;
+  template <class U>
+  NoInit(const NoInit<U>&) noexcept {}
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+};
+template <class T>
+using Array = std::vector<T, NoInit<T>>;
+
 }  // namespace
 
 struct OrderK::Impl {
@@ -98,14 +148,14 @@ struct OrderK::Impl {
 
   // Edges, CSR by lower internal endpoint; edge e = (from[e], to[e]), from < to internally.
   std::vector<std::size_t> edge_begin;  // size n + 1
-  std::vector<int> from, to;
-  std::vector<Order> useful;  // useful order, kNone when > K
+  Array<int> from, to;
+  Array<Order> useful;  // useful order, kNone when > K
   std::vector<Order> cross;   // least useful order of a crossing edge, kNone when none
   std::vector<std::uint8_t> is_dt;
   // Third points: entries [tri_begin[2e], tri_begin[2e+1]) left of from->to,
   // [tri_begin[2e+1], tri_begin[2e+2]) right of it. Third point indices are INPUT indices.
-  std::vector<std::size_t> tri_begin;
-  std::vector<ThirdPoint> third;
+  Array<std::size_t> tri_begin;
+  Array<ThirdPoint> third;
 
   OrderKStats stats;
   DelaunayTriangulation delaunay_out;  // the Delaunay triangulation built, in input indices
@@ -130,7 +180,9 @@ struct OrderK::Impl {
     return orient_exact_cold(i, j, l);
   }
 
-  void build(const std::vector<Point2>& points, int K);
+  void build(const std::vector<Point2>& points, int K, unsigned threads);
+  void store_point(int a, const Evaluator& ev);  // a's results, appended to the global arrays
+  void build_parallel(int K, unsigned threads, int chunks);
   void build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh);
   void mark_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh);
   std::optional<std::size_t> find_internal(int a, int b) const;  // a < b internal
@@ -295,29 +347,27 @@ struct Local {
   std::vector<double> X, Y;              // P[w] - P[a], rounded (as search_pencil computes it)
   std::vector<double> PX, PY;            // P[w]
   std::vector<int> layer_end;            // points of hop d: [layer_end[d-1], layer_end[d])
-  std::vector<int> stamp, index;         // stamp[w] == a + 1: w is local, at index[w]
+  // stamp[w] == tag: w is local, at index[w]. A fresh tag per start, not a + 1: a point's
+  // neighbourhood may be gathered again (the repair pass of a parallel build).
+  std::vector<int> stamp, index;
+  int tag = 0;
   // per-pencil scratch
-  std::vector<double> v, e;
-  std::vector<double> dcls;              // 0 left, 1 right, 2 unknown side, 3 b
-  std::vector<double> lo[2], hi[2];      // key -/+ err on side s, +infinity off side s
+  std::vector<double> v, e;   // key and error of each local point
+  std::vector<int> cand[2];   // candidates for the near list of each side (see scan_layer)
   void reserve_scratch() {
     const std::size_t need = id.size() + 2;
     if (v.size() >= need) return;
     const std::size_t sz = std::max<std::size_t>(64, 2 * need);
     v.resize(sz);
     e.resize(sz);
-    dcls.resize(sz);
-    for (int s = 0; s < 2; ++s) {
-      lo[s].resize(sz);
-      hi[s].resize(sz);
-    }
+    for (int s = 0; s < 2; ++s) cand[s].resize(sz);
   }
   std::vector<PencilPoint> empty;        // frontier of a local evaluation (none needed)
 
   explicit Local(int n) : stamp(n, 0), index(n, 0) {}
 
   void add(const OrderK::Impl& I, int w) {
-    stamp[w] = a + 1;
+    stamp[w] = tag;
     index[w] = static_cast<int>(id.size());
     const std::size_t j = id.size();
     id.push_back(w);
@@ -336,6 +386,10 @@ struct Local {
   }
   void start(const OrderK::Impl& I, int a_) {
     a = a_;
+    if (++tag == std::numeric_limits<int>::max()) {
+      std::fill(stamp.begin(), stamp.end(), 0);
+      tag = 1;
+    }
     h = 0;
     id.clear();
     layer_end.assign(1, 1);
@@ -356,8 +410,8 @@ struct Local {
       for (int j = lo; j < hi; ++j)
         for (int q = I.adj_begin[id[j]]; q < I.adj_begin[id[j] + 1]; ++q) {
           const int u = I.adj[q];
-          if (stamp[u] != a + 1 && stamp[u] != -(a + 1)) {
-            stamp[u] = -(a + 1);
+          if (stamp[u] != tag && stamp[u] != -tag) {
+            stamp[u] = -tag;
             seen_now.push_back(u);
             ++fresh;
           }
@@ -368,13 +422,13 @@ struct Local {
     for (int j = lo; j < hi; ++j)
       for (int q = I.adj_begin[id[j]]; q < I.adj_begin[id[j] + 1]; ++q) {
         const int u = I.adj[q];
-        if (stamp[u] != a + 1) add(I, u);
+        if (stamp[u] != tag) add(I, u);
       }
     layer_end.push_back(static_cast<int>(id.size()));
     ++h;
     return true;
   }
-  bool contains(int w) const { return stamp[w] == a + 1; }
+  bool contains(int w) const { return stamp[w] == tag; }
   // Hop of local index j.
   int hop(int j) const {
     int d = 0;
@@ -405,11 +459,7 @@ enum class LocalResult { ok, fail };
 // Then every side-s point that is not in near[s] or uncertain[s] has key > T_s, which is all
 // that the exact counts (PencilCounter) and the visit of the candidates rely on: a point of
 // key > T_s is inside a circle only when K + 1 points of near[s] are.
-// Keys of the local points [lo, hi) for the pencil (a, b), by the operations of search_pencil;
-// cls 2 when the side is uncertain.
-// Keys of the local points [lo, hi) for the pencil (a, b): the operations of search_pencil's
-// `meet`, two points at a time (IEEE double operations, so the values are the same); cls 2 when
-// the side is uncertain. The arrays are padded to an even length.
+// Two doubles at a time (SSE2 on x86-64), by GCC vector extensions.
 using V2d = double __attribute__((vector_size(16)));
 using V2i = long long __attribute__((vector_size(16)));
 static inline V2d load2(const double* p) {
@@ -422,24 +472,56 @@ static inline V2d vabs(V2d x) {
   const V2i mask = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
   return reinterpret_cast<V2d>(reinterpret_cast<V2i>(x) & mask);
 }
-static void local_keys(Local& L, int lo, int hi, double bx, double by, double pbx, double pby) {
+// Inserts h into the sorted k smallest values t[0..k) (t[k-1] = the k-th smallest so far).
+static inline void keep_smallest(double* t, std::size_t k, double h) {
+  std::size_t i = k - 1;
+  while (i > 0 && t[i - 1] > h) {
+    t[i] = t[i - 1];
+    --i;
+  }
+  t[i] = h;
+}
+
+// One pass of a pencil (a, b) over a layer: the keys of the local points [lo, hi) by the
+// operations of search_pencil's `meet`, two points at a time (IEEE double operations, so the
+// values are the same), stored in L.v, L.e; and, in the same pass, what the certificate and the
+// near lists need, instead of storing per-side bounds and reading them again:
+//  - the K + 1 smallest key + err of each side so far (t[s][0..keep), thr[s] = t[s][keep - 1]);
+//  - the least key - err of each side in the layer (min_lo) and whether the side has a point;
+//  - the candidates of each side: the points whose key - err was <= thr[s] when met. thr[s]
+//    only decreases, so every point of key - err <= the final T_s is a candidate, in index
+//    order: filtering them by key - err <= T_s gives the same near list as all points would.
+//  - whether some point has an unknown side (the caller classifies those exactly; b itself is
+//    one, its D being exactly 0).
+struct LayerScan {
+  double min_lo[2];
+  bool has[2];
+  bool unsure;
+};
+[[gnu::always_inline]] static inline LayerScan scan_layer(Local& L, int lo, int hi, double bx,
+                                                          double by, double pbx, double pby,
+                                                          double* const t[2], std::size_t keep,
+                                                          int n_cand[2]) {
   const double* X = L.X.data();
   const double* Y = L.Y.data();
   const double* PX = L.PX.data();
   const double* PY = L.PY.data();
   double* V = L.v.data();
   double* E = L.e.data();
-  double* C = L.dcls.data();
-  double* LO0 = L.lo[0].data();
-  double* LO1 = L.lo[1].data();
-  double* HI0 = L.hi[0].data();
-  double* HI1 = L.hi[1].data();
+  int* C0 = L.cand[0].data();
+  int* C1 = L.cand[1].data();
+  int m0 = n_cand[0], m1 = n_cand[1];  // candidates so far
   constexpr double inf = std::numeric_limits<double>::infinity();
   const V2d vbx = {bx, bx}, vby = {by, by}, vpbx = {pbx, pbx}, vpby = {pby, pby};
   const V2d c6 = {6e-16, 6e-16}, c4 = {4.0, 4.0}, c15 = {1e-15, 1e-15}, c300 = {1e-300, 1e-300};
   const V2d one = {1.0, 1.0}, two = {2.0, 2.0}, zero = {0.0, 0.0}, vinf = {inf, inf};
   const V2i vinfi = reinterpret_cast<V2i>(vinf);
-  for (int j = lo & ~1; j < hi; j += 2) {
+  V2d thr0 = {t[0][keep - 1], t[0][keep - 1]}, thr1 = {t[1][keep - 1], t[1][keep - 1]};
+  V2d min0 = vinf, min1 = vinf;
+  V2i any0 = {0, 0}, any1 = {0, 0}, unsure = {0, 0};
+  // `valid`: the lanes inside [lo, hi) (the second lane of an odd tail is the next point, or
+  // the spare entry: its key is computed, and recomputed with its layer, but not used here).
+  auto pair = [&](int j, V2i valid) __attribute__((always_inline)) {
     const V2d wx = load2(X + j), wy = load2(Y + j);
     const V2d t1 = vbx * wy, t2 = vby * wx;
     const V2d D = t1 - t2;
@@ -455,26 +537,52 @@ static void local_keys(Local& L, int lo, int hi, double bx, double by, double pb
     const V2d e = c4 * (eN + av * eD) * inv + c15 * av + c300;
     store2(V + j, v);
     store2(E + j, e);
-    const V2i sure = aD > two * eD, left = D > zero;
+    const V2i sure = (aD > two * eD) & valid, left = D > zero;
     const V2i is0 = sure & left, is1 = sure & ~left;
-    const V2i side = (reinterpret_cast<V2i>(one) & ~left) | (reinterpret_cast<V2i>(zero) & left);
-    store2(C + j, reinterpret_cast<V2d>((side & sure) | (reinterpret_cast<V2i>(two) & ~sure)));
-    const V2i l = reinterpret_cast<V2i>(v - e), h = reinterpret_cast<V2i>(v + e);
-    store2(LO0 + j, reinterpret_cast<V2d>((l & is0) | (vinfi & ~is0)));
-    store2(LO1 + j, reinterpret_cast<V2d>((l & is1) | (vinfi & ~is1)));
-    store2(HI0 + j, reinterpret_cast<V2d>((h & is0) | (vinfi & ~is0)));
-    store2(HI1 + j, reinterpret_cast<V2d>((h & is1) | (vinfi & ~is1)));
-  }
-}
-
-// Inserts h into the sorted k smallest values t[0..k) (t[k-1] = the k-th smallest so far).
-static inline void keep_smallest(double* t, std::size_t k, double h) {
-  std::size_t i = k - 1;
-  while (i > 0 && t[i - 1] > h) {
-    t[i] = t[i - 1];
-    --i;
-  }
-  t[i] = h;
+    unsure |= ~sure & valid;
+    any0 |= is0;
+    any1 |= is1;
+    const V2d l = v - e, h = v + e;
+    const V2i li = reinterpret_cast<V2i>(l);
+    const V2d lo0 = reinterpret_cast<V2d>((li & is0) | (vinfi & ~is0));
+    const V2d lo1 = reinterpret_cast<V2d>((li & is1) | (vinfi & ~is1));
+    min0 = lo0 < min0 ? lo0 : min0;
+    min1 = lo1 < min1 ? lo1 : min1;
+    const V2i k0 = is0 & (l <= thr0), k1 = is1 & (l <= thr1);
+    C0[m0] = j;
+    m0 -= static_cast<int>(k0[0]);
+    C0[m0] = j + 1;
+    m0 -= static_cast<int>(k0[1]);
+    C1[m1] = j;
+    m1 -= static_cast<int>(k1[0]);
+    C1[m1] = j + 1;
+    m1 -= static_cast<int>(k1[1]);
+    // A key + err below the threshold (its key - err is then a candidate too): insert it.
+    const V2i ins = (is0 & (h < thr0)) | (is1 & (h < thr1));
+    if ((ins[0] | ins[1]) != 0) [[unlikely]] {
+      for (int q = 0; q < 2; ++q) {
+        if (ins[q] == 0) continue;
+        const int s = left[q] ? 0 : 1;
+        double* ts = t[s];
+        if (h[q] < ts[keep - 1]) keep_smallest(ts, keep, h[q]);
+      }
+      thr0 = V2d{t[0][keep - 1], t[0][keep - 1]};
+      thr1 = V2d{t[1][keep - 1], t[1][keep - 1]};
+    }
+  };
+  const V2i all = {-1, -1}, first = {-1, 0};
+  int j = lo;
+  for (; j + 2 <= hi; j += 2) pair(j, all);
+  if (j < hi) pair(j, first);
+  n_cand[0] = m0;
+  n_cand[1] = m1;
+  LayerScan r;
+  r.min_lo[0] = min0[1] < min0[0] ? min0[1] : min0[0];
+  r.min_lo[1] = min1[1] < min1[0] ? min1[1] : min1[0];
+  r.has[0] = (any0[0] | any0[1]) != 0;
+  r.has[1] = (any1[0] | any1[1]) != 0;
+  r.unsure = (unsure[0] | unsure[1]) != 0;
+  return r;
 }
 
 static LocalResult evaluate_local(const OrderK::Impl& I, Local& L, int jb, int K, Pencil& pen,
@@ -496,6 +604,7 @@ static LocalResult evaluate_local(const OrderK::Impl& I, Local& L, int jb, int K
   for (int s = 0; s < 2; ++s) std::fill(tp[s], tp[s] + keep, inf);
   on_segment = 0;
   for (int s = 0; s < 2; ++s) pen.side[s].uncertain.clear();
+  int n_cand[2] = {0, 0};
   const Point2 &pa = I.P[a], &pb = I.P[b];
   const int d0 = std::max(2, L.hop(jb) + 1);
   int d = 0;  // hops processed
@@ -504,33 +613,17 @@ static LocalResult evaluate_local(const OrderK::Impl& I, Local& L, int jb, int K
     ++d;
     const int lo = L.layer_end[d - 1], hi = L.layer_end[d];
     L.reserve_scratch();
-    local_keys(L, lo, hi, bx, by, pbx, pby);
-    L.dcls[jb] = 3;  // b itself
-    L.lo[0][jb] = L.lo[1][jb] = L.hi[0][jb] = L.hi[1][jb] = inf;
+    const LayerScan ls = scan_layer(L, lo, hi, bx, by, pbx, pby, tp, keep, n_cand);
     bool badB = false;  // a point of hop d on the segment or of unknown side
-    const double* C = L.dcls.data();
-    double minB[2] = {inf, inf};
-    bool hasB[2] = {false, false};
-    for (int s = 0; s < 2; ++s) {
-      const double* H = L.hi[s].data();
-      const double* LO = L.lo[s].data();
-      double* t = tp[s];
-      double thr = t[keep - 1], m = inf;
+    if (ls.unsure) [[unlikely]] {
+      // The points of unknown side, exactly, as scan_layer classified them (same operations).
       for (int j = lo; j < hi; ++j) {
-        if (H[j] < thr) [[unlikely]] {
-          keep_smallest(t, keep, H[j]);
-          thr = t[keep - 1];
-        }
-        m = LO[j] < m ? LO[j] : m;
-      }
-      minB[s] = m;
-    }
-    int sides[2] = {0, 0};
-    for (int j = lo; j < hi; ++j) {
-      const double cd = C[j];
-      sides[0] += cd == 0;
-      sides[1] += cd == 1;
-      if (cd == 2) [[unlikely]] {
+        if (j == jb) continue;
+        const double wx = L.X[j], wy = L.Y[j];
+        const double t1 = bx * wy, t2 = by * wx;
+        const double D = t1 - t2;
+        const double eD = 6e-16 * (abs_(t1) + abs_(t2));
+        if (abs_(D) > 2.0 * eD) continue;
         const int w = L.id[j];
         const int o = I.orient_exact(a, b, w);
         if (o == 0) {
@@ -547,8 +640,6 @@ static LocalResult evaluate_local(const OrderK::Impl& I, Local& L, int jb, int K
         pen.side[o > 0 ? 0 : 1].uncertain.push_back({0, inf, w});
       }
     }
-    hasB[0] = sides[0] > 0;
-    hasB[1] = sides[1] > 0;
     if (d < d0 || badB) continue;
     double T[2];
     for (int s = 0; s < 2; ++s) T[s] = tp[s][keep - 1];  // infinite with fewer than K + 1
@@ -556,22 +647,22 @@ static LocalResult evaluate_local(const OrderK::Impl& I, Local& L, int jb, int K
     for (int s = 0; s < 2 && ok; ++s) {
       const int o = 1 - s;
       // R_s holds side-s points of key <= T_s and other-side points of key <= -T_s.
-      if (hasB[s] && !(minB[s] > T[s])) ok = false;
-      if (hasB[o] && !(minB[o] > -T[s])) ok = false;
+      if (ls.has[s] && !(ls.min_lo[s] > T[s])) ok = false;
+      if (ls.has[o] && !(ls.min_lo[o] > -T[s])) ok = false;
     }
     if (!ok) continue;
-    const int end = hi;
     const double* V = L.v.data();
     const double* E = L.e.data();
     for (int s = 0; s < 2; ++s) {
       Side& sd = pen.side[s];
       auto& nr = sd.near;
       nr.clear();
-      const double* LO = L.lo[s].data();
-      // (off-side entries are +infinity; an infinite T_s takes every side-s point)
+      const int* cand = L.cand[s].data();
+      // (an infinite T_s takes every side-s point)
       const double t = T[s] < inf ? T[s] : std::numeric_limits<double>::max();
-      for (int j = 1; j < end; ++j) {
-        if (!(LO[j] <= t)) continue;
+      for (int c = 0; c < n_cand[s]; ++c) {
+        const int j = cand[c];
+        if (!(V[j] - E[j] <= t)) continue;
         nr.push_back({V[j], E[j], L.id[j]});
         for (std::size_t q = nr.size() - 1; q > 0 && nr[q].s < nr[q - 1].s; --q)
           std::swap(nr[q], nr[q - 1]);
@@ -627,6 +718,354 @@ struct PencilCounter {
     return c;
   }
 };
+
+// A third point met by a pencil's visit, with the order of its triangle.
+struct SideTri {
+  PencilPoint x;
+  int order;
+};
+
+// The outcome of the pencil of (a, b), kept when the edge is useful or bounds a triangle.
+struct PairResult {
+  int b;
+  Order useful;
+  std::size_t left_begin, left_end, right_end;  // into Evaluator::pair_third
+};
+
+// What one thread needs to evaluate the pencils of its points: the partner list of the current
+// point, the graph search, the neighbourhood and their scratch. The arrays of size n are per
+// evaluator, so that threads share only the read-only points and triangulation.
+class Evaluator {
+ public:
+  Evaluator(const OrderK::Impl& I, int K)
+      : I_(I),
+        K_(K),
+        local_hops_(K + 4),
+        local_cap_(64 + 24 * static_cast<std::size_t>(K + 2) * (K + 2)),
+        L_(I.n),
+        seen_(I.n, -1) {
+    S_.mark.assign(I.n, 0);
+  }
+
+  // Starts point a, with no partner yet.
+  void begin(int a) {
+    a_ = a;
+    partners_.clear();
+    seen_[a] = a;
+    results.clear();
+    pair_third.clear();
+    dropped.clear();
+  }
+  // b > a becomes a partner of a (once).
+  void add_partner(int b) {
+    if (seen_[b] != a_) {
+      seen_[b] = a_;
+      partners_.push_back(b);
+    }
+  }
+  // b was evaluated for a by an earlier run: add_partner(b) is then a no-op.
+  void skip_partner(int b) { seen_[b] = a_; }
+  bool has_partners() const { return !partners_.empty(); }
+
+  // Evaluates the pencils of a's partners, to closure: each circle through a, b, x holding at
+  // most K points makes x > a a partner of a, and (min(b, x), max(b, x)) a pair of a later
+  // point, handed to `pending(u, v)`. Fills `results` (sorted by b) and `pair_third`; with
+  // `keep_dropped`, `dropped` lists the partners evaluated but not kept.
+  template <class Pending>
+  void run(Pending&& pending, bool keep_dropped);
+
+  std::vector<PairResult> results;
+  std::vector<ThirdPoint> pair_third;
+  std::vector<int> dropped;
+
+ private:
+  const OrderK::Impl& I_;
+  const int K_;
+  // Neighbourhoods: at most K + 4 hops, gathered on demand, and at most local_cap points (a
+  // point of huge degree, e.g. the centre of many cocircular points, leaves it to the search).
+  const int local_hops_;
+  const std::size_t local_cap_;
+  int a_ = -1;
+  Search S_;
+  Local L_;
+  Pencil pen_;
+  std::vector<int> seen_;  // seen_[b] == a: b already a partner of a
+  std::vector<int> partners_;
+  std::vector<SideTri> side_tris_;
+  std::vector<int> inside_, breaks_;
+  std::vector<double> pre_hi_[2], suf_lo_[2];  // per side, along near (see run)
+};
+
+template <class Pending>
+void Evaluator::run(Pending&& pending, bool keep_dropped) {
+  const OrderK::Impl& I = I_;
+  const int K = K_, a = a_;
+  const int local_hops = local_hops_;
+  const std::size_t local_cap = local_cap_;
+  Search& S = S_;
+  Local& L = L_;
+  Pencil& pen = pen_;
+  auto& partners = partners_;
+  auto& side_tris = side_tris_;
+  auto& inside = inside_;
+  auto& breaks = breaks_;
+  auto &pre_hi = pre_hi_, &suf_lo = suf_lo_;
+
+  // The neighbourhood of a, gathered once for all its pencils (grown on demand).
+  bool local_ok = local_hops > 0;
+  if (local_ok) {
+    L.start(I, a);
+    local_ok = L.grow(I, local_cap);
+  }
+
+  for (std::size_t pi = 0; pi < partners.size(); ++pi) {
+    const int b = partners[pi];
+    // Points on the open segment ab are inside every circle through a and b; the edge is
+    // then in no triangulation, but its circles still lead to other partners.
+    // First on the neighbourhood of a; by the graph search when its certificate fails (see
+    // evaluate_local) or when the sweep order has ties (the order among tied third points
+    // is the search's).
+    bool local = false;
+    int c0 = 0;
+    if (local_ok && L.contains(b))
+      local =
+          evaluate_local(I, L, L.index[b], K, pen, c0, local_cap, local_hops) == LocalResult::ok;
+    if (!local) c0 = search_pencil(I, a, b, K, S, pen);
+  evaluate:
+    const PencilCounter pc{I, pen, a, b};
+    int side_useful[2] = {0, 0};
+    breaks.clear();
+    PairResult r{b, kNone, pair_third.size(), 0, 0};
+    bool tie = false;
+    // Prefix maxima of s + err and suffix minima of s - err along each side's near list (the
+    // fast path of the counts), once per side: each side is both `sd` and `ot` below.
+    for (int s = 0; s < 2; ++s) {
+      const auto& nr = pen.side[s].near;
+      const std::size_t nn = nr.size();
+      auto &ph = pre_hi[s], &sl = suf_lo[s];
+      if (ph.size() < nn + 1) {
+        ph.resize(2 * nn + 2);
+        sl.resize(2 * nn + 2);
+      }
+      ph[0] = -std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < nn; ++j) ph[j + 1] = std::max(ph[j], nr[j].s + nr[j].err);
+      sl[nn] = std::numeric_limits<double>::infinity();
+      for (std::size_t j = nn; j > 0; --j) sl[j - 1] = std::min(sl[j], nr[j - 1].s - nr[j - 1].err);
+    }
+    for (int s = 0; s < 2 && !tie; ++s) {
+      const Side& sd = pen.side[s];
+      int first_count = -1;  // count at the side's first touching point (Lemma 1)
+      const Side& ot = pen.side[1 - s];
+      const bool fast = sd.uncertain.empty() && ot.uncertain.empty();
+      const double* pre = pre_hi[s].data();
+      const double* suf = suf_lo[s].data();
+      const double* opre = pre_hi[1 - s].data();
+      const double* osuf = suf_lo[1 - s].data();
+      const std::size_t on = ot.near.size();
+      std::size_t idx = 0;  // position of x in sd.near (fast path)
+      auto visit = [&](const PencilPoint& x) {
+        int ns = -1, no = -1;
+        bool listed = false;  // the points inside are sd.near[0, ns) (else in `inside`)
+        if (fast) {
+          // Keys well apart from x's: the counts are read off the sorted lists (a point of
+          // sd.near before idx with s + err < s(x) - err(x) is strictly inside, one after it
+          // with s - err > s(x) + err(x) is not; likewise on the other side against -s(x)).
+          const std::size_t i = idx;
+          if (pre[i] < x.s - x.err && suf[i + 1] > x.s + x.err) {
+            ns = static_cast<int>(i);
+            listed = true;
+            if (ns + c0 > K) return;
+          }
+        }
+        if (ns < 0) {
+          inside.clear();
+          ns = pc.count(s, x, x.s, x.err, &inside);
+          if (ns + c0 > K) return;
+        }
+        if (fast) {
+          const double t = -x.s;
+          const auto& onr = ot.near;
+          // j = number of other-side keys below t (by the approximate keys, which are sorted)
+          std::size_t j = 0;
+          while (j < on && onr[j].s < t) ++j;
+          if (opre[j] < t - x.err && osuf[j] > t + x.err) no = static_cast<int>(j);
+        }
+        if (no < 0) no = pc.count(1 - s, x, -x.s, x.err, nullptr);
+        const int order = ns + no + c0;
+        if (ns == 0 && first_count < 0) first_count = order;
+        if (order > K) return;
+        breaks.push_back(x.w);  // the circle through a, b, x holds at most K points
+        if (c0 > 0) return;
+        // Empty: no same-side point inside the circle lies in the closed triangle.
+        auto in_triangle = [&](int w) {
+          return s == 0 ? (I.orient(b, x.w, w) >= 0 && I.orient(x.w, a, w) >= 0)
+                        : (I.orient(a, x.w, w) >= 0 && I.orient(x.w, b, w) >= 0);
+        };
+        if (listed) {
+          for (int q = 0; q < ns; ++q)
+            if (in_triangle(sd.near[q].w)) return;
+        } else {
+          for (int w : inside)
+            if (in_triangle(w)) return;
+        }
+        side_tris.push_back({x, order});
+      };
+      side_tris.clear();
+      for (idx = 0; idx < sd.near.size(); ++idx) visit(sd.near[idx]);
+      for (const auto& u : sd.uncertain) visit(u);
+      // Sweep order, exactly: p before q when p is strictly inside C(a, b, q).
+      auto before = [&](const SideTri& p, const SideTri& q) {
+        const PencilPoint &x = p.x, &y = q.x;
+        if (!std::isinf(x.err) && !std::isinf(y.err) && abs_(x.s - y.s) > x.err + y.err)
+          return x.s < y.s;
+        return I.inside_exact(a, b, y.w, x.w) > 0;
+      };
+      std::sort(side_tris.begin(), side_tris.end(), before);
+      if (local)
+        for (std::size_t j = 1; j < side_tris.size() && !tie; ++j)
+          tie = !before(side_tris[j - 1], side_tris[j]);
+      for (const auto& t : side_tris) pair_third.push_back({I.to_input[t.x.w], t.order});
+      side_useful[s] = sd.total == 0 ? 0 : (first_count < 0 ? K + 1 : first_count);
+      if (s == 0) r.left_end = pair_third.size();
+    }
+    if (tie) {
+      // Third points on one circle: their order is the one the graph search gives.
+      pair_third.resize(r.left_begin);
+      local = false;
+      c0 = search_pencil(I, a, b, K, S, pen);
+      goto evaluate;
+    }
+    r.right_end = pair_third.size();
+    for (int x : breaks) {
+      if (x > a) add_partner(x);
+      const int u = std::min(b, x), v = std::max(b, x);
+      if (u > a) pending(u, v);
+    }
+    const int uo = c0 > 0 ? K + 1 : std::max(side_useful[0], side_useful[1]);
+    if (uo <= K) r.useful = static_cast<Order>(uo);
+    if (uo > K && r.right_end == r.left_begin) {  // no use for this edge
+      if (keep_dropped) dropped.push_back(b);
+      continue;
+    }
+    results.push_back(r);
+  }
+  std::sort(results.begin(), results.end(),
+            [](const PairResult& p, const PairResult& q) { return p.b < q.b; });
+}
+
+// A growable array of trivially copyable elements in blocks of 1 MB mapped from the system:
+// appending never moves what is stored, and one front-to-back read (take) returns each block
+// to the system once read past, so that moving a worker's results into the global arrays never
+// holds two copies of them (a block freed to malloc would stay resident).
+template <class T>
+class Blocks {
+  static_assert(std::is_trivially_copyable_v<T>);
+
+ public:
+  Blocks() = default;
+  Blocks(const Blocks&) = delete;
+  Blocks& operator=(const Blocks&) = delete;
+  ~Blocks() { release(); }
+
+  void push_back(const T& v) {
+    if (size_ % kPer == 0) {
+      void* m = mmap(nullptr, kBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if (m == MAP_FAILED) throw std::bad_alloc();
+      blocks_.push_back(static_cast<T*>(m));
+    }
+    blocks_.back()[size_ % kPer] = v;
+    ++size_;
+  }
+  std::size_t size() const { return size_; }
+  const T& operator[](std::size_t i) const { return blocks_[i / kPer][i % kPer]; }
+  // The next unread element.
+  T take() {
+    T v;
+    take(&v, 1);
+    return v;
+  }
+  // Copies the next `count` unread elements to `out`.
+  void take(T* out, std::size_t count) {
+    while (count > 0) {
+      const std::size_t b = read_ / kPer, i = read_ % kPer, m = std::min(count, kPer - i);
+      std::memcpy(out, blocks_[b] + i, m * sizeof(T));
+      out += m;
+      count -= m;
+      read_ += m;
+      if (read_ % kPer == 0) unmap(b);
+    }
+  }
+  void release() {
+    for (std::size_t b = 0; b < blocks_.size(); ++b) unmap(b);
+    blocks_.clear();
+    size_ = read_ = 0;
+  }
+
+ private:
+  static constexpr std::size_t kBytes = std::size_t{1} << 20, kPer = kBytes / sizeof(T);
+  void unmap(std::size_t b) {
+    if (blocks_[b]) munmap(blocks_[b], kBytes);
+    blocks_[b] = nullptr;
+  }
+  std::vector<T*> blocks_;
+  std::size_t size_ = 0, read_ = 0;
+};
+
+// chunk but the first, which is written to the global arrays directly).
+struct ChunkOut {
+  int lo = 0, hi = 0;
+  std::vector<std::size_t> edge_end;  // edges stored for the points lo..a, at a - lo
+  Blocks<int> to;
+  Blocks<Order> useful;
+  Blocks<std::array<std::uint32_t, 2>> sides;  // numbers of third points left and right
+  Blocks<ThirdPoint> third;
+  // Partners evaluated and not stored (no use): dropped[dropped_end[a - lo - 1], ...).
+  std::vector<std::size_t> dropped_end;
+  std::vector<int> dropped;
+
+  void release() {
+    std::vector<std::size_t>().swap(edge_end);
+    to.release();
+    useful.release();
+    sides.release();
+    third.release();
+    std::vector<std::size_t>().swap(dropped_end);
+    std::vector<int>().swap(dropped);
+  }
+};
+
+// Runs the sequential per-point loop over the chunk [lo, hi): the partners of a are its
+// Delaunay neighbours > a, the pairs (a, v) reported by earlier points of the chunk, and those
+// its own pencils find. A pair (u, v) whose u lies beyond the chunk goes to `cross` (the repair
+// pass of a parallel build evaluates it). `store(a)` takes the evaluator's results of a.
+template <class Store>
+void run_chunk(const OrderK::Impl& I, Evaluator& ev, int lo, int hi, bool keep_dropped,
+               std::vector<std::array<int, 2>>& cross, Store&& store) {
+  // Partners of a (points b > a with order(a, b) <= K) met before a is processed: every
+  // evaluated pencil reports the circles through it holding at most K points, and each such
+  // circle through u, v makes v a partner of u. Seen from a, the circles through a holding at
+  // most K points are connected by moves along pencils (a, c) (in the plane inverted at a they
+  // are the lines of the <= K levels, and a level is a connected chain), so evaluating the
+  // pencils of a's partners, starting from its Delaunay neighbours, meets all of them.
+  std::vector<std::vector<int>> pending(static_cast<std::size_t>(hi - lo));
+  auto add_pending = [&](int u, int v) {  // v becomes a partner of u (a < u < v)
+    if (u >= hi) {
+      cross.push_back({u, v});
+      return;
+    }
+    auto& p = pending[u - lo];
+    if (std::find(p.begin(), p.end(), v) == p.end()) p.push_back(v);
+  };
+  for (int a = lo; a < hi; ++a) {
+    ev.begin(a);
+    for (int q = I.adj_begin[a]; q < I.adj_begin[a + 1]; ++q)
+      if (I.adj[q] > a) ev.add_partner(I.adj[q]);
+    for (int b : pending[a - lo]) ev.add_partner(b);
+    std::vector<int>().swap(pending[a - lo]);
+    ev.run(add_pending, keep_dropped);
+    store(a);
+  }
+}
 
 }  // namespace
 
@@ -736,7 +1175,21 @@ void OrderK::Impl::mark_crossings(const DT& dt, const std::vector<DT::Vertex_han
   }
 }
 
-void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
+// Appends a's results to the global arrays (the points come in increasing order).
+void OrderK::Impl::store_point(int a, const Evaluator& ev) {
+  for (const auto& r : ev.results) {
+    from.push_back(a);
+    to.push_back(r.b);
+    useful.push_back(r.useful);
+    third.insert(third.end(), ev.pair_third.begin() + static_cast<std::ptrdiff_t>(r.left_begin),
+                 ev.pair_third.begin() + static_cast<std::ptrdiff_t>(r.right_end));
+    tri_begin.push_back(third.size() - (r.right_end - r.left_end));
+    tri_begin.push_back(third.size());
+  }
+  edge_begin[a + 1] = from.size();
+}
+
+void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned threads) {
   const auto t0 = std::chrono::steady_clock::now();
   n = static_cast<int>(points.size());
   HODT_ASSERT(n >= 3);
@@ -771,33 +1224,6 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
   const auto t1 = std::chrono::steady_clock::now();
   stats.delaunay_seconds = std::chrono::duration<double>(t1 - t0).count();
 
-  // Partners of a (points b > a with order(a, b) <= K) met before a is processed: every
-  // evaluated pencil reports the circles through it holding at most K points, and each such
-  // circle through u, v makes v a partner of u. Seen from a, the circles through a holding at
-  // most K points are connected by moves along pencils (a, c) (in the plane inverted at a they
-  // are the lines of the <= K levels, and a level is a connected chain), so evaluating the
-  // pencils of a's partners, starting from its Delaunay neighbours, meets all of them.
-  std::vector<std::vector<int>> pending(n);
-  std::vector<int> seen(n, -1);  // seen[b] == a: b already a partner of a
-  std::vector<int> partners;
-  Search S;
-  S.mark.assign(n, 0);
-  Pencil pen;
-  struct SideTri {
-    PencilPoint x;
-    int order;
-  };
-  std::vector<SideTri> side_tris;
-  std::vector<int> inside, breaks;
-  std::vector<double> pre_hi, suf_lo, opre_hi, osuf_lo;
-  // Results of a's pencils, buffered to be stored sorted by b.
-  struct PairResult {
-    int b;
-    Order useful;
-    std::size_t left_begin, left_end, right_end;  // into pair_third
-  };
-  std::vector<PairResult> results;
-  std::vector<ThirdPoint> pair_third;
   edge_begin.assign(n + 1, 0);
   tri_begin.assign(1, 0);
   {
@@ -812,180 +1238,15 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
     third.reserve(static_cast<std::size_t>(n) * (6 + 11 * k));
   }
 
-  // Neighbourhoods: at most K + 4 hops, gathered on demand, and at most local_cap points
-  // (a point of huge degree, e.g. the centre of many cocircular points, leaves it to the search).
-  const int local_hops = K + 4;
-  const std::size_t local_cap = 64 + 24 * static_cast<std::size_t>(K + 2) * (K + 2);
-  Local L(n);
-
-  auto add_pending = [&](int u, int v) {  // v becomes a partner of u (u < v)
-    auto& p = pending[u];
-    if (std::find(p.begin(), p.end(), v) == p.end()) p.push_back(v);
-  };
-
-  for (int a = 0; a < n; ++a) {
-    partners.clear();
-    seen[a] = a;
-    auto add_partner = [&](int b) {
-      if (seen[b] != a) {
-        seen[b] = a;
-        partners.push_back(b);
-      }
-    };
-    for (int q = adj_begin[a]; q < adj_begin[a + 1]; ++q)
-      if (adj[q] > a) add_partner(adj[q]);
-    for (int b : pending[a]) add_partner(b);
-    std::vector<int>().swap(pending[a]);
-    results.clear();
-    pair_third.clear();
-
-    // The neighbourhood of a, gathered once for all its pencils (grown on demand).
-    bool local_ok = local_hops > 0;
-    if (local_ok) {
-      L.start(*this, a);
-      local_ok = L.grow(*this, local_cap);
-    }
-
-    for (std::size_t pi = 0; pi < partners.size(); ++pi) {
-      const int b = partners[pi];
-      // Points on the open segment ab are inside every circle through a and b; the edge is
-      // then in no triangulation, but its circles still lead to other partners.
-      // First on the neighbourhood of a; by the graph search when its certificate fails (see
-      // evaluate_local) or when the sweep order has ties (the order among tied third points
-      // is the search's).
-      bool local = false;
-      int c0 = 0;
-      if (local_ok && L.contains(b))
-        local = evaluate_local(*this, L, L.index[b], K, pen, c0, local_cap, local_hops) ==
-                LocalResult::ok;
-      if (!local) c0 = search_pencil(*this, a, b, K, S, pen);
-    evaluate:
-      const PencilCounter pc{*this, pen, a, b};
-      int side_useful[2] = {0, 0};
-      breaks.clear();
-      PairResult r{b, kNone, pair_third.size(), 0, 0};
-      bool tie = false;
-      for (int s = 0; s < 2 && !tie; ++s) {
-        const Side& sd = pen.side[s];
-        int first_count = -1;  // count at the side's first touching point (Lemma 1)
-        const Side& ot = pen.side[1 - s];
-        const bool fast = sd.uncertain.empty() && ot.uncertain.empty();
-        // prefix maxima of s + err and suffix minima of s - err along sd.near (fast path)
-        const std::size_t nn = sd.near.size();
-        pre_hi.resize(nn + 1);
-        suf_lo.resize(nn + 1);
-        pre_hi[0] = -std::numeric_limits<double>::infinity();
-        for (std::size_t j = 0; j < nn; ++j)
-          pre_hi[j + 1] = std::max(pre_hi[j], sd.near[j].s + sd.near[j].err);
-        suf_lo[nn] = std::numeric_limits<double>::infinity();
-        for (std::size_t j = nn; j > 0; --j)
-          suf_lo[j - 1] = std::min(suf_lo[j], sd.near[j - 1].s - sd.near[j - 1].err);
-        // the same along ot.near
-        const std::size_t on = ot.near.size();
-        opre_hi.resize(on + 1);
-        osuf_lo.resize(on + 1);
-        opre_hi[0] = -std::numeric_limits<double>::infinity();
-        for (std::size_t j = 0; j < on; ++j)
-          opre_hi[j + 1] = std::max(opre_hi[j], ot.near[j].s + ot.near[j].err);
-        osuf_lo[on] = std::numeric_limits<double>::infinity();
-        for (std::size_t j = on; j > 0; --j)
-          osuf_lo[j - 1] = std::min(osuf_lo[j], ot.near[j - 1].s - ot.near[j - 1].err);
-        std::size_t idx = 0;  // position of x in sd.near (fast path)
-        auto visit = [&](const PencilPoint& x) {
-          int ns = -1, no = -1;
-          bool listed = false;  // the points inside are sd.near[0, ns) (else in `inside`)
-          if (fast) {
-            // Keys well apart from x's: the counts are read off the sorted lists (a point of
-            // sd.near before idx with s + err < s(x) - err(x) is strictly inside, one after it
-            // with s - err > s(x) + err(x) is not; likewise on the other side against -s(x)).
-            const std::size_t i = idx;
-            if (pre_hi[i] < x.s - x.err && suf_lo[i + 1] > x.s + x.err) {
-              ns = static_cast<int>(i);
-              listed = true;
-              if (ns + c0 > K) return;
-            }
-          }
-          if (ns < 0) {
-            inside.clear();
-            ns = pc.count(s, x, x.s, x.err, &inside);
-            if (ns + c0 > K) return;
-          }
-          if (fast) {
-            const double t = -x.s;
-            const auto& onr = ot.near;
-            // j = number of other-side keys below t (by the approximate keys, which are sorted)
-            std::size_t j = 0;
-            while (j < on && onr[j].s < t) ++j;
-            if (opre_hi[j] < t - x.err && osuf_lo[j] > t + x.err) no = static_cast<int>(j);
-          }
-          if (no < 0) no = pc.count(1 - s, x, -x.s, x.err, nullptr);
-          const int order = ns + no + c0;
-          if (ns == 0 && first_count < 0) first_count = order;
-          if (order > K) return;
-          breaks.push_back(x.w);  // the circle through a, b, x holds at most K points
-          if (c0 > 0) return;
-          // Empty: no same-side point inside the circle lies in the closed triangle.
-          auto in_triangle = [&](int w) {
-            return s == 0 ? (orient(b, x.w, w) >= 0 && orient(x.w, a, w) >= 0)
-                          : (orient(a, x.w, w) >= 0 && orient(x.w, b, w) >= 0);
-          };
-          if (listed) {
-            for (int q = 0; q < ns; ++q)
-              if (in_triangle(sd.near[q].w)) return;
-          } else {
-            for (int w : inside)
-              if (in_triangle(w)) return;
-          }
-          side_tris.push_back({x, order});
-        };
-        side_tris.clear();
-        for (idx = 0; idx < sd.near.size(); ++idx) visit(sd.near[idx]);
-        for (const auto& u : sd.uncertain) visit(u);
-        // Sweep order, exactly: p before q when p is strictly inside C(a, b, q).
-        auto before = [&](const SideTri& p, const SideTri& q) {
-          const PencilPoint &x = p.x, &y = q.x;
-          if (!std::isinf(x.err) && !std::isinf(y.err) && abs_(x.s - y.s) > x.err + y.err)
-            return x.s < y.s;
-          return inside_exact(a, b, y.w, x.w) > 0;
-        };
-        std::sort(side_tris.begin(), side_tris.end(), before);
-        if (local)
-          for (std::size_t j = 1; j < side_tris.size() && !tie; ++j)
-            tie = !before(side_tris[j - 1], side_tris[j]);
-        for (const auto& t : side_tris) pair_third.push_back({to_input[t.x.w], t.order});
-        side_useful[s] = sd.total == 0 ? 0 : (first_count < 0 ? K + 1 : first_count);
-        if (s == 0) r.left_end = pair_third.size();
-      }
-      if (tie) {
-        // Third points on one circle: their order is the one the graph search gives.
-        pair_third.resize(r.left_begin);
-        local = false;
-        c0 = search_pencil(*this, a, b, K, S, pen);
-        goto evaluate;
-      }
-      r.right_end = pair_third.size();
-      for (int x : breaks) {
-        if (x > a) add_partner(x);
-        const int u = std::min(b, x), v = std::max(b, x);
-        if (u > a) add_pending(u, v);
-      }
-      const int uo = c0 > 0 ? K + 1 : std::max(side_useful[0], side_useful[1]);
-      if (uo <= K) r.useful = static_cast<Order>(uo);
-      if (uo > K && r.right_end == r.left_begin) continue;  // no use for this edge
-      results.push_back(r);
-    }
-    std::sort(results.begin(), results.end(),
-              [](const PairResult& p, const PairResult& q) { return p.b < q.b; });
-    for (const auto& r : results) {
-      from.push_back(a);
-      to.push_back(r.b);
-      useful.push_back(r.useful);
-      third.insert(third.end(), pair_third.begin() + static_cast<std::ptrdiff_t>(r.left_begin),
-                   pair_third.begin() + static_cast<std::ptrdiff_t>(r.right_end));
-      tri_begin.push_back(third.size() - (r.right_end - r.left_end));
-      tri_begin.push_back(third.size());
-    }
-    edge_begin[a + 1] = from.size();
+  const unsigned T =
+      threads == 0 ? static_cast<unsigned>(std::max(1, tbb::info::default_concurrency())) : threads;
+  const int chunks = static_cast<int>(std::min<unsigned>(T, static_cast<unsigned>(n)));
+  if (chunks <= 1) {
+    Evaluator ev(*this, K);
+    std::vector<std::array<int, 2>> cross;  // stays empty: the chunk is every point
+    run_chunk(*this, ev, 0, n, false, cross, [&](int a) { store_point(a, ev); });
+  } else {
+    build_parallel(K, T, chunks);
   }
 
   // Delaunay edges.
@@ -1022,10 +1283,168 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K) {
   stats.build_seconds = std::chrono::duration<double>(t2 - t0).count();
 }
 
+// The pair evaluations on `threads` threads (see the header comment, "Parallel build"):
+// contiguous chunks of the Hilbert order run the sequential loop independently, then a
+// sequential repair pass evaluates the pairs that crossed chunks, then the results are merged
+// into the global arrays in point order.
+void OrderK::Impl::build_parallel(int K, unsigned threads, int chunks) {
+  std::vector<int> chunk_lo(static_cast<std::size_t>(chunks) + 1);
+  for (int c = 0; c <= chunks; ++c)
+    chunk_lo[c] = static_cast<int>(static_cast<long long>(n) * c / chunks);
+  std::vector<ChunkOut> outs(static_cast<std::size_t>(chunks));
+  std::vector<std::vector<std::array<int, 2>>> cross(static_cast<std::size_t>(chunks));
+  // More threads than the process may use would only make oneTBB warn: the extra chunks then
+  // run one after another.
+  const auto limit =
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  tbb::task_arena arena(
+      static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(limit, 1))));
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, chunks, 1),
+        [&](const tbb::blocked_range<int>& range) {
+          for (int c = range.begin(); c != range.end(); ++c) {
+            Evaluator ev(*this, K);
+            const int lo = chunk_lo[c], hi = chunk_lo[c + 1];
+            if (c == 0) {
+              // The first chunk's points get no pair from elsewhere: final, stored in place.
+              run_chunk(*this, ev, lo, hi, false, cross[c], [&](int a) { store_point(a, ev); });
+              continue;
+            }
+            ChunkOut& out = outs[c];
+            out.lo = lo;
+            out.hi = hi;
+            out.edge_end.resize(static_cast<std::size_t>(hi - lo));
+            out.dropped_end.resize(static_cast<std::size_t>(hi - lo));
+            run_chunk(*this, ev, lo, hi, true, cross[c], [&](int a) {
+              for (const auto& r : ev.results) {
+                out.to.push_back(r.b);
+                out.useful.push_back(r.useful);
+                out.sides.push_back({static_cast<std::uint32_t>(r.left_end - r.left_begin),
+                                     static_cast<std::uint32_t>(r.right_end - r.left_end)});
+                for (std::size_t t = r.left_begin; t < r.right_end; ++t)
+                  out.third.push_back(ev.pair_third[t]);
+              }
+              out.edge_end[a - lo] = out.to.size();
+              out.dropped.insert(out.dropped.end(), ev.dropped.begin(), ev.dropped.end());
+              out.dropped_end[a - lo] = out.dropped.size();
+            });
+          }
+        },
+        tbb::simple_partitioner());
+  });
+
+  // Repair, in increasing point order: the pairs (a, v) reported from earlier chunks that a's
+  // worker did not evaluate, with the partners and pairs their pencils lead to. A repaired
+  // pencil of a reports pairs of later points only, all of them evaluated by their workers
+  // already, so they are repaired in turn; the partner set of every point ends as the
+  // sequential build's (the same closure of the same seeds).
+  std::map<int, std::vector<int>> todo;
+  for (const auto& cr : cross)
+    for (const auto& [u, v] : cr) todo[u].push_back(v);
+  std::vector<std::vector<std::array<int, 2>>>().swap(cross);
+  struct Repaired {
+    int a;
+    std::vector<PairResult> results;
+    std::vector<ThirdPoint> third;
+  };
+  std::vector<Repaired> repaired;  // increasing a
+  if (!todo.empty()) {
+    Evaluator ev(*this, K);
+    while (!todo.empty()) {
+      const auto it = todo.begin();
+      const int a = it->first;
+      const std::vector<int> wanted = std::move(it->second);
+      todo.erase(it);
+      const auto up = std::upper_bound(chunk_lo.begin(), chunk_lo.end(), a);
+      const int c = static_cast<int>(up - chunk_lo.begin()) - 1;  // a's chunk
+      HODT_ASSERT(c >= 1);
+      const ChunkOut& out = outs[c];
+      const std::size_t i = static_cast<std::size_t>(a - out.lo);
+      ev.begin(a);
+      for (std::size_t e = i ? out.edge_end[i - 1] : 0; e < out.edge_end[i]; ++e)
+        ev.skip_partner(out.to[e]);
+      for (std::size_t e = i ? out.dropped_end[i - 1] : 0; e < out.dropped_end[i]; ++e)
+        ev.skip_partner(out.dropped[e]);
+      for (int v : wanted) ev.add_partner(v);
+      if (!ev.has_partners()) continue;
+      ev.run([&](int u, int v) { todo[u].push_back(v); }, false);
+      if (!ev.results.empty()) repaired.push_back({a, ev.results, ev.pair_third});
+    }
+  }
+
+  // Merge, each chunk in parallel into its own range of the global arrays: its points' worker
+  // edges and repaired edges by increasing b.
+  std::vector<std::size_t> edge_base(chunks + 1), third_base(chunks + 1), repaired_end(chunks + 1);
+  edge_base[1] = from.size();
+  third_base[1] = third.size();
+  for (int c = 1; c < chunks; ++c) {
+    std::size_t r = repaired_end[c], ne = outs[c].to.size(), nt = outs[c].third.size();
+    for (; r < repaired.size() && repaired[r].a < chunk_lo[c + 1]; ++r) {
+      ne += repaired[r].results.size();
+      nt += repaired[r].third.size();
+    }
+    repaired_end[c + 1] = r;
+    edge_base[c + 1] = edge_base[c] + ne;
+    third_base[c + 1] = third_base[c] + nt;
+    std::vector<std::size_t>().swap(outs[c].dropped_end);
+    std::vector<int>().swap(outs[c].dropped);
+  }
+  const std::size_t ne = edge_base[chunks];
+  from.resize(ne);
+  to.resize(ne);
+  useful.resize(ne);
+  tri_begin.resize(2 * ne + 1);
+  third.resize(third_base[chunks]);
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(1, chunks, 1),
+        [&](const tbb::blocked_range<int>& range) {
+          for (int c = range.begin(); c != range.end(); ++c) {
+            ChunkOut& out = outs[c];
+            std::size_t e = edge_base[c], h = third_base[c], we = 0, next = repaired_end[c];
+            for (int a = out.lo; a < out.hi; ++a) {
+              const std::size_t end = out.edge_end[a - out.lo];
+              const Repaired* rp =
+                  next < repaired_end[c + 1] && repaired[next].a == a ? &repaired[next++] : nullptr;
+              const std::size_t nr = rp ? rp->results.size() : 0;
+              for (std::size_t j = 0; we < end || j < nr; ++e) {
+                from[e] = a;
+                if (j == nr || (we < end && out.to[we] < rp->results[j].b)) {
+                  to[e] = out.to.take();
+                  useful[e] = out.useful.take();
+                  const auto sd = out.sides.take();
+                  out.third.take(third.data() + h, sd[0] + sd[1]);
+                  tri_begin[2 * e + 1] = h + sd[0];
+                  h += sd[0] + sd[1];
+                  ++we;
+                } else {
+                  const PairResult& r = rp->results[j++];
+                  to[e] = r.b;
+                  useful[e] = r.useful;
+                  std::copy(rp->third.begin() + static_cast<std::ptrdiff_t>(r.left_begin),
+                            rp->third.begin() + static_cast<std::ptrdiff_t>(r.right_end),
+                            third.begin() + static_cast<std::ptrdiff_t>(h));
+                  tri_begin[2 * e + 1] = h + (r.left_end - r.left_begin);
+                  h += r.right_end - r.left_begin;
+                }
+                tri_begin[2 * e + 2] = h;
+              }
+              edge_begin[a + 1] = e;
+            }
+            HODT_ASSERT(e == edge_base[c + 1] && h == third_base[c + 1]);
+            out.release();
+          }
+        },
+        tbb::simple_partitioner());
+  });
+}
+
 // ---------------------------------------------------------------------------------------------
 
-OrderK::OrderK(const std::vector<Point2>& points, int max_k) : impl_(std::make_unique<Impl>()) {
-  impl_->build(points, max_k);
+OrderK::OrderK(const std::vector<Point2>& points, int max_k, unsigned threads)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->build(points, max_k, threads);
 }
 OrderK::~OrderK() = default;
 OrderK::OrderK(OrderK&&) noexcept = default;

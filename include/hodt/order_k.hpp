@@ -57,7 +57,9 @@ class OrderK {
   /// Builds the structure for all k <= max_k. Near-linear for fixed max_k.
   /// \param points pairwise distinct, at least 3, not all collinear (a validated Domain's)
   /// \param max_k the largest order queried; clamped to n - 3 (no triangle has more inside)
-  OrderK(const std::vector<Point2>& points, int max_k);
+  /// \param threads threads for the pair evaluations (0: oneTBB's default concurrency, all
+  ///        cores); the structure is identical for every thread count
+  OrderK(const std::vector<Point2>& points, int max_k, unsigned threads = 1);
   ~OrderK();
   OrderK(OrderK&&) noexcept;
   OrderK& operator=(OrderK&&) noexcept;
