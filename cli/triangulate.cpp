@@ -154,7 +154,9 @@ struct TriangulateCmd {
                     "Point sets and polygons with points: refuse a region with more components "
                     "inside (default 6)")
         ->type_name("N");
-    sub->add_option("--threads", threads, "Point sets: threads for the regions (default: all)")
+    sub->add_option("--threads", threads,
+                    "Threads for the order-k structure and the regions (default 0: all cores; "
+                    "the result does not depend on it)")
         ->type_name("T");
     add_io_options(sub, common);
     std::string measures;
@@ -257,7 +259,7 @@ struct TriangulateCmd {
       // No order limit for a non-decomposable measure: every triangle has order <= n - 3.
       const int kk = karg.inf ? std::max(0, n - 3) : karg.value;
       progress.begin("OrderK (k = " + std::to_string(kk) + ")");
-      const OrderK ok(domain.points(), kk);
+      const OrderK ok(domain.points(), kk, threads);
       progress.end();
       progress.begin("DP");
       r = m.dec ? solve_polygon(domain, ok, kk, *m.dec) : solve_polygon_by_name(domain, ok, kk, m.name);
@@ -283,7 +285,7 @@ struct TriangulateCmd {
     if (karg.inf)
       throw UsageError("--k inf is for simple polygons; give a finite --k for " + what);
     progress.begin("OrderK (k = " + karg.text() + ")");
-    const OrderK ok(domain.points(), karg.value);
+    const OrderK ok(domain.points(), karg.value, threads);
     progress.end();
     DomainSolveOptions opt;
     opt.max_components = max_components;

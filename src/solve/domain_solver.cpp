@@ -945,7 +945,9 @@ bool prepare_regions(const Domain& domain, Context& cx, std::vector<Region>& reg
                      std::vector<RegionIn>& in, DomainSolveResult& res,
                      const DomainSolveOptions& options) {
   if (domain.is_point_set()) {
-    const std::vector<int> hull = convex_hull_with_collinear(domain.points());
+    // The Delaunay triangulation's hull: every point on the convex hull, collinear ones
+    // included, counter-clockwise (as convex_hull_with_collinear gives it, without a sort).
+    const std::vector<int>& hull = cx.ok.delaunay().hull;
     for (std::size_t i = 0; i < hull.size(); ++i)
       cx.domain_boundary.push_back(sorted_edge(hull[i], hull[(i + 1) % hull.size()]));
     regions = FixedEdgePartition(cx.ok).regions(cx.k);
