@@ -54,6 +54,69 @@ Json triangulation_json(const Domain& d, const Triangulation& t, const Triangula
   return j;
 }
 
+namespace {
+
+/// A double as JSON: the shortest text that reads back the same, with ".0" when it would
+/// read as an integer (as nlohmann::json writes it).
+void append_number(std::string& out, double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+  if (std::find_if(buf, r.ptr, [](char ch) { return ch == '.' || ch == 'e' || ch == 'n' || ch == 'i'; }) == r.ptr)
+    out += ".0";
+}
+
+void append_int(std::string& out, long long v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+}  // namespace
+
+std::string compact_triangulation_json(const Domain& d, const Triangulation& t,
+                                       const TriangulateInfo& info) {
+  // The small fields through the DOM (the same text as triangulation_json), the large arrays
+  // written directly: at 10^6 points the DOM of the arrays takes seconds.
+  Json head = triangulation_json(Domain::point_set({{0, 0}, {1, 0}, {0, 1}}), Triangulation{}, info);
+  std::string out;
+  out.reserve(48 * d.size() + 40 * t.triangles.size() + 256);
+  out += "{\"k\":" + head["k"].dump() + ",\"measure\":" + head["measure"].dump() +
+         ",\"value\":" + head["value"].dump() + ",\"vertices\":[";
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Point2& p = d.points()[i];
+    out += i ? ",[" : "[";
+    append_number(out, p.x);
+    out += ',';
+    append_number(out, p.y);
+    if (d.has_z()) {
+      out += ',';
+      append_number(out, d.z()[i]);
+    }
+    out += ']';
+  }
+  out += "],\"triangles\":[";
+  for (std::size_t i = 0; i < t.triangles.size(); ++i) {
+    out += i ? ",[" : "[";
+    for (int c = 0; c < 3; ++c) {
+      if (c) out += ',';
+      append_int(out, t.triangles[i][static_cast<std::size_t>(c)]);
+    }
+    out += ']';
+  }
+  out += "],\"orders\":[";
+  for (std::size_t i = 0; i < t.orders.size(); ++i) {
+    if (i) out += ',';
+    append_int(out, t.orders[i]);
+  }
+  out += "],\"max_order\":";
+  append_int(out, t.max_order);
+  if (head.contains("optimal"))
+    out += ",\"optimal\":false,\"lower_bound\":" + head["lower_bound"].dump();
+  out += "}\n";
+  return out;
+}
+
 std::string triangulation_off(const Domain& d, const Triangulation& t) {
   std::string s = "OFF\n";
   s += std::to_string(d.size()) + " " + std::to_string(t.triangles.size()) + " 0\n";
@@ -364,7 +427,9 @@ void write_triangulation(const std::string& format, const Common& c, const Domai
                          const Triangulation& t, const TriangulateInfo& info,
                          const std::string& what) {
   if (format == "json") {
-    write_output(json_text(triangulation_json(d, t, info), c.pretty), c.output);
+    write_output(c.pretty ? json_text(triangulation_json(d, t, info), true)
+                          : compact_triangulation_json(d, t, info),
+                 c.output);
   } else if (format == "off") {
     write_output(triangulation_off(d, t), c.output);
   } else if (format == "svg") {

@@ -37,6 +37,11 @@ std::string exact_number(double v);
 /// it), triangles, orders, max_order.
 Json triangulation_json(const Domain& d, const Triangulation& t, const TriangulateInfo& info);
 
+/// The same object as one line of text (json_text of triangulation_json, without --pretty),
+/// written without building the DOM of the large arrays.
+std::string compact_triangulation_json(const Domain& d, const Triangulation& t,
+                                       const TriangulateInfo& info);
+
 /// An OFF file: "OFF", "<#vertices> <#faces> 0", the vertices "x y z" (z = 0 without
 /// elevations), the faces "3 a b c" (0-based, counter-clockwise).
 std::string triangulation_off(const Domain& d, const Triangulation& t);
