@@ -4,6 +4,7 @@
 // Polygons are random_delaunay_polygon(N, SEED) (made of Delaunay triangles, so they have an
 // order-k triangulation for every k). Times are process CPU seconds (std::clock); the Delaunay
 // time is CGAL's on the same vertices, in the same run.
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -40,9 +41,15 @@ int main(int argc, char** argv) {
   std::clock_t t = std::clock();
   hodt::time_cgal_delaunay(poly.points());
   const double td = seconds_since(t);
+  // HODT_BENCH_THREADS=T builds the OrderK on T threads (0: all cores) and reports its
+  // elapsed time instead of its CPU time (the DP runs on one thread either way).
+  const char* threads_env = std::getenv("HODT_BENCH_THREADS");
+  const unsigned threads = threads_env ? static_cast<unsigned>(std::atoi(threads_env)) : 1;
   t = std::clock();
-  const hodt::OrderK ok(poly.points(), k);
-  const double tk = seconds_since(t);
+  const auto w0 = std::chrono::steady_clock::now();
+  const hodt::OrderK ok(poly.points(), k, threads);
+  const double tk = threads == 1 ? seconds_since(t)
+                                 : std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   t = std::clock();
   const hodt::SolveResult r = hodt::solve_polygon(poly, ok, k, m);
   const double tdp = seconds_since(t);
