@@ -55,6 +55,21 @@ echo "  wrote $out/edges-k$k.json, $out/analyze-k$k.json, $out/edges-k$k.svg"
 tv() { sed -n 's/.*"value":\([^,]*\),.*/\1/p' <<<"$("$hodt" triangulate "$input" --k "$1" --measure min-weight)"; }
 echo "  optimal min-weight TIN: k = 0 $(LC_ALL=C printf '%.1f' "$(tv 0)"), k = $k $(LC_ALL=C printf '%.1f' "$(tv "$k")") (total edge length)"
 echo "  wrote $out/terrain-k$k.json, $out/terrain-k$k.svg"
+# Fewest artificial pits in the terrain TIN: min-local-minima on the point set (a proven lower
+# bound is reported when the answer is not proven optimal).
+pits() {
+  "$hodt" triangulate "$input" --k "$1" --measure min-local-minima -o "$out/terrain-pits-k$1.json" 2>/dev/null
+  sed -n 's/.*"value":\([0-9]*\),.*/\1/p' "$out/terrain-pits-k$1.json"
+}
+line="  fewest local minima (pits):"
+for kk in 0 1 3 5; do line="$line k = $kk: $(pits "$kk")"; done
+if grep -q '"optimal":false' "$out"/terrain-pits-k*.json; then
+  echo "$line (some only bounded: see lower_bound in the JSON)"
+else
+  echo "$line (each proven optimal)"
+fi
+"$hodt" triangulate "$input" --k 3 --measure min-local-minima --format svg -o "$out/terrain-pits-k3.svg" 2>/dev/null
+echo "  wrote $out/terrain-pits-k{0,1,3,5}.json, $out/terrain-pits-k3.svg (pits in red)"
 
 # ---- polygon: optimal order-k triangulations --------------------------------------------------
 poly="$here/data/polygon-60.poly"
