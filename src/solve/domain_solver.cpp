@@ -566,7 +566,6 @@ RegionOut solve_walk_nd(const Context& cx, const std::vector<int>& walk, int reg
         for (int e = 0; e < 3; ++e) used.push_back(sorted_edge(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]));
       std::sort(used.begin(), used.end());
       used.erase(std::unique(used.begin(), used.end()), used.end());
-      std::vector<int> diag_used(0);
       for (std::size_t i = 0; i < at.size();) {
         std::size_t j = i;
         const int v = at[i].first;
@@ -604,22 +603,27 @@ RegionOut solve_walk_nd(const Context& cx, const std::vector<int>& walk, int reg
       if (Z(b) <= Z(a)) killer[a] = 1;
       if (Z(a) <= Z(b)) killer[b] = 1;
     }
-    for (std::size_t p = 0; p < L; ++p) {
+    if (cx.nd == Context::Nd::MinimaLower) {
+      // A vertex is decided at one occurrence when no other occurrence (here, or in another
+      // region) can give it a lower neighbour: counted there (its only killer occurrence, or
+      // its first), exactly; else nowhere.
+      std::vector<std::pair<int, std::size_t>> at;  // (vertex, position), sorted
+      for (std::size_t p = 0; p < L; ++p) at.emplace_back(walk[p], p);
+      std::sort(at.begin(), at.end());
+      for (std::size_t i = 0; i < at.size();) {
+        std::size_t j = i, kills = 0, pick = at[i].second;
+        const int v = at[i].first;
+        for (; j < at.size() && at[j].first == v; ++j)
+          if (killer[at[j].second]) ++kills, pick = at[j].second;
+        const bool decided = kills <= 1 && (!shared(v) || (*cx.owner)[static_cast<std::size_t>(v)] == region);
+        for (std::size_t x = i; x < j; ++x) counted[at[x].second] = decided && at[x].second == pick;
+        i = j;
+      }
+    }
+    for (std::size_t p = 0; p < L && cx.nd != Context::Nd::MinimaLower; ++p) {
       const int v = walk[p];
       const int own = (*cx.owner)[static_cast<std::size_t>(v)];
-      if (cx.nd == Context::Nd::MinimaLower) {
-        // A vertex is decided at one occurrence when no other occurrence (here, or in another
-        // region) can give it a lower neighbour: counted there, exactly.
-        counted[p] = 0;
-        if (shared(v) && own != region) continue;
-        std::size_t first = L, kill = L, kills = 0;
-        for (std::size_t q = 0; q < L; ++q)
-          if (walk[q] == v) {
-            first = std::min(first, q);
-            if (killer[q]) ++kills, kill = q;
-          }
-        counted[p] = kills == 0 ? p == first : kills == 1 && p == kill;
-      } else if (cx.nd == Context::Nd::MinimaGiven) {
+      if (cx.nd == Context::Nd::MinimaGiven) {
         counted[p] = !(*cx.given)[static_cast<std::size_t>(v)];
       } else {
         counted[p] = own < 0 || own == region;
