@@ -15,6 +15,10 @@
 // connections is a triangulation of the walk (and conversely). The best over all combinations
 // of connections is optimal: every order-k triangulation has, for each component, an edge from
 // u to a higher vertex (u is surrounded by its neighbours), which is one of the candidates.
+// The combinations are enumerated as the paper describes (connections.hpp): consecutive ones
+// differ in one edge (a mixed-radix Gray order), and the crossing counters of the candidate
+// edges are updated incrementally, so a combination's connections are known to be pairwise
+// non-crossing in O(1) instead of O(h^2) segment tests.
 //
 // Polygons with points, segments and holes: every face of the constraint graph (a
 // constrained Delaunay triangulation labels them) is a region; faces with a hole point are left
@@ -41,6 +45,7 @@
 #include <vector>
 
 #include "chord_graph.hpp"
+#include "connections.hpp"
 #include "orient_filter.hpp"
 #include "nd_walk.hpp"
 #include "hodt/nondecomposable.hpp"
@@ -749,15 +754,17 @@ RegionOut solve_region(const Context& cx, const RegionIn& r) {
     }
     if (cand[i].empty()) return {};  // u cannot be joined by an order-k edge
   }
+  // The combinations in Gray order with incremental crossing counters (connections.hpp).
+  std::vector<std::size_t> radix(comps.size());
+  for (std::size_t i = 0; i < comps.size(); ++i) radix[i] = cand[i].size();
+  detail::ConnectionCombos combos(std::move(radix), [&](std::size_t i, std::size_t a, std::size_t j, std::size_t b) {
+    return segments_cross(cx.pts, cand[i][a], cand[j][b]);
+  });
+  const std::vector<std::size_t>& pick = combos.pick();
   RegionOut best;
-  std::vector<std::size_t> pick(comps.size(), 0);
   std::vector<Edge> edges;
   for (;;) {
-    bool ok = true;
-    for (std::size_t i = 0; i < comps.size() && ok; ++i)
-      for (std::size_t j = 0; j < i && ok; ++j)
-        if (segments_cross(cx.pts, cand[i][pick[i]], cand[j][pick[j]])) ok = false;
-    if (ok) {
+    if (combos.valid()) {
       edges = base;
       for (std::size_t i = 0; i < comps.size(); ++i) edges.push_back(sorted_edge(cand[i][pick[i]][0], cand[i][pick[i]][1]));
       const std::vector<int> walk = face_walk(cx.pts, edges, bnd[0], bnd[1]);
@@ -780,9 +787,7 @@ RegionOut solve_region(const Context& cx, const RegionIn& r) {
           best.min_diagonals = std::move(o.min_diagonals);
       }
     }
-    std::size_t i = 0;
-    while (i < comps.size() && ++pick[i] == cand[i].size()) pick[i++] = 0;
-    if (i == comps.size()) break;
+    if (!combos.next()) break;
   }
   return best;
 }
