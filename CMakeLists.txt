@@ -39,6 +39,7 @@ add_library(hodt
   src/measure.cpp
   src/solve/chord_graph.cpp
   src/solve/polygon_dp.cpp
+  src/solve/polygon_order_k.cpp
   src/solve/nondecomposable.cpp
   src/solve/domain_solver.cpp
   src/solve/klincsek.cpp

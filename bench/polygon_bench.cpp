@@ -4,6 +4,10 @@
 // Polygons are random_delaunay_polygon(N, SEED) (made of Delaunay triangles, so they have an
 // order-k triangulation for every k). Times are process CPU seconds (std::clock); the Delaunay
 // time is CGAL's on the same vertices, in the same run.
+// HODT_BENCH_ORDERK selects the OrderK: "restricted" (default: polygon_order_k, the polygon's
+// own pairs, as `hodt triangulate` builds it), "full" (OrderK of the vertex set), or "both"
+// (one row each, restricted first; the measure column says which; peak MB is the process's
+// peak so far, so the full row's includes the restricted run's).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -38,31 +42,52 @@ int main(int argc, char** argv) {
   const hodt::Domain poly = hodt::Domain::polygon(hodt::random_delaunay_polygon(n, seed));
   const hodt::Measure& m = hodt::decomposable_measure(measure);
 
-  std::clock_t t = std::clock();
+  const std::clock_t t0 = std::clock();
   hodt::time_cgal_delaunay(poly.points());
-  const double td = seconds_since(t);
+  const double td = seconds_since(t0);
   // HODT_BENCH_THREADS=T builds the OrderK on T threads (0: all cores) and reports its
   // elapsed time instead of its CPU time (the DP runs on one thread either way).
   const char* threads_env = std::getenv("HODT_BENCH_THREADS");
   const unsigned threads = threads_env ? static_cast<unsigned>(std::atoi(threads_env)) : 1;
-  t = std::clock();
-  const auto w0 = std::chrono::steady_clock::now();
-  const hodt::OrderK ok(poly.points(), k, threads);
-  const double tk = threads == 1 ? seconds_since(t)
-                                 : std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-  t = std::clock();
-  const hodt::SolveResult r = hodt::solve_polygon(poly, ok, k, m);
-  const double tdp = seconds_since(t);
-  if (!klincsek) {
-    std::printf("| %zu | %d | %s | %.3f | %.3f | %.3f | %.1f | %s | %.0f |\n", n, k,
-                measure.c_str(), td, tk, tdp, (tk + tdp) / td,
-                r.found ? std::to_string(r.value).c_str() : "none", peak_mb());
-    return 0;
+  const char* which_env = std::getenv("HODT_BENCH_ORDERK");
+  const std::string which = which_env ? which_env : "restricted";
+  if (which != "restricted" && which != "full" && which != "both") {
+    std::fprintf(stderr, "HODT_BENCH_ORDERK must be restricted, full or both\n");
+    return 2;
   }
-  t = std::clock();
-  const hodt::SolveResult u = hodt::solve_polygon_unrestricted(poly, m);
-  const double tu = seconds_since(t);
-  std::printf("| %zu | %d | %.4f | %.3f | %.0f | %.6g | %.6g |\n", n, k, tk + tdp, tu,
-              tu / (tk + tdp), r.found ? r.value : -1.0, u.value);
+  const bool labelled = which == "both";
+  const auto run = [&](bool restricted) {
+    std::clock_t t = std::clock();
+    const auto w0 = std::chrono::steady_clock::now();
+    const hodt::OrderK ok = restricted ? hodt::polygon_order_k(poly, k, threads)
+                                       : hodt::OrderK(poly.points(), k, threads);
+    const double tk =
+        threads == 1 ? seconds_since(t)
+                     : std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    t = std::clock();
+    const hodt::SolveResult r = hodt::solve_polygon(poly, ok, k, m);
+    const double tdp = seconds_since(t);
+    const std::string name =
+        labelled ? measure + (restricted ? " (restricted)" : " (full)") : measure;
+    if (!klincsek) {
+      std::printf("| %zu | %d | %s | %.3f | %.3f | %.3f | %.1f | %s | %.0f |\n", n, k,
+                  name.c_str(), td, tk, tdp, (tk + tdp) / td,
+                  r.found ? std::to_string(r.value).c_str() : "none", peak_mb());
+      if (std::getenv("HODT_BENCH_VERBOSE"))
+        std::fprintf(stderr, "  %s: %zu edges (%.2f per point), %zu triangles, %.0f MB, rounds %zu\n",
+                     restricted ? "restricted" : "full", ok.edge_count(),
+                     double(ok.edge_count()) / double(n), ok.stats().triangles,
+                     double(ok.stats().bytes) / 1048576.0, ok.stats().rounds);
+      return;
+    }
+    t = std::clock();
+    const hodt::SolveResult u = hodt::solve_polygon_unrestricted(poly, m);
+    const double tu = seconds_since(t);
+    std::printf("| %zu | %d | %.4f | %.3f | %.0f | %.6g | %.6g |%s\n", n, k, tk + tdp, tu,
+                tu / (tk + tdp), r.found ? r.value : -1.0, u.value,
+                labelled ? (restricted ? " restricted" : " full") : "");
+  };
+  if (which != "full") run(true);
+  if (which != "restricted") run(false);
   return 0;
 }

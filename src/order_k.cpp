@@ -53,6 +53,11 @@
 // Delaunay edges, see above): the repair is a few points. The chunks' results are merged into
 // the global arrays in parallel, each chunk into its own range.
 //
+// Restricted build (OrderK::for_polygon). For a simple polygon only its boundary edges and
+// diagonals reached from the boundary edges are evaluated, in rounds of a worklist: see
+// "Restricted build" below for why that is complete for the polygon solvers and independent
+// of the thread count.
+//
 // Exactness. s is computed in double together with an error bound; whenever two intervals
 // overlap or an orientation is uncertain, CGAL's exact filtered predicates decide. No epsilon
 // decides anything.
@@ -75,10 +80,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <map>
 #include <new>
 #include <numeric>
+#include <string>
 #include <type_traits>
 
 #include "hodt/error.hpp"
@@ -160,6 +167,36 @@ struct OrderK::Impl {
   OrderKStats stats;
   DelaunayTriangulation delaunay_out;  // the Delaunay triangulation built, in input indices
 
+  // Restricted build (a simple polygon's pairs only; see build_restricted). During the build:
+  // the two cycle neighbours of each input point (-1: none), the diagonal test, and (internal
+  // indices) each vertex's neighbours along the cycle counter-clockwise: ring[v] = {previous,
+  // next}, {-1, -1} off the cycle.
+  bool restricted = false;
+  std::vector<int> polygon_boundary;  // restricted: the cycle it was built for
+  std::vector<int> cycle_nb;
+  std::function<bool(int, int)> is_diagonal;
+  std::function<void(const DelaunayTriangulation&)> on_delaunay;
+  std::vector<std::array<int, 2>> ring;
+  // The segment from vertex v toward w leaves v strictly into the polygon's interior (the open
+  // cone of its interior angle; O'Rourke's InCone). Every diagonal vw does, so this exact test
+  // only rejects segments that are not diagonals before the caller's test is asked.
+  bool in_cone(int v, int w) const {
+    const auto [p, q] = ring[v];
+    if (p < 0) return true;  // not a boundary vertex: no cone
+    if (orient(p, v, q) >= 0) return orient(v, w, p) > 0 && orient(w, v, q) > 0;
+    return !(orient(v, w, q) >= 0 && orient(w, v, p) >= 0);
+  }
+  // (a, b) may be a boundary edge or a diagonal (the cheap exact necessary conditions).
+  bool maybe_inside(int a, int b) const {
+    return ring[a][0] == b || ring[a][1] == b || (in_cone(a, b) && in_cone(b, a));
+  }
+  // (a, b) (internal indices) is a boundary edge or a diagonal of the polygon.
+  bool inside_pair(int a, int b) const {
+    if (ring[a][0] == b || ring[a][1] == b) return true;
+    if (!in_cone(a, b) || !in_cone(b, a)) return false;
+    return is_diagonal(to_input[a], to_input[b]);
+  }
+
   // ---- exact predicates on internal indices ----
   int orient_exact(int i, int j, int l) const {
     return static_cast<int>(CGAL::orientation(CP[i], CP[j], CP[l]));
@@ -180,7 +217,19 @@ struct OrderK::Impl {
     return orient_exact_cold(i, j, l);
   }
 
-  void build(const std::vector<Point2>& points, int K, unsigned threads);
+  // restricted_build: the pairs of a polygon only (cycle_nb and is_diagonal set).
+  void build(const std::vector<Point2>& points, int K, unsigned threads, bool restricted_build);
+  void build_restricted(int K, unsigned threads);  // from cycle_nb and is_diagonal
+  // Edge e with third point c (internal) is where triangles() reports the triangle: its first
+  // stored side among (p, q), (p, r), (q, r), p < q < r internal (always (p, q) in a full
+  // build, where every side of an empty order-<=K triangle is stored).
+  bool reports_triangle(std::size_t e, int c) const {
+    const int f = from[e], t = to[e];
+    if (c > t) return true;                               // e = (p, q)
+    if (!restricted) return false;
+    if (c > f) return !find_internal(f, c).has_value();   // e = (p, r)
+    return !find_internal(c, f) && !find_internal(c, t);  // e = (q, r)
+  }
   void store_point(int a, const Evaluator& ev);  // a's results, appended to the global arrays
   void build_parallel(int K, unsigned threads, int chunks);
   void build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh);
@@ -743,29 +792,47 @@ class Evaluator {
         local_hops_(K + 4),
         local_cap_(64 + 24 * static_cast<std::size_t>(K + 2) * (K + 2)),
         L_(I.n),
-        seen_(I.n, -1) {
+        seen_(I.n, 0) {
     S_.mark.assign(I.n, 0);
   }
 
-  // Starts point a, with no partner yet.
+  // Starts point a, with no partner yet. Each start has its own stamp (not a itself): a point
+  // may be started several times by one evaluator (the rounds of a restricted build).
   void begin(int a) {
     a_ = a;
+    if (++run_ == std::numeric_limits<int>::max()) {
+      std::fill(seen_.begin(), seen_.end(), 0);
+      run_ = 1;
+    }
     partners_.clear();
-    seen_[a] = a;
+    seen_[a] = run_;
     results.clear();
     pair_third.clear();
     dropped.clear();
   }
   // b > a becomes a partner of a (once).
   void add_partner(int b) {
-    if (seen_[b] != a_) {
-      seen_[b] = a_;
+    if (seen_[b] != run_) {
+      seen_[b] = run_;
       partners_.push_back(b);
     }
   }
+  // Restricted build: b > a becomes a partner of a (once) when (a, b) is a boundary edge or a
+  // diagonal of the polygon; the test is made once per b and start.
+  void offer(int b) {
+    if (seen_[b] == run_ || seen_[b] == -run_) return;
+    if (I_.inside_pair(a_, b)) {
+      seen_[b] = run_;
+      partners_.push_back(b);
+    } else {
+      seen_[b] = -run_;
+    }
+  }
   // b was evaluated for a by an earlier run: add_partner(b) is then a no-op.
-  void skip_partner(int b) { seen_[b] = a_; }
+  void skip_partner(int b) { seen_[b] = run_; }
   bool has_partners() const { return !partners_.empty(); }
+  // The partners evaluated by the last run (kept or not), in evaluation order.
+  const std::vector<int>& partners() const { return partners_; }
 
   // Evaluates the pencils of a's partners, to closure: each circle through a, b, x holding at
   // most K points makes x > a a partner of a, and (min(b, x), max(b, x)) a pair of a later
@@ -786,12 +853,16 @@ class Evaluator {
   const int local_hops_;
   const std::size_t local_cap_;
   int a_ = -1;
+  int run_ = 0;  // stamp of the current start (seen_)
   Search S_;
   Local L_;
   Pencil pen_;
-  std::vector<int> seen_;  // seen_[b] == a: b already a partner of a
+  // seen_[b] == run_: b already a partner of the current point (or skipped); == -run_: (a, b)
+  // tested and not in the polygon (restricted build).
+  std::vector<int> seen_;
   std::vector<int> partners_;
   std::vector<SideTri> side_tris_;
+  std::vector<int> tri_w_;  // third points (internal) of the current pencil's stored triangles
   std::vector<int> inside_, breaks_;
   std::vector<double> pre_hi_[2], suf_lo_[2];  // per side, along near (see run)
 };
@@ -832,6 +903,7 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
           evaluate_local(I, L, L.index[b], K, pen, c0, local_cap, local_hops) == LocalResult::ok;
     if (!local) c0 = search_pencil(I, a, b, K, S, pen);
   evaluate:
+    tri_w_.clear();
     const PencilCounter pc{I, pen, a, b};
     int side_useful[2] = {0, 0};
     breaks.clear();
@@ -924,7 +996,10 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
       if (local)
         for (std::size_t j = 1; j < side_tris.size() && !tie; ++j)
           tie = !before(side_tris[j - 1], side_tris[j]);
-      for (const auto& t : side_tris) pair_third.push_back({I.to_input[t.x.w], t.order});
+      for (const auto& t : side_tris) {
+        pair_third.push_back({I.to_input[t.x.w], t.order});
+        tri_w_.push_back(t.x.w);
+      }
       side_useful[s] = sd.total == 0 ? 0 : (first_count < 0 ? K + 1 : first_count);
       if (s == 0) r.left_end = pair_third.size();
     }
@@ -936,10 +1011,22 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
       goto evaluate;
     }
     r.right_end = pair_third.size();
-    for (int x : breaks) {
-      if (x > a) add_partner(x);
-      const int u = std::min(b, x), v = std::max(b, x);
-      if (u > a) pending(u, v);
+    if (I.restricted) {
+      // Restricted build: the sides (a, x) and (b, x) of every empty order-<=K triangle
+      // (a, b, x), for any point (earlier ones too); the receiver tests them (offer).
+      for (int x : tri_w_) {
+        if (x > a)
+          offer(x);
+        else
+          pending(x, a);
+        pending(std::min(b, x), std::max(b, x));
+      }
+    } else {
+      for (int x : breaks) {
+        if (x > a) add_partner(x);
+        const int u = std::min(b, x), v = std::max(b, x);
+        if (u > a) pending(u, v);
+      }
     }
     const int uo = c0 > 0 ? K + 1 : std::max(side_useful[0], side_useful[1]);
     if (uo <= K) r.useful = static_cast<Order>(uo);
@@ -1189,7 +1276,8 @@ void OrderK::Impl::store_point(int a, const Evaluator& ev) {
   edge_begin[a + 1] = from.size();
 }
 
-void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned threads) {
+void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned threads,
+                         bool restricted_build) {
   const auto t0 = std::chrono::steady_clock::now();
   n = static_cast<int>(points.size());
   HODT_ASSERT(n >= 3);
@@ -1224,9 +1312,18 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
   const auto t1 = std::chrono::steady_clock::now();
   stats.delaunay_seconds = std::chrono::duration<double>(t1 - t0).count();
 
+  const unsigned T =
+      threads == 0 ? static_cast<unsigned>(std::max(1, tbb::info::default_concurrency())) : threads;
   edge_begin.assign(n + 1, 0);
   tri_begin.assign(1, 0);
-  {
+  if (restricted_build) {
+    // No crossings to walk: the CGAL triangulation is not needed any more (the evaluations
+    // use the adjacency arrays).
+    dt.clear();
+    std::vector<DT::Vertex_handle>().swap(vh);
+    if (on_delaunay) on_delaunay(delaunay_out);
+    build_restricted(K, T);
+  } else {
     // Typical sizes on random points (bench/RESULTS.md), so that the arrays grow in place
     // instead of being copied; beyond K = 16 let them grow.
     const std::size_t k = static_cast<std::size_t>(std::min(K, 16));
@@ -1236,30 +1333,28 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
     useful.reserve(ne);
     tri_begin.reserve(2 * ne + 1);
     third.reserve(static_cast<std::size_t>(n) * (6 + 11 * k));
-  }
 
-  const unsigned T =
-      threads == 0 ? static_cast<unsigned>(std::max(1, tbb::info::default_concurrency())) : threads;
-  const int chunks = static_cast<int>(std::min<unsigned>(T, static_cast<unsigned>(n)));
-  if (chunks <= 1) {
-    Evaluator ev(*this, K);
-    std::vector<std::array<int, 2>> cross;  // stays empty: the chunk is every point
-    run_chunk(*this, ev, 0, n, false, cross, [&](int a) { store_point(a, ev); });
-  } else {
-    build_parallel(K, T, chunks);
-  }
+    const int chunks = static_cast<int>(std::min<unsigned>(T, static_cast<unsigned>(n)));
+    if (chunks <= 1) {
+      Evaluator ev(*this, K);
+      std::vector<std::array<int, 2>> cross;  // stays empty: the chunk is every point
+      run_chunk(*this, ev, 0, n, false, cross, [&](int a) { store_point(a, ev); });
+    } else {
+      build_parallel(K, T, chunks);
+    }
 
-  // Delaunay edges.
-  is_dt.assign(from.size(), 0);
-  for (int a = 0; a < n; ++a)
-    for (int q = adj_begin[a]; q < adj_begin[a + 1]; ++q)
-      if (adj[q] > a) {
-        const auto e = find_internal(a, adj[q]);
-        HODT_ASSERT(e.has_value());
-        is_dt[*e] = 1;
-        HODT_ASSERT(useful[*e] == 0);
-      }
-  mark_crossings(dt, vh);
+    // Delaunay edges.
+    is_dt.assign(from.size(), 0);
+    for (int a = 0; a < n; ++a)
+      for (int q = adj_begin[a]; q < adj_begin[a + 1]; ++q)
+        if (adj[q] > a) {
+          const auto e = find_internal(a, adj[q]);
+          HODT_ASSERT(e.has_value());
+          is_dt[*e] = 1;
+          HODT_ASSERT(useful[*e] == 0);
+        }
+    mark_crossings(dt, vh);
+  }
 
   const auto t2 = std::chrono::steady_clock::now();
   stats.points = static_cast<std::size_t>(n);
@@ -1267,7 +1362,7 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
   std::size_t tris = 0;
   for (std::size_t e = 0; e < from.size(); ++e)
     for (std::size_t t = tri_begin[2 * e]; t < tri_begin[2 * e + 2]; ++t)
-      if (to_internal[third[t].c] > to[e]) ++tris;
+      if (reports_triangle(e, to_internal[third[t].c])) ++tris;
   stats.triangles = tris;
   // Memory in use (reserved but untouched capacity is not resident, so sizes, not capacities).
   stats.bytes = input_points.size() * sizeof(Point2) + P.size() * sizeof(Point2) +
@@ -1441,11 +1536,412 @@ void OrderK::Impl::build_parallel(int K, unsigned threads, int chunks) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Restricted build for a simple polygon (OrderK::for_polygon).
+//
+// What is evaluated. The polygon solvers (Equation (1) and the DPs of Section 4) start at the
+// root boundary edge and read, for each chord they reach, the empty order-<=k triangles on its
+// inner side whose two other sides are boundary edges or diagonals; those sides are the chords
+// they read next. So every triangle of every order-<=K triangulation of the polygon is reached
+// from a boundary edge through a chain of diagonals, each a side of an empty order-<=K triangle
+// found when the previous pair of the chain was evaluated. The restricted build evaluates
+// exactly the closure of that rule: the seeds are the boundary edges (as pairs (min, max); a
+// boundary edge need not be a Delaunay edge, nor an order-<=K edge at all); evaluating a pair
+// (a, b) gives its empty order-<=K triangles (a, b, x) on both sides, exactly as the full build
+// (the same Evaluator: same third points, orders and sweep order), and each makes (a, x) and
+// (b, x) candidate pairs, kept when the segment is a boundary edge or a diagonal (the caller's
+// exact test). Every pair the solvers read is in the closure and is stored with the full
+// build's third points; pairs outside the polygon are never evaluated. The closure is the least
+// set closed under the rule, so it does not depend on the order in which pairs are taken: each
+// pair of it is evaluated exactly once (by the one task owning its smaller point in that round,
+// which skips the partners evaluated before), and the results are merged sorted by (a, b), so
+// the structure is identical for every processing order and thread count.
+//
+// Worklist. Unlike the full build (where a point's pairs are all met from its Delaunay edges by
+// the time it is processed, see run_chunk), a pair may be discovered for a point already
+// processed, so the build runs in rounds. Round 1 cuts the Hilbert order into one chunk per
+// thread; each chunk sweeps its points in order (a pair for a later point of the chunk joins
+// that point's list), then sweeps its backlog (pairs for points of the chunk already swept,
+// grouped by point) again and again until nothing of the chunk is left. Pairs for points of
+// other chunks are late: the next round groups them by their smaller point, cuts the points
+// with pairs into at most one group per thread (each group owning a range of points, so a
+// pair for any point of its range stays in the group), and so on until no pair is left. A
+// round's overhead is a sort of its late pairs and the walk of its points' earlier results
+// (their evaluated partners, skipped): proportional to its work, not to n. With one thread,
+// round 1 is the only round. A point's results may then come in several batches (one per
+// sweep that evaluated something new for it); the merge sorts them by partner.
+namespace {
+
+struct RRes {  // one stored pair of a batch
+  int b;
+  Order useful;
+  std::uint32_t nl, nr;  // numbers of third points left and right
+};
+struct REntry {  // one batch: the results of one run of the Evaluator for point a
+  int a;
+  std::int64_t prev;  // the previous batch of a (global id), -1: none
+  std::size_t res_begin, res_end;    // into RoundOut::res
+  std::size_t part_begin, part_end;  // into RoundOut::partners: every partner evaluated
+  std::size_t third_begin;           // into RoundOut::third: the first result's
+};
+struct RoundOut {  // what one chunk of one round produced
+  std::vector<REntry> entries;
+  std::vector<RRes> res;
+  // Third points in blocks: the merge reads those of a round-1 chunk's first sweep (in point
+  // order: [0, main_end)) front to back, returning each block to the system once read, so
+  // that the merge never holds two copies of them; the others it reads in place.
+  Blocks<ThirdPoint> third;
+  std::size_t main_end = 0;
+  std::vector<int> partners;
+  std::vector<std::array<int, 2>> late;  // pairs (u, v), u outside the chunk's range
+};
+constexpr int kOutShift = 32;
+constexpr std::int64_t kEntryMask = (std::int64_t{1} << kOutShift) - 1;
+
+}  // namespace
+
+void OrderK::Impl::build_restricted(int K, unsigned threads) {
+  // The cycle's neighbours in internal indices, turned counter-clockwise: the cycle is
+  // counter-clockwise iff it turns left at its lexicographically smallest vertex (an extreme
+  // vertex of a simple polygon: never collinear with its two neighbours).
+  ring.assign(static_cast<std::size_t>(n), {-1, -1});
+  int low = -1;
+  for (int v = 0; v < n; ++v) {
+    const int iv = to_input[v];
+    if (cycle_nb[2 * static_cast<std::size_t>(iv)] < 0) continue;
+    ring[v] = {to_internal[cycle_nb[2 * static_cast<std::size_t>(iv)]],
+               to_internal[cycle_nb[2 * static_cast<std::size_t>(iv) + 1]]};
+    if (low < 0 || P[v].x < P[low].x || (P[v].x == P[low].x && P[v].y < P[low].y)) low = v;
+  }
+  HODT_ASSERT(low >= 0);
+  const int turn = orient(ring[low][0], low, ring[low][1]);
+  if (turn == 0) throw InputError("OrderK::for_polygon: the boundary is not a simple polygon");
+  if (turn < 0)
+    for (auto& r : ring) std::swap(r[0], r[1]);
+  std::vector<std::int64_t> head(static_cast<std::size_t>(n), -1);  // last batch of each point
+  std::vector<std::unique_ptr<RoundOut>> outs;
+  std::vector<std::unique_ptr<Evaluator>> pool(std::max(1u, threads));  // one per chunk slot
+  const auto entry_of = [&](std::int64_t id) -> std::pair<const RoundOut*, const REntry*> {
+    const RoundOut* o = outs[static_cast<std::size_t>(id >> kOutShift)].get();
+    return {o, &o->entries[static_cast<std::size_t>(id & kEntryMask)]};
+  };
+
+  // One chunk of a round: the points `pts` (sorted, distinct; dense: every point of [lo, hi))
+  // with their candidate partners `cand`, to closure within [lo, hi).
+  const auto process = [&](Evaluator& ev, std::size_t out_index, int lo, int hi,
+                           std::vector<int> pts, std::vector<std::vector<int>> cand, bool dense) {
+    RoundOut& out = *outs[out_index];
+    std::vector<std::array<int, 2>> backlog;
+    for (;;) {
+      std::size_t i = 0;
+      // (maybe_inside: what offer would reject anyway is not carried; a pair for a listed
+      // point is left to offer, which tests each partner once.)
+      const auto pend = [&](int u, int v) {
+        if (u < lo || u >= hi) {
+          if (maybe_inside(u, v)) out.late.push_back({u, v});
+          return;
+        }
+        if (u > pts[i]) {  // later in this sweep, when listed
+          std::size_t j;
+          if (dense) {
+            j = static_cast<std::size_t>(u - lo);
+          } else {
+            const auto it = std::lower_bound(pts.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+                                             pts.end(), u);
+            if (it == pts.end() || *it != u) {
+              backlog.push_back({u, v});
+              return;
+            }
+            j = static_cast<std::size_t>(it - pts.begin());
+          }
+          auto& c = cand[j];
+          if (std::find(c.begin(), c.end(), v) == c.end()) c.push_back(v);
+          return;
+        }
+        // Most of these were evaluated already (each side of a triangle is reported by the
+        // other two): left out here rather than sorted with the backlog.
+        for (std::int64_t id = head[u]; id >= 0;) {
+          const auto [o, en] = entry_of(id);
+          const int* ps = o->partners.data();
+          if (std::find(ps + en->part_begin, ps + en->part_end, v) != ps + en->part_end) return;
+          id = en->prev;
+        }
+        if (maybe_inside(u, v)) backlog.push_back({u, v});
+      };
+      for (; i < pts.size(); ++i) {
+        const int u = pts[i];
+        if (cand[i].empty()) continue;
+        ev.begin(u);
+        for (std::int64_t id = head[u]; id >= 0;) {
+          const auto [o, en] = entry_of(id);
+          for (std::size_t p = en->part_begin; p < en->part_end; ++p)
+            ev.skip_partner(o->partners[p]);
+          id = en->prev;
+        }
+        for (int v : cand[i]) ev.offer(v);
+        std::vector<int>().swap(cand[i]);
+        if (!ev.has_partners()) continue;
+        ev.run(pend, false);
+        REntry en{u, head[u], out.res.size(), 0, out.partners.size(), 0, out.third.size()};
+        for (const auto& r : ev.results) {
+          out.res.push_back({r.b, r.useful, static_cast<std::uint32_t>(r.left_end - r.left_begin),
+                             static_cast<std::uint32_t>(r.right_end - r.left_end)});
+          for (std::size_t t = r.left_begin; t < r.right_end; ++t)
+            out.third.push_back(ev.pair_third[t]);
+        }
+        en.res_end = out.res.size();
+        out.partners.insert(out.partners.end(), ev.partners().begin(), ev.partners().end());
+        en.part_end = out.partners.size();
+        head[u] = (static_cast<std::int64_t>(out_index) << kOutShift) |
+                  static_cast<std::int64_t>(out.entries.size());
+        out.entries.push_back(en);
+      }
+      if (dense) out.main_end = out.third.size();  // the first sweep of a round-1 chunk
+      if (backlog.empty()) break;
+      // The backlog, grouped by point, is the next sweep.
+      std::sort(backlog.begin(), backlog.end());
+      backlog.erase(std::unique(backlog.begin(), backlog.end()), backlog.end());
+      pts.clear();
+      cand.clear();
+      for (const auto& [u, v] : backlog) {
+        if (pts.empty() || pts.back() != u) {
+          pts.push_back(u);
+          cand.emplace_back();
+        }
+        cand.back().push_back(v);
+      }
+      backlog.clear();
+      dense = false;
+    }
+  };
+
+  const auto limit =
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  tbb::task_arena arena(
+      static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(limit, 1))));
+  const auto evaluator = [&](std::size_t slot) -> Evaluator& {
+    if (!pool[slot]) pool[slot] = std::make_unique<Evaluator>(*this, K);
+    return *pool[slot];
+  };
+  // Runs groups [0, G) of a round, group g on pool slot g.
+  std::size_t round_base = 0;  // the outputs of the last round: [round_base, outs.size())
+  const auto run_round = [&](std::size_t G, const auto& group) {
+    const std::size_t base = outs.size();
+    round_base = base;
+    for (std::size_t g = 0; g < G; ++g) outs.push_back(std::make_unique<RoundOut>());
+    if (G == 1) {
+      group(std::size_t{0}, base);
+      return;
+    }
+    arena.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, G, 1),
+          [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t g = range.begin(); g != range.end(); ++g) group(g, base + g);
+          },
+          tbb::simple_partitioner());
+    });
+  };
+
+  // Round 1: Hilbert chunks, seeded with the boundary edges (a, b), a < b internally.
+  const std::size_t G1 = std::min<std::size_t>(std::max(1u, threads), static_cast<std::size_t>(n));
+  std::vector<int> lo(G1 + 1);  // chunk g of round 1: points [lo[g], lo[g + 1]), output g
+  {
+    const std::size_t G = G1;
+    for (std::size_t g = 0; g <= G; ++g)
+      lo[g] = static_cast<int>(static_cast<long long>(n) * static_cast<long long>(g) /
+                               static_cast<long long>(G));
+    run_round(G, [&](std::size_t g, std::size_t out_index) {
+      const int a0 = lo[g], a1 = lo[g + 1];
+      std::vector<int> pts(static_cast<std::size_t>(a1 - a0));
+      std::iota(pts.begin(), pts.end(), a0);
+      std::vector<std::vector<int>> cand(pts.size());
+      for (int a = a0; a < a1; ++a)
+        for (int s = 0; s < 2; ++s) {
+          const int b = ring[a][s];
+          if (b < 0) continue;
+          auto& c = cand[static_cast<std::size_t>(a - a0)];
+          if (b > a && std::find(c.begin(), c.end(), b) == c.end()) c.push_back(b);
+        }
+      process(evaluator(g), out_index, a0, a1, std::move(pts), std::move(cand), true);
+    });
+  }
+  stats.rounds = 1;
+
+  // Later rounds: the late pairs, grouped by point, cut into at most one group per thread.
+  for (;;) {
+    std::vector<std::array<int, 2>> late;
+    for (std::size_t o = round_base; o < outs.size(); ++o) {
+      auto& l = outs[o]->late;
+      late.insert(late.end(), l.begin(), l.end());
+      std::vector<std::array<int, 2>>().swap(l);
+    }
+    if (late.empty()) break;
+    ++stats.rounds;
+    std::sort(late.begin(), late.end());
+    late.erase(std::unique(late.begin(), late.end()), late.end());
+    std::vector<int> pts;
+    std::vector<std::size_t> pair_begin;  // pairs of pts[i]: [pair_begin[i], pair_begin[i + 1])
+    for (std::size_t j = 0; j < late.size(); ++j)
+      if (pts.empty() || pts.back() != late[j][0]) {
+        pts.push_back(late[j][0]);
+        pair_begin.push_back(j);
+      }
+    pair_begin.push_back(late.size());
+    // Small rounds on one thread (the result is the same either way).
+    const std::size_t G =
+        late.size() < 64 ? 1 : std::min<std::size_t>(std::max(1u, threads), pts.size());
+    std::vector<std::size_t> first(G + 1);
+    for (std::size_t g = 0; g <= G; ++g) first[g] = pts.size() * g / G;
+    run_round(G, [&](std::size_t g, std::size_t out_index) {
+      const int lo = g == 0 ? 0 : pts[first[g]];
+      const int hi = g + 1 == G ? n : pts[first[g + 1]];
+      std::vector<int> gp(pts.begin() + static_cast<std::ptrdiff_t>(first[g]),
+                          pts.begin() + static_cast<std::ptrdiff_t>(first[g + 1]));
+      std::vector<std::vector<int>> cand(gp.size());
+      for (std::size_t i = 0; i < gp.size(); ++i)
+        for (std::size_t j = pair_begin[first[g] + i]; j < pair_begin[first[g] + i + 1]; ++j)
+          cand[i].push_back(late[j][1]);
+      process(evaluator(g), out_index, lo, hi, std::move(gp), std::move(cand), false);
+    });
+  }
+  pool.clear();
+  for (auto& o : outs) std::vector<int>().swap(o->partners);
+
+  // Merge: every point's batches, its pairs sorted by partner, into the global arrays.
+  std::vector<std::size_t> third_base(static_cast<std::size_t>(n) + 1, 0);
+  for (int a = 0; a < n; ++a) {
+    std::size_t ne = 0, nt = 0;
+    for (std::int64_t id = head[a]; id >= 0;) {
+      const auto [o, en] = entry_of(id);
+      ne += en->res_end - en->res_begin;
+      for (std::size_t r = en->res_begin; r < en->res_end; ++r) nt += o->res[r].nl + o->res[r].nr;
+      id = en->prev;
+    }
+    edge_begin[a + 1] = edge_begin[a] + ne;
+    third_base[a + 1] = third_base[a] + nt;
+  }
+  const std::size_t ne = edge_begin[n];
+  from.resize(ne);
+  to.resize(ne);
+  useful.resize(ne);
+  tri_begin.resize(2 * ne + 1);
+  tri_begin[0] = 0;
+  third.resize(third_base[n]);
+  struct Src {
+    int b;
+    const RRes* r;
+    const RoundOut* o;
+    std::size_t t;  // first third point in o->third
+    std::size_t h;  // destination in `third`
+  };
+  // Round-1 chunk g, with the outputs' third points as described at RoundOut.
+  const auto fill = [&](std::size_t g) {
+    RoundOut& main = *outs[g];
+    std::vector<Src> src;
+    for (int a = lo[g]; a < lo[g + 1]; ++a) {
+      src.clear();
+      for (std::int64_t id = head[a]; id >= 0;) {
+        const auto [o, en] = entry_of(id);
+        std::size_t t = en->third_begin;
+        for (std::size_t r = en->res_begin; r < en->res_end; ++r) {
+          src.push_back({o->res[r].b, &o->res[r], o, t, 0});
+          t += o->res[r].nl + o->res[r].nr;
+        }
+        id = en->prev;
+      }
+      std::sort(src.begin(), src.end(), [](const Src& p, const Src& q) { return p.b < q.b; });
+      std::size_t e = edge_begin[a], h = third_base[a];
+      for (std::size_t j = 0; j < src.size(); ++j, ++e) {
+        HODT_ASSERT(j == 0 || src[j - 1].b < src[j].b);  // each pair evaluated once
+        const RRes& r = *src[j].r;
+        from[e] = a;
+        to[e] = r.b;
+        useful[e] = r.useful;
+        tri_begin[2 * e + 1] = h + r.nl;
+        src[j].h = h;
+        h += r.nl + r.nr;
+        tri_begin[2 * e + 2] = h;
+      }
+      HODT_ASSERT(e == edge_begin[a + 1] && h == third_base[a + 1]);
+      // a's batch of the first sweep (at most one, its pairs in partner order) is the next
+      // unread part of main.third.
+      for (const Src& x : src) {
+        const std::size_t m = x.r->nl + x.r->nr;
+        if (x.o == &main && x.t < main.main_end) {
+          main.third.take(third.data() + x.h, m);
+        } else {
+          for (std::size_t i = 0; i < m; ++i) third[x.h + i] = x.o->third[x.t + i];
+        }
+      }
+    }
+  };
+  if (G1 == 1) {
+    fill(0);
+  } else {
+    arena.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, G1, 1),
+          [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t g = range.begin(); g != range.end(); ++g) fill(g);
+          },
+          tbb::simple_partitioner());
+    });
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 
 OrderK::OrderK(const std::vector<Point2>& points, int max_k, unsigned threads)
     : impl_(std::make_unique<Impl>()) {
-  impl_->build(points, max_k, threads);
+  impl_->build(points, max_k, threads, false);
 }
+
+OrderK::OrderK(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+OrderK OrderK::for_polygon(const std::vector<Point2>& points, const std::vector<int>& boundary,
+                           std::function<bool(int, int)> is_diagonal, int max_k,
+                           unsigned threads,
+                           std::function<void(const DelaunayTriangulation&)> on_delaunay) {
+  const std::size_t n = points.size();
+  if (n < 3) throw InputError("OrderK::for_polygon: fewer than 3 points");
+  if (boundary.size() < 3) throw InputError("OrderK::for_polygon: the boundary has fewer than 3 vertices");
+  if (!is_diagonal) throw InputError("OrderK::for_polygon: no diagonal test");
+  auto impl = std::make_unique<Impl>();
+  impl->cycle_nb.assign(2 * n, -1);
+  const std::size_t m = boundary.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const int v = boundary[i];
+    if (v < 0 || static_cast<std::size_t>(v) >= n)
+      throw InputError("OrderK::for_polygon: boundary vertex " + std::to_string(v) +
+                       " is not a point index");
+    if (impl->cycle_nb[2 * static_cast<std::size_t>(v)] >= 0)
+      throw InputError("OrderK::for_polygon: boundary vertex " + std::to_string(v) +
+                       " occurs twice");
+    impl->cycle_nb[2 * static_cast<std::size_t>(v)] = boundary[(i + m - 1) % m];
+    impl->cycle_nb[2 * static_cast<std::size_t>(v) + 1] = boundary[(i + 1) % m];
+  }
+  impl->restricted = true;
+  impl->polygon_boundary = boundary;
+  impl->is_diagonal = std::move(is_diagonal);
+  impl->on_delaunay = std::move(on_delaunay);
+  impl->build(points, max_k, threads, true);
+  impl->is_diagonal = nullptr;  // the caller's test may refer to objects that go away
+  impl->on_delaunay = nullptr;
+  std::vector<int>().swap(impl->cycle_nb);
+  std::vector<std::array<int, 2>>().swap(impl->ring);
+  return OrderK(std::move(impl));
+}
+
+bool OrderK::restricted() const noexcept { return impl_->restricted; }
+const std::vector<int>& OrderK::polygon_boundary() const noexcept { return impl_->polygon_boundary; }
+
+namespace {
+[[noreturn]] void restricted_error(const char* what) {
+  throw InputError(std::string("OrderK::") + what +
+                   ": the structure was built for a polygon (OrderK::for_polygon / "
+                   "polygon_order_k), which holds only the polygon's edges and diagonals");
+}
+}  // namespace
 OrderK::~OrderK() = default;
 OrderK::OrderK(OrderK&&) noexcept = default;
 OrderK& OrderK::operator=(OrderK&&) noexcept = default;
@@ -1474,6 +1970,7 @@ int OrderK::useful_order(std::size_t e) const {
 }
 
 bool OrderK::is_fixed(std::size_t e, int k) const {
+  if (impl_->restricted) return false;  // crossings not computed
   const auto u = impl_->useful[e];
   if (u == kNone || u > k) return false;
   const auto c = impl_->cross[e];
@@ -1490,6 +1987,7 @@ std::span<const ThirdPoint> OrderK::third_points(std::size_t e, int side) const 
 }
 
 std::vector<std::array<int, 2>> OrderK::useful_edges(int k) const {
+  if (impl_->restricted) restricted_error("useful_edges");
   std::vector<std::array<int, 2>> out;
   for (std::size_t e = 0; e < edge_count(); ++e)
     if (useful_order(e) <= k) out.push_back(edge(e));
@@ -1498,6 +1996,7 @@ std::vector<std::array<int, 2>> OrderK::useful_edges(int k) const {
 }
 
 std::vector<std::array<int, 2>> OrderK::fixed_edges(int k) const {
+  if (impl_->restricted) restricted_error("fixed_edges");
   std::vector<std::array<int, 2>> out;
   for (std::size_t e = 0; e < edge_count(); ++e)
     if (is_fixed(e, k)) out.push_back(edge(e));
@@ -1511,7 +2010,7 @@ std::vector<OrderKTriangle> OrderK::triangles(int k) const {
   for (std::size_t e = 0; e < edge_count(); ++e)
     for (std::size_t t = I.tri_begin[2 * e]; t < I.tri_begin[2 * e + 2]; ++t) {
       const ThirdPoint& tp = I.third[t];
-      if (tp.order > k || I.to_internal[tp.c] < I.to[e]) continue;  // once, from (min, mid)
+      if (tp.order > k || !I.reports_triangle(e, I.to_internal[tp.c])) continue;  // once
       std::array<int, 3> v{I.to_input[I.from[e]], I.to_input[I.to[e]], tp.c};
       std::sort(v.begin(), v.end());
       out.push_back({v[0], v[1], v[2], tp.order});
@@ -1521,6 +2020,7 @@ std::vector<OrderKTriangle> OrderK::triangles(int k) const {
 }
 
 std::vector<OrderKTriangle> OrderK::useful_triangles(int k) const {
+  if (impl_->restricted) restricted_error("useful_triangles");
   std::vector<OrderKTriangle> out;
   for (const auto& t : triangles(k)) {
     const auto e1 = find_edge(t.a, t.b), e2 = find_edge(t.b, t.c), e3 = find_edge(t.a, t.c);
@@ -1532,11 +2032,17 @@ std::vector<OrderKTriangle> OrderK::useful_triangles(int k) const {
 }
 
 std::optional<int> OrderK::triangle_order(int a, int b, int c) const {
-  const auto e = find_edge(a, b);
-  if (!e) return std::nullopt;
-  for (int side = 0; side < 2; ++side)
-    for (const ThirdPoint& tp : third_points(*e, side))
-      if (tp.c == c) return tp.order;
+  // A full build stores every side of every empty order-<=K triangle; a restricted one may
+  // store only some of them (those inside the polygon).
+  const std::array<std::array<int, 3>, 3> sides = {{{a, b, c}, {b, c, a}, {a, c, b}}};
+  for (int i = 0; i < (impl_->restricted ? 3 : 1); ++i) {
+    const auto e = find_edge(sides[i][0], sides[i][1]);
+    if (!e) continue;
+    for (int side = 0; side < 2; ++side)
+      for (const ThirdPoint& tp : third_points(*e, side))
+        if (tp.c == sides[i][2]) return tp.order;
+    return std::nullopt;  // the side is stored with all its triangles
+  }
   return std::nullopt;
 }
 

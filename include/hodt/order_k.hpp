@@ -13,6 +13,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -44,6 +45,7 @@ struct OrderKStats {
   std::size_t candidate_edges = 0;  ///< order-<=K edges stored (edges of empty triangles)
   std::size_t triangles = 0;        ///< empty triangles of order <= K (each once)
   std::size_t bytes = 0;            ///< memory held by the structure
+  std::size_t rounds = 0;           ///< restricted build (OrderK::for_polygon): worklist rounds
   double delaunay_seconds = 0;
   double build_seconds = 0;  ///< whole build, Delaunay included
 };
@@ -60,11 +62,47 @@ class OrderK {
   /// \param threads threads for the pair evaluations (0: oneTBB's default concurrency, all
   ///        cores); the structure is identical for every thread count
   OrderK(const std::vector<Point2>& points, int max_k, unsigned threads = 1);
+
+  /// The structure restricted to a simple polygon (what the polygon DPs of Sections 3 and 4
+  /// read): only the pairs that are boundary edges or diagonals of the polygon, reached from
+  /// the boundary edges through the empty order-<=max_k triangles, are evaluated and stored.
+  /// Every stored edge has exactly the third points (same list, same order, same orders) and
+  /// the useful order the full build gives it, and every empty order-<=max_k triangle whose
+  /// three sides are boundary edges or diagonals is stored, so solve_polygon and the other
+  /// polygon solvers give the same answers as on the full build. Identical for every thread
+  /// count. Usually much faster and smaller than the full build (pairs outside the polygon are
+  /// never evaluated).
+  /// In the result restricted() is true; useful_order(e) is still the edge's useful order in
+  /// the vertex set (computed with its third points), but crossings are not: is_fixed() is
+  /// always false and useful_edges(), fixed_edges(), useful_triangles() throw InputError.
+  /// triangles(k), find_edge, third_points, triangle_order, edge_count, delaunay() work over
+  /// the stored edges (a triangle is listed when at least one of its sides is stored).
+  /// \param points as for the full build
+  /// \param boundary the polygon's vertices (indices into points) in order, either
+  ///        orientation, each at most once; its consecutive pairs are the boundary edges
+  /// \param is_diagonal (input indices u != v, never a boundary edge) true when the segment
+  ///        uv is a diagonal of the polygon: inside it, crossing no boundary edge, no point on
+  ///        its relative interior. Called concurrently when threads != 1 (must be thread-safe);
+  ///        not kept after the build. Asked only about segments that leave both ends into
+  ///        the polygon's interior angle (the others are rejected by exact orientation tests).
+  /// \param on_delaunay if set, called once with the Delaunay triangulation of the points
+  ///        (what delaunay() returns) before the first is_diagonal call: e.g. to build the
+  ///        diagonal test from it
+  /// \throws InputError for a boundary that is too short, repeats a vertex or names no point
+  static OrderK for_polygon(const std::vector<Point2>& points, const std::vector<int>& boundary,
+                            std::function<bool(int u, int v)> is_diagonal, int max_k,
+                            unsigned threads = 1,
+                            std::function<void(const DelaunayTriangulation&)> on_delaunay = {});
   ~OrderK();
   OrderK(OrderK&&) noexcept;
   OrderK& operator=(OrderK&&) noexcept;
 
   int max_k() const noexcept;
+  /// True when built by for_polygon (only a polygon's edges and diagonals).
+  bool restricted() const noexcept;
+  /// The boundary cycle a restricted() structure was built for (empty otherwise): the
+  /// polygon solvers refuse another polygon (its diagonals were never tested).
+  const std::vector<int>& polygon_boundary() const noexcept;
   std::size_t size() const noexcept;  ///< number of points
   const std::vector<Point2>& points() const noexcept;
 
@@ -76,10 +114,11 @@ class OrderK {
   std::array<int, 2> edge(std::size_t e) const;
   /// Stored edge with endpoints a, b (any order), if any. O(log degree).
   std::optional<std::size_t> find_edge(int a, int b) const;
-  /// Lowest k for which edge e is useful (in some order-k triangulation); kNotUseful if none
-  /// up to max_k().
+  /// Lowest k for which edge e is useful (in some order-k triangulation of the points);
+  /// kNotUseful if none up to max_k(). (Also on a restricted() structure.)
   int useful_order(std::size_t e) const;
   /// True when e is a fixed order-k edge: useful, and no useful order-k edge crosses it.
+  /// Always false on a restricted() structure (crossings not computed).
   bool is_fixed(std::size_t e, int k) const;
   /// Third points c of the empty order-<=max_k triangles (a, b, c) on one side of edge e =
   /// (a, b), a < b: side 0 = left of a->b (counter-clockwise triangles a, b, c), side 1 =
@@ -87,13 +126,15 @@ class OrderK {
   std::span<const ThirdPoint> third_points(std::size_t e, int side) const;
 
   /// Useful order-k edges [a, b], a < b, sorted. \pre k <= max_k()
+  /// \throws InputError on a restricted() structure
   std::vector<std::array<int, 2>> useful_edges(int k) const;
   /// Fixed order-k edges, a < b, sorted. \pre k <= max_k()
+  /// \throws InputError on a restricted() structure
   std::vector<std::array<int, 2>> fixed_edges(int k) const;
   /// Every empty triangle of order <= k, sorted. \pre k <= max_k()
   std::vector<OrderKTriangle> triangles(int k) const;
   /// Empty triangles of order <= k whose three edges are useful order-k edges (`hodt
-  /// triangles`), sorted. \pre k <= max_k()
+  /// triangles`), sorted. \pre k <= max_k()  \throws InputError on a restricted() structure
   std::vector<OrderKTriangle> useful_triangles(int k) const;
   /// Order of the empty triangle (a, b, c) if it has order <= max_k(), else nullopt.
   std::optional<int> triangle_order(int a, int b, int c) const;
@@ -106,6 +147,7 @@ class OrderK {
   struct Impl;  ///< opaque (keeps CGAL out of this header)
 
  private:
+  explicit OrderK(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -20,6 +20,14 @@ struct SolveResult {
   std::optional<int> lowest_order;  ///< when not found: the lowest order that has one
 };
 
+/// The OrderK a simple polygon's solvers need, restricted to its own pairs
+/// (OrderK::for_polygon with the exact diagonal test of the DPs): solve_polygon,
+/// solve_polygon_by_name and lowest_order give the same answers on it as on the full
+/// OrderK(polygon.points(), max_k, threads), usually at a fraction of its time and memory.
+/// \param threads as for OrderK (0: all cores); the result is the same for every count
+/// \throws InputError if the domain is not a simple polygon or max_k < 0
+OrderK polygon_order_k(const Domain& polygon, int max_k, unsigned threads = 1);
+
 /// Optimal order-k triangulation of a simple polygon for a decomposable measure (Theorem 1):
 /// the dynamic program of Equation (1) restricted to empty triangles of order <= k, memoised
 /// over candidate diagonals only: OrderK edges that are diagonals of the polygon (NOT only the

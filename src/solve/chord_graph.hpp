@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "hodt/delaunay.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
@@ -27,12 +28,21 @@
 
 namespace hodt::detail {
 
-/// "Is the segment between two polygon vertices a diagonal?", by walking a constrained
-/// Delaunay triangulation of the boundary (exact predicates). Cost per query: the number of
-/// CDT edges the segment crosses.
+/// "Is the segment between two polygon vertices a diagonal?", by walking a triangulation of
+/// the polygon that has its boundary edges (a constrained Delaunay triangulation, or a
+/// Delaunay triangulation that has them), kept as flat arrays, with exact predicates (an
+/// inline floating-point filter, exact fallback). Cost per query: the degree of u plus the
+/// number of triangulation edges the segment crosses. Const queries are safe from several
+/// threads at once.
 class DiagonalOracle {
  public:
+  /// Every point of pts a vertex, the cycle `boundary` (input indices) constrained.
   DiagonalOracle(const std::vector<Point2>& pts, const std::vector<int>& boundary);
+  /// The same oracle (the same answers), from `dt`, a Delaunay triangulation of pts (as
+  /// OrderK::delaunay() gives it), when every boundary edge is an edge of it (no CDT to
+  /// build); otherwise as the constructor above.
+  DiagonalOracle(const std::vector<Point2>& pts, const std::vector<int>& boundary,
+                 const DelaunayTriangulation& dt);
   /// A free-segment oracle over `vertices` only (input indices of pts, distinct) with the
   /// `constraints` (edges between them, pairwise non-crossing): is_diagonal(u, v) is then true
   /// when the open segment crosses no constraint and passes through no vertex (nothing is
@@ -52,13 +62,13 @@ class DiagonalOracle {
 };
 
 struct Split {
-  int q;             ///< position of the third point
-  int order;         ///< order of the triangle (p_s, p_q, p_t)
-  int left, right;   ///< chord index of (s, q) and (q, t); -1 for a polygon edge
+  int q;            ///< position of the third point
+  int order;        ///< order of the triangle (p_s, p_q, p_t)
+  int left, right;  ///< chord index of (s, q) and (q, t); -1 for a polygon edge
 };
 
 struct Chord {
-  int s, t;                       ///< positions, s < t
+  int s, t;                              ///< positions, s < t
   std::uint32_t split_begin, split_end;  ///< into ChordGraph::splits
 };
 
@@ -67,7 +77,9 @@ struct ChordGraph {
   std::vector<Split> splits;  ///< each chord's splits in OrderK's sweep order
   int n = 0;                  ///< polygon vertices
   /// True when the polygon has an order-k triangulation (the root has a split).
-  bool feasible() const { return !chords.empty() && chords.back().s == 0 && chords.back().t == n - 1; }
+  bool feasible() const {
+    return !chords.empty() && chords.back().s == 0 && chords.back().t == n - 1;
+  }
   int root() const { return static_cast<int>(chords.size()) - 1; }
 };
 
@@ -78,6 +90,14 @@ using ChordFilter = std::function<bool(int s, int t)>;
 /// splits each, O(k) diagonal tests per chord.
 ChordGraph build_chord_graph(const Domain& polygon, const OrderK& ok, int k,
                              const DiagonalOracle& oracle, const ChordFilter& allowed = nullptr);
+/// The same; `oracle` may be null when stores_only_diagonals(ok). On such an OrderK the oracle
+/// is never asked (either overload): its edges are the polygon's edges and diagonals.
+ChordGraph build_chord_graph(const Domain& polygon, const OrderK& ok, int k,
+                             const DiagonalOracle* oracle, const ChordFilter& allowed = nullptr);
+/// True when `ok` was built for a polygon's own pairs only (OrderK::for_polygon, where that
+/// exists): every stored edge is a boundary edge or a diagonal of that polygon, and the polygon
+/// solvers must be given that same polygon.
+bool stores_only_diagonals(const OrderK& ok);
 
 /// The triangles (input indices, counter-clockwise) and orders of a top-down choice: `pick`
 /// maps (chord index, state) to (split index, left child state, right child state); the root
@@ -102,6 +122,11 @@ struct GraphOptimum {
 GraphOptimum optimum_on_graph(const std::vector<Point2>& pts, const std::vector<double>& z,
                               const std::vector<int>& walk, const ChordGraph& g, const Measure& m,
                               const std::function<bool(int s, int t)>& boundary);
+/// The same for a polygon's graph (built by build_chord_graph): a side is on the boundary when
+/// its positions are consecutive or those of the root.
+GraphOptimum optimum_on_polygon(const std::vector<Point2>& pts, const std::vector<double>& z,
+                                const std::vector<int>& walk, const ChordGraph& g,
+                                const Measure& m);
 
 /// The chord graph of a weakly simple polygon given by its boundary walk (counter-clockwise,
 /// input indices; a vertex may occur several times). Chords are position pairs; `is_chord(s,

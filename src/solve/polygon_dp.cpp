@@ -21,14 +21,12 @@
 namespace hodt {
 
 /// The DP of Theorem 1 without the lowest-order fallback, over a built chord graph.
-SolveResult detail::solve_on_graph(const Domain& polygon, const detail::ChordGraph& g, const Measure& m) {
+SolveResult detail::solve_on_graph(const Domain& polygon, const detail::ChordGraph& g,
+                                   const Measure& m) {
   SolveResult res;
   if (!g.feasible()) return res;
-  const int n = g.n;
-  // A triangle side is a polygon edge when its positions are consecutive or the root's.
-  const auto boundary = [n](int s, int t) { return t == s + 1 || (s == 0 && t == n - 1); };
   const detail::GraphOptimum opt =
-      detail::optimum_on_graph(polygon.points(), polygon.z(), polygon.boundary(), g, m, boundary);
+      detail::optimum_on_polygon(polygon.points(), polygon.z(), polygon.boundary(), g, m);
   res.triangulation = detail::reconstruct(polygon, g, 0, [&](int c, int) {
     return detail::Pick{opt.choice[static_cast<std::size_t>(c)], 0, 0};
   });
@@ -36,6 +34,24 @@ SolveResult detail::solve_on_graph(const Domain& polygon, const detail::ChordGra
   res.value = measure_value(m, polygon, res.triangulation);
   return res;
 }
+
+namespace {
+/// a and b are the same cycle (up to rotation and direction).
+bool same_cycle(const std::vector<int>& a, const std::vector<int>& b) {
+  const std::size_t m = a.size();
+  if (m != b.size()) return false;
+  if (m == 0) return true;
+  const auto it = std::find(b.begin(), b.end(), a[0]);
+  if (it == b.end()) return false;
+  const std::size_t s = static_cast<std::size_t>(it - b.begin());
+  bool fwd = true, bwd = true;
+  for (std::size_t i = 0; i < m && (fwd || bwd); ++i) {
+    fwd = fwd && a[i] == b[(s + i) % m];
+    bwd = bwd && a[i] == b[(s + m - i) % m];
+  }
+  return fwd || bwd;
+}
+}  // namespace
 
 void detail::check_solver_input(const Domain& polygon, const OrderK& ok, int k,
                                 const std::string& name, bool needs_z) {
@@ -47,6 +63,8 @@ void detail::check_solver_input(const Domain& polygon, const OrderK& ok, int k,
   if (ok.size() != polygon.size())
     throw InputError("solve_polygon: the OrderK was built on " + std::to_string(ok.size()) +
                      " points, the polygon has " + std::to_string(polygon.size()));
+  if (ok.restricted() && !same_cycle(ok.polygon_boundary(), polygon.boundary()))
+    throw InputError("solve_polygon: the OrderK was built for another polygon (OrderK::for_polygon)");
   const int n = static_cast<int>(polygon.size());
   if (ok.max_k() < std::min(k, std::max(0, n - 3)))
     throw InputError("solve_polygon: k = " + std::to_string(k) + " exceeds the OrderK's max_k " +
@@ -57,8 +75,19 @@ namespace {
 
 /// The DP of Theorem 1 without the lowest-order fallback.
 SolveResult solve_impl(const Domain& polygon, const OrderK& ok, int k, const Measure& m) {
-  const detail::DiagonalOracle oracle(polygon.points(), polygon.boundary());
-  const detail::ChordGraph g = detail::build_chord_graph(polygon, ok, k, oracle);
+  const detail::ChordGraph g = [&] {
+    // An OrderK of the polygon's own pairs needs no diagonal test.
+    if (detail::stores_only_diagonals(ok))
+      return detail::build_chord_graph(polygon, ok, k,
+                                       static_cast<const detail::DiagonalOracle*>(nullptr));
+    // The OrderK's Delaunay triangulation usually has every polygon edge: no CDT to build.
+    if (ok.points() == polygon.points()) {
+      const detail::DiagonalOracle oracle(polygon.points(), polygon.boundary(), ok.delaunay());
+      return detail::build_chord_graph(polygon, ok, k, oracle);
+    }
+    const detail::DiagonalOracle oracle(polygon.points(), polygon.boundary());
+    return detail::build_chord_graph(polygon, ok, k, oracle);
+  }();
   return detail::solve_on_graph(polygon, g, m);
 }
 
@@ -92,7 +121,7 @@ int lowest_order(const Domain& polygon, const OrderK& ok) {
   while (!r.found) {
     if (K >= top) throw InternalError("lowest_order: no triangulation at k = n - 3");
     K = std::min(top, std::max(1, 2 * K));
-    const OrderK bigger(polygon.points(), K);
+    const OrderK bigger = polygon_order_k(polygon, K);  // the polygon's pairs only
     r = solve_impl(polygon, bigger, K, mo);
   }
   return r.triangulation.max_order;
