@@ -200,12 +200,15 @@ struct TriangulateCmd {
         "a face are joined to its boundary by every combination of candidate edges, at most\n"
         "--max-components of them per face); a point set (.xyz, .node, ...: its convex hull,\n"
         "cut by the fixed order-k edges into regions solved in parallel and joined). On the\n"
-        "last two, a finite k, the decomposable measures exactly, and min-max-degree and\n"
-        "min-local-minima with a proven bound: the regions share the vertices on their sides,\n"
-        "which couples them for these two measures, so each region is solved on a relaxation\n"
-        "that bounds the optimum from below. The answer is a valid order-k triangulation with\n"
-        "its exact value; when that value is above the bound, stderr says so and the JSON has\n"
-        "\"optimal\":false and \"lower_bound\":B (the optimum lies in [B, value]).\n\n"
+        "last two, a finite k, the decomposable measures exactly, and the others with a\n"
+        "proven bound: the regions share the vertices and edges on their sides, which couples\n"
+        "them for min-max-degree and min-local-minima (vertices) and for the measures of\n"
+        "adjacent triangles (the edges between regions), so each region is solved on a\n"
+        "relaxation that bounds the optimum (from below; max-convex-edges from above), then\n"
+        "improved region by region with the others fixed. The answer is a valid order-k\n"
+        "triangulation with its exact value; when it is not proven optimal, stderr says so and\n"
+        "the JSON has \"optimal\":false and \"lower_bound\":B (the optimum lies between B and\n"
+        "the value), for max-convex-edges \"upper_bound\":B (the optimum is at most B).\n\n"
         "Output (--format):\n"
         "  json  (default) {\"k\":K,\"measure\":M,\"value\":V,\"vertices\":[[x,y] or "
         "[x,y,z],...],\n"
@@ -258,30 +261,27 @@ struct TriangulateCmd {
     } else {
       // No order limit for a non-decomposable measure: every triangle has order <= n - 3.
       const int kk = karg.inf ? std::max(0, n - 3) : karg.value;
+      // Only the polygon's own pairs (boundary edges and diagonals): what the DPs read.
       progress.begin("OrderK (k = " + std::to_string(kk) + ")");
-      const OrderK ok(domain.points(), kk, threads);
+      const OrderK ok = polygon_order_k(domain, kk, threads);
       progress.end();
       progress.begin("DP");
       r = m.dec ? solve_polygon(domain, ok, kk, *m.dec) : solve_polygon_by_name(domain, ok, kk, m.name);
       progress.end();
       if (!r.found && !r.lowest_order) {
-        const OrderK all(domain.points(), n);
+        const OrderK all = polygon_order_k(domain, n, threads);
         r.lowest_order = lowest_order(domain, all);
       }
     }
     finish(domain, r, m, karg, progress);
   }
 
-  /// A point set or a polygon with components inside: decomposable measures exactly,
-  /// min-max-degree and min-local-minima with a proven bound (`bound` is set when the value
-  /// is not proven optimal).
+  /// A point set or a polygon with components inside: decomposable measures exactly, the
+  /// non-decomposable ones with a proven bound (`bound` is set when the value is not proven
+  /// optimal).
   SolveResult solve_general(const Domain& domain, const ChosenMeasure& m, const KArg& karg,
                             Progress& progress, std::optional<double>& bound) const {
     const std::string what = domain.is_point_set() ? "point sets" : "polygons with points inside";
-    if (!m.dec && m.name != "min-max-degree" && m.name != "min-local-minima")
-      throw UsageError("--measure: '" + m.name + "' is not supported for " + what +
-                       " (only for simple polygons); point sets and polygons with points take " +
-                       "the decomposable measures, min-max-degree and min-local-minima");
     if (karg.inf)
       throw UsageError("--k inf is for simple polygons; give a finite --k for " + what);
     progress.begin("OrderK (k = " + karg.text() + ")");
@@ -310,11 +310,14 @@ struct TriangulateCmd {
                        "lower --k");
     }
     if (d.status == DomainSolveResult::Status::Found && !d.proven_optimal) {
+      // For a maximised measure the bound is from above.
+      const bool up = !m.dec && nondecomposable_sense(m.name) == Sense::Maximize;
+      const bool pairs = m.name != "min-max-degree" && m.name != "min-local-minima";
       bound = d.lower_bound;
       std::cerr << "hodt: note: " << m.name << " on " << what << ": the value "
-                << exact_number(d.result.value) << " is not proven optimal; the optimum is at least "
-                << exact_number(d.lower_bound)
-                << " (the regions share vertices; see --help)\n";
+                << exact_number(d.result.value) << " is not proven optimal; the optimum is at "
+                << (up ? "most " : "least ") << exact_number(d.lower_bound) << " (the regions share "
+                << (pairs ? "edges" : "vertices") << "; see --help)\n";
     }
     SolveResult r = std::move(d.result);
     return r;
@@ -333,6 +336,7 @@ struct TriangulateCmd {
     TriangulateInfo info{karg.json(), karg.text(), m.name, r.value,
                          std::filesystem::path(common.input).filename().string(), {}, {}, {},
                          bound};
+    info.bound_is_upper = !m.dec && nondecomposable_sense(m.name) == Sense::Maximize;
     if (m.needs_z) info.marked = local_minima(domain, r.triangulation);
     progress.begin("write");
     write_triangulation(format, common, domain, r.triangulation, info,

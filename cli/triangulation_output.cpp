@@ -46,10 +46,11 @@ Json triangulation_json(const Domain& d, const Triangulation& t, const Triangula
   j["max_order"] = t.max_order;
   if (info.lower_bound) {
     j["optimal"] = false;
+    const char* key = info.bound_is_upper ? "upper_bound" : "lower_bound";
     if (count && std::fabs(*info.lower_bound) < 9e15)
-      j["lower_bound"] = static_cast<long long>(*info.lower_bound);
+      j[key] = static_cast<long long>(*info.lower_bound);
     else
-      j["lower_bound"] = *info.lower_bound;
+      j[key] = *info.lower_bound;
   }
   return j;
 }
@@ -111,8 +112,10 @@ std::string compact_triangulation_json(const Domain& d, const Triangulation& t,
   }
   out += "],\"max_order\":";
   append_int(out, t.max_order);
-  if (head.contains("optimal"))
-    out += ",\"optimal\":false,\"lower_bound\":" + head["lower_bound"].dump();
+  if (head.contains("optimal")) {
+    const char* key = head.contains("upper_bound") ? "upper_bound" : "lower_bound";
+    out += std::string(",\"optimal\":false,\"") + key + "\":" + head[key].dump();
+  }
   out += "}\n";
   return out;
 }
@@ -399,7 +402,8 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
   s << "<text x=\"" << margin << "\" y=\"" << ly + 34 << "\">k = " << xml_escape(info.k_text)
     << "  \u00b7  " << xml_escape(info.measure) << " = " << xml_escape(short_number(info.value));
   if (info.lower_bound)
-    s << " (not proven optimal: optimum \u2265 " << xml_escape(short_number(*info.lower_bound))
+    s << " (not proven optimal: optimum " << (info.bound_is_upper ? "\u2264 " : "\u2265 ")
+      << xml_escape(short_number(*info.lower_bound))
       << ")";
   s << "</text>\n";
   s << "</g>\n</svg>\n";

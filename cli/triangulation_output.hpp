@@ -25,9 +25,12 @@ struct TriangulateInfo {
   std::vector<int> marked; ///< vertices the SVG marks as local minima (terrain measures)
   std::string title;       ///< the SVG's title when not the default "Optimal order-k ..."
   std::vector<std::array<int, 2>> given;  ///< edges the SVG draws as given (hodt complete)
-  /// When the solver could not prove `value` optimal: the lower bound it proved (JSON
-  /// "optimal":false, "lower_bound"; the SVG legend says "optimum >= ...").
+  /// When the solver could not prove `value` optimal: the bound it proved on the optimum
+  /// (JSON "optimal":false and "lower_bound", or "upper_bound" when `bound_is_upper`; the SVG
+  /// legend says "optimum >= ..." or "optimum <= ...").
   std::optional<double> lower_bound;
+  /// The bound is from above (a maximised measure: max-convex-edges).
+  bool bound_is_upper = false;
 };
 
 /// A number written so that reading it back gives the same double (shortest such text).

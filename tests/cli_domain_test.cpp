@@ -96,6 +96,53 @@ TEST_F(CliDomain, NonDecomposableMeasuresOnATerrainPointSet) {
   EXPECT_LT(unproven, 8u);
 }
 
+TEST_F(CliDomain, PairMeasuresOnATerrainPointSetAndAPolygonWithPoints) {
+  // The measures of adjacent triangles on a point set and on a polygon with points and
+  // segments: exit 0, a valid order-k triangulation whose recomputed value is the JSON's, the
+  // library's answer, and "optimal":false with the bound (on the right side of the value)
+  // exactly when the library cannot prove it.
+  std::size_t unproven = 0;
+  for (const std::string name : {"terrain-150.xyz", "interior-segments.poly"}) {
+    const std::string file = data(name);
+    const hodt::Domain d = hodt::read_domain(file);
+    ASSERT_TRUE(d.has_z());
+    const hodt::OrderK ok(d.points(), 3);
+    for (const std::string m : {"max-convex-edges", "min-max-area-ratio"})
+      for (int k = 1; k <= 3; k += 2) {
+        const std::string args = "triangulate " + quote(file) + " --k " + std::to_string(k) +
+                                 " --measure " + m;
+        const CliRun r = run(args);
+        ASSERT_EQ(r.status, 0) << args << ": " << r.err;
+        const json j = json::parse(r.out);
+        const hodt::Triangulation t = hodt::make_triangulation(d.points(), triangles_of(j));
+        EXPECT_NO_THROW(hodt::validate_triangulation(d, t.triangles)) << args;
+        EXPECT_LE(t.max_order, k) << args;
+        EXPECT_EQ(j["value"].get<double>(), hodt::nondecomposable_value(m, d, t)) << args;
+        const hodt::DomainSolveResult lib = hodt::solve_domain_nondecomposable(d, ok, k, m);
+        ASSERT_EQ(lib.status, hodt::DomainSolveResult::Status::Found) << args;
+        EXPECT_EQ(j["value"].get<double>(), lib.result.value) << args;
+        EXPECT_EQ(j.contains("optimal"), !lib.proven_optimal) << args;
+        EXPECT_EQ(Contains(r.err, "is not proven optimal"), !lib.proven_optimal) << args;
+        if (!lib.proven_optimal) {
+          ++unproven;
+          EXPECT_EQ(j["optimal"], false) << args;
+          const bool up = m == "max-convex-edges";  // a maximised measure: bound from above
+          EXPECT_EQ(j.contains("upper_bound"), up) << args;
+          EXPECT_EQ(j.contains("lower_bound"), !up) << args;
+          EXPECT_EQ(j[up ? "upper_bound" : "lower_bound"].get<double>(), lib.lower_bound) << args;
+          if (up) {
+            EXPECT_GT(lib.lower_bound, lib.result.value) << args;
+            EXPECT_TRUE(Contains(r.err, "the optimum is at most")) << args;
+          } else {
+            EXPECT_LT(lib.lower_bound, lib.result.value) << args;
+            EXPECT_TRUE(Contains(r.err, "the optimum is at least")) << args;
+          }
+        }
+      }
+  }
+  EXPECT_GT(unproven, 0u) << "some unproven cases (the JSON fields are tested)";
+}
+
 TEST_F(CliDomain, ThreadsDoNotChangeTheResult) {
   const std::string file = data("cli-random-30.csv");
   const std::string base = "triangulate " + quote(file) + " --k 3 --measure min-weight";

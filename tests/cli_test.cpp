@@ -741,12 +741,12 @@ TEST_F(Cli, TriangulateBadInputs) {
       {"triangulate " + poly + " --k 1.5 --measure min-weight" + o, "hodt: error: --k: ", ""},
       {"triangulate " + poly + " --measure min-weight" + o, "hodt: error: --k", ""},
       {"triangulate " + poly + " --k 1" + o, "hodt: error: --measure", ""},
-      {"triangulate " + quote(data("cli-kite.xyz")) + " --k 1 --measure min-max-area-ratio" + o,
-       "hodt: error: --measure: 'min-max-area-ratio' is not supported for point sets", ""},
+      {"triangulate " + quote(data("cli-kite.xyz")) + " --k inf --measure min-max-area-ratio" + o,
+       "hodt: error: --k inf is for simple polygons; give a finite --k for point sets", ""},
       {"triangulate " + quote(data("cli-kite.xyz")) + " --k inf --measure min-weight" + o,
        "hodt: error: --k inf is for simple polygons; give a finite --k for point sets", ""},
-      {"triangulate " + quote(data("interior-segments.poly")) + " --k 1 --measure max-convex-edges" + o,
-       "hodt: error: --measure: 'max-convex-edges' is not supported for polygons with points "
+      {"triangulate " + quote(data("interior-segments.poly")) + " --k inf --measure max-convex-edges" + o,
+       "hodt: error: --k inf is for simple polygons; give a finite --k for polygons with points "
        "inside", ""},
       {"triangulate " + quote(data("grid5.xyz")) + " --k 4 --measure min-weight --max-components 2" + o,
        "hodt: error: a region of " + data("grid5.xyz") + " (boundary ",

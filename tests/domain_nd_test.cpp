@@ -187,11 +187,11 @@ TEST(DomainNdTest, SimplePolygonsAreExact) {
   }
 }
 
-TEST(DomainNdTest, PairMeasuresNeedASimplePolygon) {
+TEST(DomainNdTest, BadMeasuresAreRefused) {
+  // (The pair measures take point sets too: domain_pairs_test.cpp.)
   const auto p = hodt::random_points(8, 1);
   const hodt::Domain d = hodt::Domain::point_set(p);
   const hodt::OrderK ok(p, 2);
-  EXPECT_THROW(hodt::solve_domain_nondecomposable(d, ok, 2, "min-max-area-ratio"), hodt::InputError);
   EXPECT_THROW(hodt::solve_domain_nondecomposable(d, ok, 2, "min-local-minima"), hodt::InputError)
       << "no z";
   EXPECT_THROW(hodt::solve_domain_nondecomposable(d, ok, 2, "no-such-measure"), hodt::InputError);

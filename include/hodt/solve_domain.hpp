@@ -27,6 +27,8 @@
 
 namespace hodt {
 
+struct PairMeasure;  // nondecomposable.hpp
+
 /// Limits and feedback of solve_domain.
 struct DomainSolveOptions {
   /// Regions with more components inside are refused (the enumeration is exponential in
@@ -38,6 +40,10 @@ struct DomainSolveOptions {
   /// has one (result.lowest_order): min-max-order over OrderKs of doubling order, which may
   /// cost much more than the solve itself.
   bool find_lowest_order = true;
+  /// solve_domain_pairs with a Sum (max-convex-edges): at most so many subgradient steps of
+  /// the Lagrangian bound (each solves again the regions next to a changed multiplier; 0: the
+  /// plain relaxation's bound).
+  int pair_bound_rounds = 8;
   /// Called now and then with (regions done, regions in all); may be empty.
   std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -53,8 +59,9 @@ struct DomainSolveResult {
   SolveResult result;
   std::size_t regions = 0;         ///< regions solved (1 for a polygon with components)
   std::size_t max_components = 0;  ///< most components inside one region
-  /// Found: a proven lower bound on the optimum. Equal to result.value except for the
-  /// non-decomposable measures on domains with several regions (solve_domain_nondecomposable).
+  /// Found: a proven lower bound on the optimum (for a maximised measure: an upper bound).
+  /// Equal to result.value except for the non-decomposable measures on domains with several
+  /// regions (solve_domain_nondecomposable, solve_domain_pairs).
   double lower_bound = 0;
   /// Found: result.value is the optimum (always, except as said for lower_bound).
   bool proven_optimal = true;
@@ -75,8 +82,9 @@ struct DomainSolveResult {
 DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, const Measure& m,
                                const DomainSolveOptions& options = {});
 
-/// The non-decomposable measures `min-max-degree` and `min-local-minima` on any domain (a
-/// simple polygon: solve_polygon_by_name, exact; any other measure only there).
+/// The non-decomposable measures of the contract on any domain (a simple polygon:
+/// solve_polygon_by_name, exact); the pair measures `min-max-area-ratio` and
+/// `max-convex-edges` go to solve_domain_pairs.
 ///
 /// Regions share the vertices on their sides, and both measures couple the regions through
 /// them (a vertex's degree sums over its regions; it is a minimum only if it is one in each),
@@ -91,10 +99,38 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
 /// result is the joined triangulation of those DPs (for minima the better of it and the one
 /// whose regions count every occurrence), result.value its exact value, lower_bound the bound,
 /// and proven_optimal says whether they meet (then result is optimal).
-/// \throws InputError for an unknown measure, a measure needing z without z, k < 0, an OrderK
-///         that does not fit, or a pair measure on a domain that is not a simple polygon
+/// \throws InputError for an unknown measure, a measure needing z without z, k < 0, or an
+///         OrderK that does not fit
 DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const OrderK& ok, int k,
                                                const std::string& measure,
                                                const DomainSolveOptions& options = {});
+
+/// A function of edge-adjacent triangles (Theorem 4: the built-in pair measures or your own
+/// PairMeasure) on any domain; a simple polygon: solve_polygon_pairs, exact.
+///
+/// A region side that is not on the domain's boundary (a fixed edge between two regions, a
+/// segment, a dangling edge, a component's edge, a connection) is an interior edge whose two
+/// triangles are solved apart, so the regions cannot be optimised one by one. Each region
+/// (each combination of connections) is solved by the Theorem 4 DP over its walk, every side
+/// carrying the best term over the triangles the other side may have: with a Max or Min
+/// combine on both sides of the edge, with a Sum on one of them. Every order-k
+/// triangulation's restriction to a region is
+/// one the region's DP considers, and each side's term is at most as good as the real one, so
+/// the regions' optima combined bound the optimum: from below for a minimised measure, from
+/// above for a maximised one (`lower_bound` holds it either way). The candidates across a side
+/// are the third corners the triangulations of the region there have on it (over every
+/// combination of connections); a Sum puts the term on the side whose other side has fewer,
+/// exact when that is one. An edge with both sides on one walk is solved exactly when the
+/// choices of its triangles (over all such edges of the walk) are at most 16, one DP each. For
+/// a Sum the bound is then tightened by a Lagrangian relaxation of the agreement of the two
+/// sides (options.pair_bound_rounds subgradient steps). The joined triangulation is
+/// then improved region by region with the others fixed (a side's term pairs the region's
+/// triangle with its neighbour's), kept while the region's local value improves. result.value
+/// is the exact value of the returned triangulation (pair_measure_value); proven_optimal when
+/// it equals the bound.
+/// \throws InputError for a measure without cost, a measure needing z without z, k < 0, or an
+///         OrderK that does not fit
+DomainSolveResult solve_domain_pairs(const Domain& domain, const OrderK& ok, int k,
+                                     const PairMeasure& m, const DomainSolveOptions& options = {});
 
 }  // namespace hodt
