@@ -1265,6 +1265,16 @@ int check_domain_input(const Domain& domain, const OrderK& ok, int k) {
   return k;
 }
 
+/// A simple polygon's exact answer as a domain result (one region, bound = value).
+DomainSolveResult polygon_result(SolveResult r) {
+  DomainSolveResult res;
+  res.regions = 1;
+  res.status = r.found ? DomainSolveResult::Status::Found : DomainSolveResult::Status::NoTriangulation;
+  res.lower_bound = r.value;
+  res.result = std::move(r);
+  return res;
+}
+
 }  // namespace
 
 DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, const Measure& m,
@@ -1273,14 +1283,8 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
   if (m.needs_z && !domain.has_z())
     throw InputError("measure '" + m.name + "' needs elevations (z) and the input has none");
   k = check_domain_input(domain, ok, k);
+  if (domain.is_simple_polygon()) return polygon_result(solve_polygon(domain, ok, k, m));
   DomainSolveResult res;
-  if (domain.is_simple_polygon()) {
-    res.result = solve_polygon(domain, ok, k, m);
-    res.regions = 1;
-    res.status = res.result.found ? DomainSolveResult::Status::Found
-                                  : DomainSolveResult::Status::NoTriangulation;
-    return res;
-  }
   Context cx(domain.points(), domain.z(), ok, k, m);
   std::vector<Region> regions;
   std::vector<RegionIn> in;
@@ -1311,14 +1315,8 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
     throw InputError("measure '" + measure + "' needs elevations (z) and the input has none");
   k = check_domain_input(domain, ok, k);
   DomainSolveResult res;
-  if (domain.is_simple_polygon()) {
-    res.result = solve_polygon_by_name(domain, ok, k, measure, options.find_lowest_order);
-    res.regions = 1;
-    res.status = res.result.found ? DomainSolveResult::Status::Found
-                                  : DomainSolveResult::Status::NoTriangulation;
-    res.lower_bound = res.result.value;
-    return res;
-  }
+  if (domain.is_simple_polygon())
+    return polygon_result(solve_polygon_by_name(domain, ok, k, measure, options.find_lowest_order));
   if (!minima && !degree) return solve_domain_pairs(domain, ok, k, pair_measure(measure), options);
   Context cx(domain.points(), domain.z(), ok, k, decomposable_measure("min-max-order"));
   std::vector<Region> regions;
@@ -1649,14 +1647,8 @@ DomainSolveResult solve_domain_pairs(const Domain& domain, const OrderK& ok, int
     throw InputError("measure '" + m.name + "' needs elevations (z) and the input has none");
   k = check_domain_input(domain, ok, k);
   DomainSolveResult res;
-  if (domain.is_simple_polygon()) {
-    res.result = solve_polygon_pairs(domain, ok, k, m, options.find_lowest_order);
-    res.regions = 1;
-    res.status = res.result.found ? DomainSolveResult::Status::Found
-                                  : DomainSolveResult::Status::NoTriangulation;
-    res.lower_bound = res.result.value;
-    return res;
-  }
+  if (domain.is_simple_polygon())
+    return polygon_result(solve_polygon_pairs(domain, ok, k, m, options.find_lowest_order));
   Context cx(domain.points(), domain.z(), ok, k, decomposable_measure("min-max-order"));
   cx.pm = &m;
   std::vector<Region> regions;
