@@ -21,6 +21,7 @@
 #include "hodt/order_k.hpp"
 #include "hodt/predicates.hpp"
 #include "hodt/solve.hpp"
+#include "hodt/solve_domain.hpp"
 #include "test_util.hpp"
 
 namespace {
@@ -392,6 +393,9 @@ TEST(OrderKPolygonTest, BadInput) {
   EXPECT_TRUE(hodt::solve_polygon(sq, OrderK::for_polygon(pts, {1, 0, 3, 2}, all, 1), 1, mw).found);
   hodt::test::input_error(
       [&] { (void)hodt::solve_polygon(sq, OrderK::for_polygon(pts, {0, 2, 1, 3}, all, 1), 1, mw); });
+  // A point set needs the full build (fixed edges, every pair).
+  hodt::test::input_error([&] { (void)hodt::solve_domain(set, r, 1, mw); });
+  EXPECT_EQ(hodt::solve_domain(sq, r, 1, mw).status, hodt::DomainSolveResult::Status::Found);
 }
 
 }  // namespace

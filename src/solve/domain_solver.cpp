@@ -1258,6 +1258,10 @@ int check_domain_input(const Domain& domain, const OrderK& ok, int k) {
   if (ok.size() != domain.size())
     throw InputError("solve_domain: the OrderK was built on " + std::to_string(ok.size()) +
                      " points, the domain has " + std::to_string(n));
+  if (ok.restricted() && !domain.is_simple_polygon())
+    throw InputError("solve_domain: the OrderK was built for a simple polygon "
+                     "(OrderK::for_polygon); a point set or a polygon with points needs the full "
+                     "build");
   k = std::min(k, std::max(0, n - 3));
   if (ok.max_k() < k)
     throw InputError("solve_domain: k = " + std::to_string(k) + " exceeds the OrderK's max_k " +
@@ -1786,7 +1790,10 @@ DomainSolveResult solve_domain_pairs(const Domain& domain, const OrderK& ok, int
         dirty[i] = 0;
         if (!improve(i)) continue;
         improved = true;
-        for (const std::size_t j : neighbours(i)) dirty[j] = 1;
+        for (const std::size_t j : neighbours(i)) {
+          value[j] = local(j, cur[j].triangles);  // its side terms changed with region i
+          dirty[j] = 1;
+        }
       }
       if (!improved) break;
     }
@@ -1862,8 +1869,12 @@ DomainSolveResult solve_domain_pairs(const Domain& domain, const OrderK& ok, int
       for (std::size_t i = 0; i < R; ++i)
         if (dirty[i]) todo.push_back(in[i]);
       std::vector<RegionOut> again = solve_regions(cx, todo, options);
+      // Feasibility does not depend on the multipliers; should a re-solve fail anyway, the
+      // regions would mix two multiplier states, which bounds nothing: stop.
+      if (std::any_of(again.begin(), again.end(), [](const RegionOut& o) { return !o.found; }))
+        break;
       for (std::size_t x = 0; x < todo.size(); ++x)
-        if (again[x].found) rel[static_cast<std::size_t>(todo[x].id)] = std::move(again[x]);
+        rel[static_cast<std::size_t>(todo[x].id)] = std::move(again[x]);
       double b2 = pair_identity(m.combine);
       for (const RegionOut& o : rel) b2 = pair_combine(m.combine, b2, o.value);
       at_lambda = b2;
