@@ -501,6 +501,21 @@ bool pair_better(Sense s, double a, double b) { return s == Sense::Minimize ? a 
 constexpr std::size_t kMaxTwinChoices = 16;
 
 /// The pair DP over one walk of region `region` (Context::Nd::PairsRelax or PairsGiven).
+
+/// Every walk side p (positions p, p + 1) of the walk graph g, with each apex (a vertex) that
+/// a triangle of g on that side can have: f(p, apex), repeats included.
+template <class F>
+void for_each_side_apex(const detail::ChordGraph& g, const std::vector<int>& walk, F&& f) {
+  const auto W = [&](int pos) { return walk[static_cast<std::size_t>(pos)]; };
+  for (const detail::Chord& ch : g.chords)
+    for (std::uint32_t i = ch.split_begin; i < ch.split_end; ++i) {
+      const detail::Split& sp = g.splits[i];
+      if (sp.left < 0) f(ch.s, W(ch.t));
+      if (sp.right < 0) f(sp.q, W(ch.s));
+      if (ch.s == 0 && ch.t == g.n - 1) f(g.n - 1, W(sp.q));
+    }
+}
+
 RegionOut solve_walk_pairs(const Context& cx, const std::vector<int>& walk, int region) {
   RegionOut out;
   const WalkChords chords(cx.pts, walk);
@@ -513,13 +528,7 @@ RegionOut solve_walk_pairs(const Context& cx, const std::vector<int>& walk, int 
     const auto note = [&](int p, int apex) {
       out.side_apex.emplace_back(directed_key(W(p), W((p + 1) % static_cast<int>(L))), apex);
     };
-    for (const detail::Chord& ch : g.chords)
-      for (std::uint32_t i = ch.split_begin; i < ch.split_end; ++i) {
-        const detail::Split& sp = g.splits[i];
-        if (sp.left < 0) note(ch.s, W(ch.t));
-        if (sp.right < 0) note(sp.q, W(ch.s));
-        if (ch.s == 0 && ch.t == g.n - 1) note(g.n - 1, W(sp.q));
-      }
+    for_each_side_apex(g, walk, note);
     std::sort(out.side_apex.begin(), out.side_apex.end());
     out.side_apex.erase(std::unique(out.side_apex.begin(), out.side_apex.end()), out.side_apex.end());
     out.found = true;
@@ -601,17 +610,10 @@ RegionOut solve_walk_pairs(const Context& cx, const std::vector<int>& walk, int 
     if (!twins.empty()) {
       std::vector<int> twin_of(L, -1);
       for (std::size_t i = 0; i < twins.size(); ++i) twin_of[static_cast<std::size_t>(twins[i].q)] = static_cast<int>(i);
-      const auto W = [&](int pos) { return walk[static_cast<std::size_t>(pos)]; };
       const auto note = [&](int p, int apex) {
         if (const int i = twin_of[static_cast<std::size_t>(p)]; i >= 0) twins[static_cast<std::size_t>(i)].ys.push_back(apex);
       };
-      for (const detail::Chord& ch : g.chords)
-        for (std::uint32_t i = ch.split_begin; i < ch.split_end; ++i) {
-          const detail::Split& sp = g.splits[i];
-          if (sp.left < 0) note(ch.s, W(ch.t));
-          if (sp.right < 0) note(sp.q, W(ch.s));
-          if (ch.s == 0 && ch.t == g.n - 1) note(g.n - 1, W(sp.q));
-        }
+      for_each_side_apex(g, walk, note);
       for (Twin& tw : twins) {
         std::sort(tw.ys.begin(), tw.ys.end());
         tw.ys.erase(std::unique(tw.ys.begin(), tw.ys.end()), tw.ys.end());
