@@ -6,7 +6,7 @@ BUILD ?= build
 DEPS := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-dev libcli11-dev \
         nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
 
-.PHONY: deps build demo test test-asan bench clean
+.PHONY: deps build release demo test test-asan bench clean
 
 deps:
 	@missing=""; for p in $(DEPS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -20,6 +20,13 @@ build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
 	cmake --build $(BUILD) -j $(JOBS)
 
+# The product configuration: the library, `hodt` and the benchmarks without the test suite, so
+# without the internal invariant checks (HODT_ASSERT) and the CLI's self-check of its results,
+# which are on in every tree that builds the tests (`make build`). Benchmarks measure this.
+release: deps
+	cmake -S . -B $(BUILD)-release -DCMAKE_BUILD_TYPE=Release -DHODT_BUILD_TESTS=OFF -DHODT_BUILD_EXAMPLES=OFF >/dev/null
+	cmake --build $(BUILD)-release -j $(JOBS)
+
 demo: build
 	bash examples/demo.sh $(BUILD)/hodt demo-out
 
@@ -31,13 +38,13 @@ test-asan: deps
 	cmake --build $(BUILD)-asan -j $(JOBS)
 	cd $(BUILD)-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 
-bench: build
-	bash bench/run.sh $(BUILD)
-	bash bench/run_polygon.sh $(BUILD)
-	bash bench/run_nd.sh $(BUILD)
-	bash bench/run_points.sh $(BUILD)
-	bash bench/run_triangulate.sh $(BUILD)
-	bash bench/run_nd_points.sh $(BUILD)
+bench: release
+	bash bench/run.sh $(BUILD)-release
+	bash bench/run_polygon.sh $(BUILD)-release
+	bash bench/run_nd.sh $(BUILD)-release
+	bash bench/run_points.sh $(BUILD)-release
+	bash bench/run_triangulate.sh $(BUILD)-release
+	bash bench/run_nd_points.sh $(BUILD)-release
 
 clean:
-	rm -rf $(BUILD) $(BUILD)-asan demo-out
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-release demo-out

@@ -2,9 +2,9 @@
 # Reproduces the OrderK table of bench/RESULTS.md:  bash bench/run.sh [BUILD_DIR]
 # HODT_BENCH_THREADS="2" adds the table of parallel builds (CPU and wall seconds).
 set -euo pipefail
-build=${1:-build}
+build=${1:-build-release}
 bin="$build/bench/hodt_bench_order_k"
-[ -x "$bin" ] || { echo "build first: make build" >&2; exit 1; }
+[ -x "$bin" ] || { echo "build first: make release" >&2; exit 1; }
 echo "| n | K | Delaunay s | OrderK s | OrderK / Delaunay | stored edges/pt | useful edges/pt | triangles/pt | peak MB |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for n in ${HODT_BENCH_N:-100000 1000000}; do

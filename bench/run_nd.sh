@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Reproduces the non-decomposable tables of bench/RESULTS.md:  bash bench/run_nd.sh [BUILD_DIR]
 set -euo pipefail
-build=${1:-build}
+build=${1:-build-release}
 bin="$build/bench/hodt_bench_nd"
-[ -x "$bin" ] || { echo "build first: make build" >&2; exit 1; }
+[ -x "$bin" ] || { echo "build first: make release" >&2; exit 1; }
 echo "| n | k | measure | OrderK s | solve s | solve / min-weight solve | value | peak MB |"
 echo "|---|---|---|---|---|---|---|---|"
 for n in ${HODT_BENCH_N:-10000 100000}; do

@@ -3,9 +3,9 @@
 # proven lower bound ("-" when the value is proven optimal) and the CPU seconds of the whole
 # `hodt triangulate` (one thread).   bash bench/run_nd_points.sh [BUILD_DIR]
 set -euo pipefail
-build=${1:-build}
+build=${1:-build-release}
 hodt="$build/hodt"
-[ -x "$hodt" ] || { echo "build first: make build" >&2; exit 1; }
+[ -x "$hodt" ] || { echo "build first: make release" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 echo "| n | k | measure | value | lower bound | CPU s | peak MB |"

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Reproduces the polygon tables of bench/RESULTS.md:  bash bench/run_polygon.sh [BUILD_DIR]
 set -euo pipefail
-build=${1:-build}
+build=${1:-build-release}
 bin="$build/bench/hodt_bench_polygon"
-[ -x "$bin" ] || { echo "build first: make build" >&2; exit 1; }
+[ -x "$bin" ] || { echo "build first: make release" >&2; exit 1; }
 echo "| n | k | measure | Delaunay s | OrderK s | DP s | (OrderK + DP) / Delaunay | value | peak MB |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for n in ${HODT_BENCH_N:-10000 100000 1000000}; do

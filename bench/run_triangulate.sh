@@ -7,10 +7,10 @@
 # min-weight -o FILE` with the default threads and with --threads 1: wall and CPU (user + sys)
 # seconds of the whole process (reading, OrderK, regions, writing the JSON) and its peak memory.
 set -euo pipefail
-build=${1:-build}
+build=${1:-build-release}
 hodt="$build/hodt"
 del="$build/bench/hodt_bench_delaunay"
-[ -x "$hodt" ] && [ -x "$del" ] || { echo "build first: make build" >&2; exit 1; }
+[ -x "$hodt" ] && [ -x "$del" ] || { echo "build first: make release" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 echo "| n | k | threads | Delaunay s | triangulate wall s | triangulate CPU s | wall / Delaunay | CPU / Delaunay | peak MB |"
