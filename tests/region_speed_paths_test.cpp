@@ -136,8 +136,11 @@ TEST(RegionSpeedPaths, OrientationFilterIsExact) {
     check(a, b, c);
     check(b, c, a);
   }
-  // Exactly collinear integer points, tiny and huge scales (underflow and overflow).
-  for (const double scale : {1.0, 1e-160, 1e-300, 1e-310, 4.9e-324, 1e150, 1e300, 1.7e308}) {
+  // Exactly collinear integer points, tiny and huge scales (underflow and overflow of the
+  // products; the coordinates themselves stay finite, as a validated domain's: |g| <= 20, so
+  // the largest scale is 8e306, not 1.7e308, whose multiples are infinite and trip CGAL's
+  // assertion "Creating an Mpzf from infinity or NaN" in debug builds).
+  for (const double scale : {1.0, 1e-160, 1e-300, 1e-310, 4.9e-324, 1e150, 1e300, 8e306}) {
     for (int i = 0; i < 20000; ++i) {
       std::uniform_int_distribution<int> g(-20, 20);
       const Point2 a{g(rng) * scale, g(rng) * scale}, b{g(rng) * scale, g(rng) * scale},
