@@ -47,7 +47,9 @@ add_library(hodt
   src/regions.cpp
 )
 add_library(hodt::hodt ALIAS hodt)
-target_include_directories(hodt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+include(GNUInstallDirs)
+target_include_directories(hodt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hodt PRIVATE CGAL::CGAL TBB::tbb)
 target_compile_options(hodt PRIVATE -Wall -Wextra)
 # Internal invariants (HODT_ASSERT) are on in test builds and debug builds.
@@ -62,6 +64,22 @@ set_target_properties(hodt_cli PROPERTIES OUTPUT_NAME hodt)
 target_link_libraries(hodt_cli PRIVATE hodt::hodt CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(hodt_cli PRIVATE HODT_VERSION="${PROJECT_VERSION}")
 target_compile_options(hodt_cli PRIVATE -Wall -Wextra)
+
+# `cmake --install BUILD --prefix P` (or `make install`): the `hodt` program, the headers, the
+# library and a CMake package, so that another project writes find_package(hodt) and links
+# hodt::hodt (tests/consumer is such a project; the test install_consumer builds it).
+include(CMakePackageConfigHelpers)
+install(TARGETS hodt EXPORT hodtTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS hodt_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/hodt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT hodtTargets NAMESPACE hodt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hodt)
+configure_package_config_file(cmake/hodtConfig.cmake.in ${PROJECT_BINARY_DIR}/hodtConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hodt)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/hodtConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/hodtConfig.cmake ${PROJECT_BINARY_DIR}/hodtConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hodt)
 
 if(HODT_BUILD_TESTS)
   enable_testing()

@@ -6,7 +6,7 @@ BUILD ?= build
 DEPS := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-dev libcli11-dev \
         nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
 
-.PHONY: deps build release demo test test-asan bench clean
+.PHONY: deps build release install demo test test-asan bench clean
 
 deps:
 	@missing=""; for p in $(DEPS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -26,6 +26,12 @@ build: deps
 release: deps
 	cmake -S . -B $(BUILD)-release -DCMAKE_BUILD_TYPE=Release -DHODT_BUILD_TESTS=OFF -DHODT_BUILD_EXAMPLES=OFF >/dev/null
 	cmake --build $(BUILD)-release -j $(JOBS)
+
+# Installs the release build: bin/hodt, include/hodt, lib/libhodt.a and lib/cmake/hodt (for
+# find_package(hodt) and the target hodt::hodt). PREFIX=/usr/local unless given.
+PREFIX ?= /usr/local
+install: release
+	cmake --install $(BUILD)-release --prefix $(PREFIX)
 
 demo: build
 	bash examples/demo.sh $(BUILD)/hodt demo-out

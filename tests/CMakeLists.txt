@@ -14,3 +14,11 @@ target_compile_definitions(hodt_tests PRIVATE
   HODT_CLI_PATH="$<TARGET_FILE:hodt_cli>")
 add_dependencies(hodt_tests hodt_cli)
 gtest_discover_tests(hodt_tests DISCOVERY_TIMEOUT 60)
+
+# The installed package used by a project of its own (not under the sanitizers: an
+# instrumented static library needs the consumer built with the same flags).
+if(NOT HODT_SANITIZE)
+  add_test(NAME install_consumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+endif()
