@@ -66,13 +66,13 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <CGAL/hilbert_sort.h>
-#include <CGAL/property_map.h>
+#include <CGAL/algorithm.h>
 #include <sys/mman.h>
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
@@ -138,6 +138,62 @@ struct NoInit : std::allocator<T> {
 };
 template <class T>
 using Array = std::vector<T, NoInit<T>>;
+
+// The threads of an arena for `threads`: more than the process may use would only make oneTBB
+// warn.
+int arena_threads(unsigned threads) {
+  const auto limit =
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  return static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(limit, 1)));
+}
+
+// CGAL::hilbert_sort's order (median policy: its shuffle, then the same median splits with
+// std::nth_element), on (point, index) records instead of indices into the points, so that a
+// comparison reads no other array, and with the quarters of a large range sorted in parallel.
+// The splits depend on the comparisons only, so the order is CGAL's for every thread count.
+struct HilbertItem {
+  double x, y;
+  int i;
+};
+template <int X, bool Up>
+struct HilbertLess {  // CGAL's Hilbert_cmp_2<K, X, Up>
+  bool operator()(const HilbertItem& p, const HilbertItem& q) const {
+    const double a = X == 0 ? p.x : p.y, b = X == 0 ? q.x : q.y;
+    return Up ? b < a : a < b;
+  }
+};
+template <int X, bool Up>
+HilbertItem* hilbert_split(HilbertItem* begin, HilbertItem* end) {
+  HilbertItem* middle = begin + (end - begin) / 2;
+  std::nth_element(begin, middle, end, HilbertLess<X, Up>());
+  return middle;
+}
+template <int X, bool UpX, bool UpY>
+void hilbert_recurse(HilbertItem* m0, HilbertItem* m4) {
+  constexpr int Y = 1 - X;
+  if (m4 - m0 <= 1) return;
+  HilbertItem* const m2 = hilbert_split<X, UpX>(m0, m4);
+  HilbertItem *m1, *m3;
+  if (m4 - m0 > 8192) {  // below, tasks cost more than they save
+    tbb::parallel_invoke([&] { m1 = hilbert_split<Y, UpY>(m0, m2); },
+                         [&] { m3 = hilbert_split<Y, !UpY>(m2, m4); });
+    tbb::parallel_invoke([&] { hilbert_recurse<Y, UpY, UpX>(m0, m1); },
+                         [&] { hilbert_recurse<X, UpX, UpY>(m1, m2); },
+                         [&] { hilbert_recurse<X, UpX, UpY>(m2, m3); },
+                         [&] { hilbert_recurse<Y, !UpY, !UpX>(m3, m4); });
+    return;
+  }
+  m1 = hilbert_split<Y, UpY>(m0, m2);
+  m3 = hilbert_split<Y, !UpY>(m2, m4);
+  hilbert_recurse<Y, UpY, UpX>(m0, m1);
+  hilbert_recurse<X, UpX, UpY>(m1, m2);
+  hilbert_recurse<X, UpX, UpY>(m2, m3);
+  hilbert_recurse<Y, !UpY, !UpX>(m3, m4);
+}
+void hilbert_sort(std::vector<HilbertItem>& items) {
+  CGAL::cpp98::random_shuffle(items.begin(), items.end());  // CGAL::hilbert_sort's first step
+  hilbert_recurse<0, false, false>(items.data(), items.data() + items.size());
+}
 
 }  // namespace
 
@@ -1285,17 +1341,17 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
   K = max_k;
   input_points = points;
 
+  const unsigned T =
+      threads == 0 ? static_cast<unsigned>(std::max(1, tbb::info::default_concurrency())) : threads;
+  tbb::task_arena arena(arena_threads(T));
+
   // Renumber along a Hilbert curve for locality.
   to_input.resize(n);
   {
-    std::vector<CPoint> cp(n);
-    for (int i = 0; i < n; ++i) cp[i] = CPoint(points[i].x, points[i].y);
-    std::vector<std::size_t> order(n);
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    using Map = decltype(CGAL::make_property_map(cp));
-    using Traits = CGAL::Spatial_sort_traits_adapter_2<Kernel, Map>;
-    CGAL::hilbert_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(cp)));
-    for (int i = 0; i < n; ++i) to_input[i] = static_cast<int>(order[i]);
+    std::vector<HilbertItem> items(n);
+    for (int i = 0; i < n; ++i) items[i] = {points[i].x, points[i].y, i};
+    arena.execute([&] { hilbert_sort(items); });
+    for (int i = 0; i < n; ++i) to_input[i] = items[i].i;
   }
   to_internal.resize(n);
   P.resize(n);
@@ -1312,8 +1368,6 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
   const auto t1 = std::chrono::steady_clock::now();
   stats.delaunay_seconds = std::chrono::duration<double>(t1 - t0).count();
 
-  const unsigned T =
-      threads == 0 ? static_cast<unsigned>(std::max(1, tbb::info::default_concurrency())) : threads;
   edge_begin.assign(n + 1, 0);
   tri_begin.assign(1, 0);
   if (restricted_build) {
@@ -1388,12 +1442,8 @@ void OrderK::Impl::build_parallel(int K, unsigned threads, int chunks) {
     chunk_lo[c] = static_cast<int>(static_cast<long long>(n) * c / chunks);
   std::vector<ChunkOut> outs(static_cast<std::size_t>(chunks));
   std::vector<std::vector<std::array<int, 2>>> cross(static_cast<std::size_t>(chunks));
-  // More threads than the process may use would only make oneTBB warn: the extra chunks then
-  // run one after another.
-  const auto limit =
-      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
-  tbb::task_arena arena(
-      static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(limit, 1))));
+  // The extra chunks of more threads than the process may use run one after another.
+  tbb::task_arena arena(arena_threads(threads));
   arena.execute([&] {
     tbb::parallel_for(
         tbb::blocked_range<int>(0, chunks, 1),
