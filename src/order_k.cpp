@@ -52,6 +52,10 @@
 // points each worker finds almost every pair by itself (a point's pairs are connected from its
 // Delaunay edges, see above): the repair is a few points. The chunks' results are merged into
 // the global arrays in parallel, each chunk into its own range.
+// The other phases of the build run on the same threads, except the CGAL insertion: the Hilbert
+// sort (its quarters), the arrays read from the finished triangulation (circulations only read
+// it), the Delaunay edge flags (each point marks its own edges) and the crossing walks (each
+// only lowers entries of `cross` by an atomic minimum, so their order does not matter).
 //
 // Restricted build (OrderK::for_polygon). For a simple polygon only its boundary edges and
 // diagonals reached from the boundary edges are evaluated, in rounds of a worklist: see
@@ -73,10 +77,12 @@
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -288,8 +294,10 @@ struct OrderK::Impl {
   }
   void store_point(int a, const Evaluator& ev);  // a's results, appended to the global arrays
   void build_parallel(int K, unsigned threads, int chunks);
-  void build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh);
-  void mark_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh);
+  void build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh, tbb::task_arena& arena);
+  void mark_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh,
+                      tbb::task_arena& arena);
+  void walk_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh, std::size_t e);
   std::optional<std::size_t> find_internal(int a, int b) const;  // a < b internal
 };
 
@@ -1212,7 +1220,8 @@ void run_chunk(const OrderK::Impl& I, Evaluator& ev, int lo, int hi, bool keep_d
 
 }  // namespace
 
-void OrderK::Impl::build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh) {
+void OrderK::Impl::build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh,
+                                  tbb::task_arena& arena) {
   vh.assign(n, {});
   DT::Face_handle hint;
   for (int i = 0; i < n; ++i) {
@@ -1221,34 +1230,66 @@ void OrderK::Impl::build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh) {
     hint = vh[i]->face();
   }
   HODT_ASSERT(static_cast<int>(dt.number_of_vertices()) == n);
+  // The arrays below are read from the finished triangulation in parallel (circulations only
+  // read it). The adjacency: each block of vertices into its own buffer, then into place.
+  constexpr int kBlock = 1 << 14;
+  const int blocks = (n + kBlock - 1) / kBlock;
   adj_begin.assign(n + 1, 0);
-  adj.clear();
-  adj.reserve(6 * static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    auto c = dt.incident_vertices(vh[i]), done = c;
-    do {
-      if (!dt.is_infinite(c)) adj.push_back(c->info());
-    } while (++c != done);
-    adj_begin[i + 1] = static_cast<int>(adj.size());
-  }
-  // The same triangulation for users, in input indices (hodt::delaunay's layout).
+  std::vector<std::vector<int>> block_adj(static_cast<std::size_t>(blocks));
+  arena.execute([&] {
+    tbb::parallel_for(0, blocks, [&](int b) {
+      std::vector<int>& out = block_adj[b];
+      out.reserve(6 * kBlock);
+      for (int i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+        auto c = dt.incident_vertices(vh[i]), done = c;
+        const std::size_t before = out.size();
+        do {
+          if (!dt.is_infinite(c)) out.push_back(c->info());
+        } while (++c != done);
+        adj_begin[i + 1] = static_cast<int>(out.size() - before);
+      }
+    });
+  });
+  std::partial_sum(adj_begin.begin(), adj_begin.end(), adj_begin.begin());
+  adj.resize(static_cast<std::size_t>(adj_begin[n]));
+  arena.execute([&] {
+    tbb::parallel_for(0, blocks, [&](int b) {
+      std::copy(block_adj[b].begin(), block_adj[b].end(), adj.begin() + adj_begin[b * kBlock]);
+      std::vector<int>().swap(block_adj[b]);
+    });
+  });
+  // The same triangulation for users, in input indices (hodt::delaunay's layout); the faces in
+  // the triangulation's order, which only a sequential iteration gives.
   DelaunayTriangulation& D = delaunay_out;
-  D.triangles.clear();
-  D.triangles.reserve(dt.number_of_faces());
-  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
-    D.triangles.push_back({to_input[f->vertex(0)->info()], to_input[f->vertex(1)->info()],
-                           to_input[f->vertex(2)->info()]});
+  std::vector<DT::Face_handle> faces;
+  faces.reserve(dt.number_of_faces());
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) faces.push_back(f);
+  D.triangles.resize(faces.size());
   D.adjacency_begin.assign(n + 1, 0);
   for (int i = 0; i < n; ++i) {
     const int v = to_internal[i];
     D.adjacency_begin[i + 1] = D.adjacency_begin[i] + (adj_begin[v + 1] - adj_begin[v]);
   }
   D.adjacency.resize(adj.size());
-  for (int i = 0; i < n; ++i) {
-    const int v = to_internal[i];
-    std::transform(adj.begin() + adj_begin[v], adj.begin() + adj_begin[v + 1],
-                   D.adjacency.begin() + D.adjacency_begin[i], [&](int w) { return to_input[w]; });
-  }
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, faces.size(), 1 << 14),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t t = r.begin(); t != r.end(); ++t) {
+                          const DT::Face_handle f = faces[t];
+                          D.triangles[t] = {to_input[f->vertex(0)->info()],
+                                            to_input[f->vertex(1)->info()],
+                                            to_input[f->vertex(2)->info()]};
+                        }
+                      });
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 1 << 14), [&](const tbb::blocked_range<int>& r) {
+      for (int i = r.begin(); i != r.end(); ++i) {
+        const int v = to_internal[i];
+        std::transform(adj.begin() + adj_begin[v], adj.begin() + adj_begin[v + 1],
+                       D.adjacency.begin() + D.adjacency_begin[i],
+                       [&](int w) { return to_input[w]; });
+      }
+    });
+  });
   D.hull.clear();
   auto c = dt.incident_vertices(dt.infinite_vertex()), done = c;
   do {
@@ -1267,54 +1308,74 @@ std::optional<std::size_t> OrderK::Impl::find_internal(int a, int b) const {
   return static_cast<std::size_t>(it - to.begin());
 }
 
-void OrderK::Impl::mark_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh) {
-  cross.assign(from.size(), kNone);
-  for (std::size_t e = 0; e < from.size(); ++e)
-    if (!is_dt[e]) cross[e] = 0;  // a non-Delaunay edge is crossed by a Delaunay edge
-  for (std::size_t e = 0; e < from.size(); ++e) {
-    if (is_dt[e] || useful[e] == kNone) continue;
-    const int a = from[e], b = to[e];
-    const Order uo = useful[e];
-    // The face around a whose angle at a contains the direction to b.
-    auto fc = dt.incident_faces(vh[a]), done = fc;
-    DT::Face_handle f;
-    int u = -1, w = -1;
-    do {
-      if (!dt.is_infinite(fc)) {
-        const int i = fc->index(vh[a]);
-        const int fu = fc->vertex(DT::ccw(i))->info(), fw = fc->vertex(DT::cw(i))->info();
-        if (orient(a, fu, b) > 0 && orient(a, fw, b) < 0) {
-          f = fc;
-          u = fu;
-          w = fw;
-          break;
-        }
+// The walks run in parallel: each only lowers entries of `cross` to its useful order, an atomic
+// minimum, so the result does not depend on their order.
+void OrderK::Impl::mark_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh,
+                                  tbb::task_arena& arena) {
+  cross.resize(from.size());
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, from.size(), 1 << 14),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        // A non-Delaunay edge is crossed by a Delaunay edge.
+                        for (std::size_t e = r.begin(); e != r.end(); ++e)
+                          cross[e] = is_dt[e] ? kNone : 0;
+                      });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, from.size(), 1 << 12),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t e = r.begin(); e != r.end(); ++e)
+                          if (!is_dt[e] && useful[e] != kNone) walk_crossings(dt, vh, e);
+                      });
+  });
+}
+
+// Walks the Delaunay triangulation along the useful non-Delaunay edge e and lowers the `cross`
+// of every Delaunay edge it crosses to e's useful order.
+void OrderK::Impl::walk_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh,
+                                  std::size_t e) {
+  const int a = from[e], b = to[e];
+  const Order uo = useful[e];
+  // The face around a whose angle at a contains the direction to b.
+  auto fc = dt.incident_faces(vh[a]), done = fc;
+  DT::Face_handle f;
+  int u = -1, w = -1;
+  do {
+    if (!dt.is_infinite(fc)) {
+      const int i = fc->index(vh[a]);
+      const int fu = fc->vertex(DT::ccw(i))->info(), fw = fc->vertex(DT::cw(i))->info();
+      if (orient(a, fu, b) > 0 && orient(a, fw, b) < 0) {
+        f = fc;
+        u = fu;
+        w = fw;
+        break;
       }
-    } while (++fc != done);
-    HODT_ASSERT(u >= 0);
-    // Walk: the segment a->b crosses edge (u, w), u right of a->b, w left.
-    DT::Face_handle g = f->neighbor(f->index(vh[a]));
-    for (int guard = 0;; ++guard) {
-      HODT_ASSERT(guard <= n);
-      const auto ce = find_internal(u, w);
-      HODT_ASSERT(ce.has_value());
-      cross[*ce] = std::min(cross[*ce], uo);
-      const int j = g->index(f);
-      const int z = g->vertex(j)->info();
-      if (z == b) break;
-      const int oz = orient(a, b, z);
-      HODT_ASSERT(oz != 0);
-      DT::Face_handle next;
-      if (oz > 0) {  // crosses (u, z) next
-        next = g->neighbor(g->index(vh[w]));
-        w = z;
-      } else {  // crosses (z, w) next
-        next = g->neighbor(g->index(vh[u]));
-        u = z;
-      }
-      f = g;
-      g = next;
     }
+  } while (++fc != done);
+  HODT_ASSERT(u >= 0);
+  // Walk: the segment a->b crosses edge (u, w), u right of a->b, w left.
+  DT::Face_handle g = f->neighbor(f->index(vh[a]));
+  for (int guard = 0;; ++guard) {
+    HODT_ASSERT(guard <= n);
+    const auto ce = find_internal(u, w);
+    HODT_ASSERT(ce.has_value());
+    std::atomic_ref<Order> c(cross[*ce]);
+    Order cur = c.load(std::memory_order_relaxed);
+    while (uo < cur && !c.compare_exchange_weak(cur, uo, std::memory_order_relaxed)) {
+    }
+    const int j = g->index(f);
+    const int z = g->vertex(j)->info();
+    if (z == b) break;
+    const int oz = orient(a, b, z);
+    HODT_ASSERT(oz != 0);
+    DT::Face_handle next;
+    if (oz > 0) {  // crosses (u, z) next
+      next = g->neighbor(g->index(vh[w]));
+      w = z;
+    } else {  // crosses (z, w) next
+      next = g->neighbor(g->index(vh[u]));
+      u = z;
+    }
+    f = g;
+    g = next;
   }
 }
 
@@ -1351,20 +1412,20 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
     std::vector<HilbertItem> items(n);
     for (int i = 0; i < n; ++i) items[i] = {points[i].x, points[i].y, i};
     arena.execute([&] { hilbert_sort(items); });
-    for (int i = 0; i < n; ++i) to_input[i] = items[i].i;
-  }
-  to_internal.resize(n);
-  P.resize(n);
-  CP.resize(n);
-  for (int i = 0; i < n; ++i) {
-    to_internal[to_input[i]] = i;
-    P[i] = points[to_input[i]];
-    CP[i] = CPoint(P[i].x, P[i].y);
+    to_internal.resize(n);
+    P.resize(n);
+    CP.resize(n);
+    for (int i = 0; i < n; ++i) {
+      to_input[i] = items[i].i;
+      to_internal[items[i].i] = i;
+      P[i] = {items[i].x, items[i].y};
+      CP[i] = CPoint(items[i].x, items[i].y);
+    }
   }
 
   DT dt;
   std::vector<DT::Vertex_handle> vh;
-  build_delaunay(dt, vh);
+  build_delaunay(dt, vh, arena);
   const auto t1 = std::chrono::steady_clock::now();
   stats.delaunay_seconds = std::chrono::duration<double>(t1 - t0).count();
 
@@ -1397,27 +1458,37 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
       build_parallel(K, T, chunks);
     }
 
-    // Delaunay edges.
+    // Delaunay edges (each point marks its own range of edges).
     is_dt.assign(from.size(), 0);
-    for (int a = 0; a < n; ++a)
-      for (int q = adj_begin[a]; q < adj_begin[a + 1]; ++q)
-        if (adj[q] > a) {
-          const auto e = find_internal(a, adj[q]);
-          HODT_ASSERT(e.has_value());
-          is_dt[*e] = 1;
-          HODT_ASSERT(useful[*e] == 0);
-        }
-    mark_crossings(dt, vh);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<int>(0, n, 1 << 12), [&](const tbb::blocked_range<int>& r) {
+        for (int a = r.begin(); a != r.end(); ++a)
+          for (int q = adj_begin[a]; q < adj_begin[a + 1]; ++q)
+            if (adj[q] > a) {
+              const auto e = find_internal(a, adj[q]);
+              HODT_ASSERT(e.has_value());
+              is_dt[*e] = 1;
+              HODT_ASSERT(useful[*e] == 0);
+            }
+      });
+    });
+    mark_crossings(dt, vh, arena);
   }
 
   const auto t2 = std::chrono::steady_clock::now();
   stats.points = static_cast<std::size_t>(n);
   stats.candidate_edges = from.size();
-  std::size_t tris = 0;
-  for (std::size_t e = 0; e < from.size(); ++e)
-    for (std::size_t t = tri_begin[2 * e]; t < tri_begin[2 * e + 2]; ++t)
-      if (reports_triangle(e, to_internal[third[t].c])) ++tris;
-  stats.triangles = tris;
+  stats.triangles = arena.execute([&] {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, from.size(), 1 << 14), std::size_t{0},
+        [&](const tbb::blocked_range<std::size_t>& r, std::size_t tris) {
+          for (std::size_t e = r.begin(); e != r.end(); ++e)
+            for (std::size_t t = tri_begin[2 * e]; t < tri_begin[2 * e + 2]; ++t)
+              if (reports_triangle(e, to_internal[third[t].c])) ++tris;
+          return tris;
+        },
+        std::plus<>());
+  });
   // Memory in use (reserved but untouched capacity is not resident, so sizes, not capacities).
   stats.bytes = input_points.size() * sizeof(Point2) + P.size() * sizeof(Point2) +
                 CP.size() * sizeof(CPoint) +
