@@ -51,7 +51,7 @@
 // the sequential build's, so the structure is identical for every thread count. On random
 // points each worker finds almost every pair by itself (a point's pairs are connected from its
 // Delaunay edges, see above): the repair is a few points. The chunks' results are merged into
-// the global arrays in parallel, each chunk into its own range.
+// the global arrays in parallel, in pieces of consecutive points, each into its own range.
 // The other phases of the build run on the same threads, except the CGAL insertion: the Hilbert
 // sort (its quarters), the arrays read from the finished triangulation (circulations only read
 // it), the Delaunay edge flags (each point marks its own edges) and the crossing walks (each
@@ -89,6 +89,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <new>
 #include <numeric>
 #include <string>
@@ -1149,7 +1150,31 @@ class Blocks {
   void release() {
     for (std::size_t b = 0; b < blocks_.size(); ++b) unmap(b);
     blocks_.clear();
+    released_.reset();
     size_ = read_ = 0;
+  }
+  // Reading from several threads instead of take(): after start_reads(), copy() ranges, and
+  // done() each range once read; a block is returned to the system when all of it is done.
+  void start_reads() {
+    released_ = std::make_unique<std::atomic<std::size_t>[]>(blocks_.size());
+  }
+  void copy(std::size_t i, T* out, std::size_t count) const {
+    while (count > 0) {
+      const std::size_t b = i / kPer, j = i % kPer, m = std::min(count, kPer - j);
+      std::memcpy(out, blocks_[b] + j, m * sizeof(T));
+      out += m;
+      count -= m;
+      i += m;
+    }
+  }
+  void done(std::size_t i, std::size_t count) {
+    while (count > 0) {
+      const std::size_t b = i / kPer, j = i % kPer, m = std::min(count, kPer - j);
+      const std::size_t whole = std::min(kPer, size_ - b * kPer);
+      if (released_[b].fetch_add(m, std::memory_order_acq_rel) + m == whole) unmap(b);
+      count -= m;
+      i += m;
+    }
   }
 
  private:
@@ -1160,6 +1185,7 @@ class Blocks {
   }
   std::vector<T*> blocks_;
   std::size_t size_ = 0, read_ = 0;
+  std::unique_ptr<std::atomic<std::size_t>[]> released_;  // per block, elements done()
 };
 
 // chunk but the first, which is written to the global arrays directly).
@@ -1589,71 +1615,117 @@ void OrderK::Impl::build_parallel(int K, unsigned threads, int chunks) {
     }
   }
 
-  // Merge, each chunk in parallel into its own range of the global arrays: its points' worker
-  // edges and repaired edges by increasing b.
-  std::vector<std::size_t> edge_base(chunks + 1), third_base(chunks + 1), repaired_end(chunks + 1);
-  edge_base[1] = from.size();
-  third_base[1] = third.size();
+  // Merge: the points of the chunks after the first, in pieces of consecutive points, each
+  // piece in parallel into its own range of the global arrays: its points' worker edges and
+  // repaired edges by increasing b. A first parallel pass counts each piece's third points.
   for (int c = 1; c < chunks; ++c) {
-    std::size_t r = repaired_end[c], ne = outs[c].to.size(), nt = outs[c].third.size();
-    for (; r < repaired.size() && repaired[r].a < chunk_lo[c + 1]; ++r) {
-      ne += repaired[r].results.size();
-      nt += repaired[r].third.size();
-    }
-    repaired_end[c + 1] = r;
-    edge_base[c + 1] = edge_base[c] + ne;
-    third_base[c + 1] = third_base[c] + nt;
     std::vector<std::size_t>().swap(outs[c].dropped_end);
     std::vector<int>().swap(outs[c].dropped);
   }
-  const std::size_t ne = edge_base[chunks];
+  struct Piece {
+    int c, lo, hi;
+    std::size_t we, we_end;  // worker edges (ChunkOut::to)
+    std::size_t rp, rp_end;  // repaired points
+    std::size_t worker_thirds = 0, wt = 0;  // worker third points: count, first (ChunkOut::third)
+    std::size_t edges = 0, thirds = 0, e = 0, h = 0;  // sizes, then first global positions
+  };
+  constexpr int kPiece = 1 << 12;
+  std::vector<Piece> pieces;
+  for (int c = 1; c < chunks; ++c) {
+    const ChunkOut& out = outs[c];
+    for (int lo = out.lo; lo < out.hi; lo += kPiece) {
+      const int hi = std::min(out.hi, lo + kPiece);
+      const auto first_repaired = [&](int a) {
+        return static_cast<std::size_t>(
+            std::lower_bound(repaired.begin(), repaired.end(), a,
+                             [](const Repaired& r, int v) { return r.a < v; }) -
+            repaired.begin());
+      };
+      pieces.push_back({c, lo, hi, lo > out.lo ? out.edge_end[lo - out.lo - 1] : 0,
+                        out.edge_end[hi - out.lo - 1], first_repaired(lo), first_repaired(hi)});
+    }
+  }
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t i) {
+      Piece& p = pieces[i];
+      const ChunkOut& out = outs[p.c];
+      p.edges = p.we_end - p.we;
+      for (std::size_t we = p.we; we < p.we_end; ++we) {
+        const auto sd = out.sides[we];
+        p.worker_thirds += sd[0] + sd[1];
+      }
+      p.thirds = p.worker_thirds;
+      for (std::size_t r = p.rp; r < p.rp_end; ++r) {
+        p.edges += repaired[r].results.size();
+        p.thirds += repaired[r].third.size();
+      }
+    });
+  });
+  std::size_t ne = from.size(), nt = third.size(), wt = 0;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    Piece& p = pieces[i];
+    if (i == 0 || pieces[i - 1].c != p.c) wt = 0;
+    p.wt = wt;
+    wt += p.worker_thirds;
+    p.e = ne;
+    p.h = nt;
+    ne += p.edges;
+    nt += p.thirds;
+  }
   from.resize(ne);
   to.resize(ne);
   useful.resize(ne);
   tri_begin.resize(2 * ne + 1);
-  third.resize(third_base[chunks]);
+  third.resize(nt);
+  for (int c = 1; c < chunks; ++c) {
+    outs[c].to.start_reads();
+    outs[c].useful.start_reads();
+    outs[c].sides.start_reads();
+    outs[c].third.start_reads();
+  }
   arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<int>(1, chunks, 1),
-        [&](const tbb::blocked_range<int>& range) {
-          for (int c = range.begin(); c != range.end(); ++c) {
-            ChunkOut& out = outs[c];
-            std::size_t e = edge_base[c], h = third_base[c], we = 0, next = repaired_end[c];
-            for (int a = out.lo; a < out.hi; ++a) {
-              const std::size_t end = out.edge_end[a - out.lo];
-              const Repaired* rp =
-                  next < repaired_end[c + 1] && repaired[next].a == a ? &repaired[next++] : nullptr;
-              const std::size_t nr = rp ? rp->results.size() : 0;
-              for (std::size_t j = 0; we < end || j < nr; ++e) {
-                from[e] = a;
-                if (j == nr || (we < end && out.to[we] < rp->results[j].b)) {
-                  to[e] = out.to.take();
-                  useful[e] = out.useful.take();
-                  const auto sd = out.sides.take();
-                  out.third.take(third.data() + h, sd[0] + sd[1]);
-                  tri_begin[2 * e + 1] = h + sd[0];
-                  h += sd[0] + sd[1];
-                  ++we;
-                } else {
-                  const PairResult& r = rp->results[j++];
-                  to[e] = r.b;
-                  useful[e] = r.useful;
-                  std::copy(rp->third.begin() + static_cast<std::ptrdiff_t>(r.left_begin),
-                            rp->third.begin() + static_cast<std::ptrdiff_t>(r.right_end),
-                            third.begin() + static_cast<std::ptrdiff_t>(h));
-                  tri_begin[2 * e + 1] = h + (r.left_end - r.left_begin);
-                  h += r.right_end - r.left_begin;
-                }
-                tri_begin[2 * e + 2] = h;
-              }
-              edge_begin[a + 1] = e;
-            }
-            HODT_ASSERT(e == edge_base[c + 1] && h == third_base[c + 1]);
-            out.release();
+    tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t i) {
+      const Piece& p = pieces[i];
+      ChunkOut& out = outs[p.c];
+      std::size_t e = p.e, h = p.h, we = p.we, wt = p.wt, next = p.rp;
+      for (int a = p.lo; a < p.hi; ++a) {
+        const std::size_t end = out.edge_end[a - out.lo];
+        const Repaired* rp = next < p.rp_end && repaired[next].a == a ? &repaired[next++] : nullptr;
+        const std::size_t nr = rp ? rp->results.size() : 0;
+        for (std::size_t j = 0; we < end || j < nr; ++e) {
+          from[e] = a;
+          if (j == nr || (we < end && out.to[we] < rp->results[j].b)) {
+            to[e] = out.to[we];
+            useful[e] = out.useful[we];
+            const auto sd = out.sides[we];
+            out.third.copy(wt, third.data() + h, sd[0] + sd[1]);
+            wt += sd[0] + sd[1];
+            tri_begin[2 * e + 1] = h + sd[0];
+            h += sd[0] + sd[1];
+            ++we;
+          } else {
+            const PairResult& r = rp->results[j++];
+            to[e] = r.b;
+            useful[e] = r.useful;
+            std::copy(rp->third.begin() + static_cast<std::ptrdiff_t>(r.left_begin),
+                      rp->third.begin() + static_cast<std::ptrdiff_t>(r.right_end),
+                      third.begin() + static_cast<std::ptrdiff_t>(h));
+            tri_begin[2 * e + 1] = h + (r.left_end - r.left_begin);
+            h += r.right_end - r.left_begin;
           }
-        },
-        tbb::simple_partitioner());
+          tri_begin[2 * e + 2] = h;
+        }
+        edge_begin[a + 1] = e;
+      }
+      HODT_ASSERT(e == p.e + p.edges && h == p.h + p.thirds && we == p.we_end &&
+                  wt == p.wt + p.worker_thirds);
+      out.to.done(p.we, p.we_end - p.we);
+      out.useful.done(p.we, p.we_end - p.we);
+      out.sides.done(p.we, p.we_end - p.we);
+      out.third.done(p.wt, p.worker_thirds);
+    });
   });
+  for (int c = 1; c < chunks; ++c) outs[c].release();
 }
 
 // ---------------------------------------------------------------------------------------------
