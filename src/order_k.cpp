@@ -69,6 +69,7 @@
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/algorithm.h>
 #include <sys/mman.h>
@@ -103,7 +104,8 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CPoint = Kernel::Point_2;
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
-using Tds = CGAL::Triangulation_data_structure_2<Vb>;
+using Fb = CGAL::Triangulation_face_base_with_info_2<int, Kernel>;  // index in delaunay_out
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using DT = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
 
 // Orders are stored as int32 ("--k inf" on a large input means K = n - 3).
@@ -229,6 +231,11 @@ struct OrderK::Impl {
 
   OrderKStats stats;
   DelaunayTriangulation delaunay_out;  // the Delaunay triangulation built, in input indices
+  // Full build: per half-edge h = 3t + i of delaunay_out (triangles[t][i] ->
+  // triangles[t][(i + 1) % 3]), the opposite half-edge (-1 on the hull) and its stored edge
+  // (what FixedEdgePartition needs, found here from CGAL's face links and internal indices).
+  std::vector<int> dt_twin;
+  std::vector<std::uint32_t> dt_edge;
 
   // Restricted build (a simple polygon's pairs only; see build_restricted). During the build:
   // the two cycle neighbours of each input point (-1: none), the diagonal test, and (internal
@@ -295,7 +302,10 @@ struct OrderK::Impl {
   }
   void store_point(int a, const Evaluator& ev);  // a's results, appended to the global arrays
   void build_parallel(int K, unsigned threads, int chunks);
-  void build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh, tbb::task_arena& arena);
+  void build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh,
+                      std::vector<DT::Face_handle>& faces, tbb::task_arena& arena);
+  void mark_delaunay_edges(const DT& dt, const std::vector<DT::Face_handle>& faces,
+                           tbb::task_arena& arena);
   void mark_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh,
                       tbb::task_arena& arena);
   void walk_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh, std::size_t e);
@@ -1247,7 +1257,7 @@ void run_chunk(const OrderK::Impl& I, Evaluator& ev, int lo, int hi, bool keep_d
 }  // namespace
 
 void OrderK::Impl::build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh,
-                                  tbb::task_arena& arena) {
+                                  std::vector<DT::Face_handle>& faces, tbb::task_arena& arena) {
   vh.assign(n, {});
   DT::Face_handle hint;
   for (int i = 0; i < n; ++i) {
@@ -1287,9 +1297,12 @@ void OrderK::Impl::build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh,
   // The same triangulation for users, in input indices (hodt::delaunay's layout); the faces in
   // the triangulation's order, which only a sequential iteration gives.
   DelaunayTriangulation& D = delaunay_out;
-  std::vector<DT::Face_handle> faces;
+  faces.clear();
   faces.reserve(dt.number_of_faces());
-  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) faces.push_back(f);
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+    f->info() = static_cast<int>(faces.size());
+    faces.push_back(f);
+  }
   D.triangles.resize(faces.size());
   D.adjacency_begin.assign(n + 1, 0);
   for (int i = 0; i < n; ++i) {
@@ -1323,6 +1336,45 @@ void OrderK::Impl::build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh,
   } while (++c != done);
   // incident_vertices of the infinite vertex turns clockwise as seen from the hull's inside.
   std::reverse(D.hull.begin(), D.hull.end());
+}
+
+// The Delaunay edges: is_dt, and the half-edge arrays dt_twin and dt_edge, each triangle's
+// sides in parallel (an edge is looked up from its first half-edge, which sets both).
+void OrderK::Impl::mark_delaunay_edges(const DT& dt, const std::vector<DT::Face_handle>& faces,
+                                       tbb::task_arena& arena) {
+  is_dt.assign(from.size(), 0);
+  const std::size_t H = 3 * faces.size();
+  dt_twin.resize(H);
+  dt_edge.resize(H);
+  HODT_ASSERT(from.size() <= UINT32_MAX);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, faces.size(), 1 << 12),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t t = r.begin(); t != r.end(); ++t)
+                          for (int i = 0; i < 3; ++i) {
+                            // The side triangles[t][i] -> [i + 1] is opposite vertex i + 2.
+                            const DT::Face_handle f = faces[t], g = f->neighbor((i + 2) % 3);
+                            dt_twin[3 * t + i] =
+                                dt.is_infinite(g) ? -1 : 3 * g->info() + (g->index(f) + 1) % 3;
+                          }
+                      });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, faces.size(), 1 << 12),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t t = r.begin(); t != r.end(); ++t)
+                          for (int i = 0; i < 3; ++i) {
+                            const std::size_t h = 3 * t + i;
+                            const int g = dt_twin[h];
+                            if (g >= 0 && static_cast<std::size_t>(g) < h) continue;
+                            const auto e = find_internal(faces[t]->vertex(i)->info(),
+                                                         faces[t]->vertex((i + 1) % 3)->info());
+                            HODT_ASSERT(e.has_value());
+                            HODT_ASSERT(useful[*e] == 0);
+                            is_dt[*e] = 1;
+                            dt_edge[h] = static_cast<std::uint32_t>(*e);
+                            if (g >= 0) dt_edge[g] = static_cast<std::uint32_t>(*e);
+                          }
+                      });
+  });
 }
 
 std::optional<std::size_t> OrderK::Impl::find_internal(int a, int b) const {
@@ -1451,7 +1503,8 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
 
   DT dt;
   std::vector<DT::Vertex_handle> vh;
-  build_delaunay(dt, vh, arena);
+  std::vector<DT::Face_handle> faces;
+  build_delaunay(dt, vh, faces, arena);
   const auto t1 = std::chrono::steady_clock::now();
   stats.delaunay_seconds = std::chrono::duration<double>(t1 - t0).count();
 
@@ -1462,6 +1515,7 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
     // use the adjacency arrays).
     dt.clear();
     std::vector<DT::Vertex_handle>().swap(vh);
+    std::vector<DT::Face_handle>().swap(faces);
     if (on_delaunay) on_delaunay(delaunay_out);
     build_restricted(K, T);
   } else {
@@ -1484,20 +1538,7 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
       build_parallel(K, T, chunks);
     }
 
-    // Delaunay edges (each point marks its own range of edges).
-    is_dt.assign(from.size(), 0);
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<int>(0, n, 1 << 12), [&](const tbb::blocked_range<int>& r) {
-        for (int a = r.begin(); a != r.end(); ++a)
-          for (int q = adj_begin[a]; q < adj_begin[a + 1]; ++q)
-            if (adj[q] > a) {
-              const auto e = find_internal(a, adj[q]);
-              HODT_ASSERT(e.has_value());
-              is_dt[*e] = 1;
-              HODT_ASSERT(useful[*e] == 0);
-            }
-      });
-    });
+    mark_delaunay_edges(dt, faces, arena);
     mark_crossings(dt, vh, arena);
   }
 
@@ -1525,7 +1566,8 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
                 tri_begin.size() * sizeof(std::size_t) + third.size() * sizeof(ThirdPoint) +
                 delaunay_out.triangles.size() * sizeof(std::array<int, 3>) +
                 (delaunay_out.adjacency_begin.size() + delaunay_out.adjacency.size() +
-                 delaunay_out.hull.size()) * sizeof(int);
+                 delaunay_out.hull.size()) * sizeof(int) +
+                dt_twin.size() * sizeof(int) + dt_edge.size() * sizeof(std::uint32_t);
   stats.build_seconds = std::chrono::duration<double>(t2 - t0).count();
 }
 
@@ -2145,6 +2187,10 @@ const std::vector<Point2>& OrderK::points() const noexcept { return impl_->input
 std::size_t OrderK::edge_count() const noexcept { return impl_->from.size(); }
 const OrderKStats& OrderK::stats() const noexcept { return impl_->stats; }
 const DelaunayTriangulation& OrderK::delaunay() const noexcept { return impl_->delaunay_out; }
+const std::vector<int>& OrderK::delaunay_twins() const noexcept { return impl_->dt_twin; }
+const std::vector<std::uint32_t>& OrderK::delaunay_edges() const noexcept {
+  return impl_->dt_edge;
+}
 
 std::array<int, 2> OrderK::edge(std::size_t e) const {
   const int a = impl_->to_input[impl_->from[e]], b = impl_->to_input[impl_->to[e]];

@@ -105,6 +105,12 @@ void FixedEdgePartition::init() {
                                   std::to_string(t[1]) + ", " + std::to_string(t[2]) +
                                   ") is not counter-clockwise");
   }
+  if (trusted && ok.delaunay_twins().size() == static_cast<std::size_t>(H)) {
+    // A full build has both arrays already (from CGAL's face links, in its internal order).
+    twin_ = ok.delaunay_twins();
+    ok_edge_ = ok.delaunay_edges();
+    return;
+  }
   twin_.assign(static_cast<std::size_t>(H), -1);
   {
     // Half-edges grouped by their first vertex (a vertex has few): twins by a scan of the

@@ -154,8 +154,15 @@ TEST(RegionSpeedPaths, OrientationFilterIsExact) {
 }
 
 TEST(RegionSpeedPaths, TrustedPartitionEqualsCheckedPartition) {
-  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-    const auto pts = hodt::random_points(50 + 40 * seed, seed);
+  for (std::uint64_t seed = 1; seed <= 14; ++seed) {
+    // Random points, and integer grids (cocircular cells: CGAL's choice of diagonals).
+    std::vector<hodt::Point2> pts;
+    if (seed <= 12) {
+      pts = hodt::random_points(50 + 40 * seed, seed);
+    } else {
+      for (int x = 0; x < 5 + 7 * static_cast<int>(seed - 12); ++x)
+        for (int y = 0; y < 9; ++y) pts.push_back({double(x), double(y)});
+    }
     const hodt::OrderK ok(pts, 6);
     const hodt::FixedEdgePartition trusted(ok);
     const hodt::FixedEdgePartition checked(ok, ok.delaunay());

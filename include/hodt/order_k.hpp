@@ -147,6 +147,11 @@ class OrderK {
   struct Impl;  ///< opaque (keeps CGAL out of this header)
 
  private:
+  friend class FixedEdgePartition;
+  // Full build (empty otherwise): per half-edge h = 3t + i of delaunay() (triangles[t][i] ->
+  // triangles[t][(i + 1) % 3]), the opposite half-edge (-1 on the hull) and the stored edge.
+  const std::vector<int>& delaunay_twins() const noexcept;
+  const std::vector<std::uint32_t>& delaunay_edges() const noexcept;
   explicit OrderK(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
