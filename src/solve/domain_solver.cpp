@@ -1133,10 +1133,23 @@ std::vector<Region> constraint_faces(const Domain& d, std::vector<Edge>& domain_
   return out;
 }
 
+/// Runs f on options.threads threads (0: in the caller's arena, all cores by default).
+template <class F>
+void with_threads(const DomainSolveOptions& options, F&& f) {
+  if (options.threads > 0) {
+    tbb::task_arena arena(static_cast<int>(options.threads));
+    arena.execute(f);
+  } else {
+    f();
+  }
+}
+
 /// The OrderK neighbours of the vertices `need`: edges of order-<=k triangles; for a point set
 /// only the useful order-k edges (a region's triangulation is part of an order-k triangulation
-/// of the whole set, so its edges are useful), which are fewer.
-void fill_neighbours(Context& cx, std::vector<int> need, bool useful_only) {
+/// of the whole set, so its edges are useful), which are fewer. Each block of edges is scanned
+/// in parallel and the blocks are appended in edge order, so each list is in edge order.
+void fill_neighbours(Context& cx, std::vector<int> need, bool useful_only,
+                     const DomainSolveOptions& options) {
   if (need.empty()) {  // no component anywhere: no list (the loop below would scan every edge)
     cx.nb_vertex.clear();
     cx.nb_begin.assign(1, 0);
@@ -1146,22 +1159,30 @@ void fill_neighbours(Context& cx, std::vector<int> need, bool useful_only) {
   std::sort(need.begin(), need.end());
   need.erase(std::unique(need.begin(), need.end()), need.end());
   cx.nb_vertex = need;
-  std::vector<std::vector<int>> lists(need.size());
-  const auto slot = [&](int v) -> long {
-    const auto it = std::lower_bound(need.begin(), need.end(), v);
-    return it != need.end() && *it == v ? static_cast<long>(it - need.begin()) : -1;
-  };
-  for (std::size_t e = 0; e < cx.ok.edge_count(); ++e) {
-    if (useful_only && cx.ok.useful_order(e) > cx.k) continue;
-    const auto [a, b] = cx.ok.edge(e);
-    if (const long i = slot(a); i >= 0) lists[static_cast<std::size_t>(i)].push_back(b);
-    if (const long i = slot(b); i >= 0) lists[static_cast<std::size_t>(i)].push_back(a);
-  }
-  cx.nb_begin.assign(1, 0);
-  for (auto& l : lists) {
-    cx.nb.insert(cx.nb.end(), l.begin(), l.end());
-    cx.nb_begin.push_back(static_cast<int>(cx.nb.size()));
-  }
+  std::vector<int> slot(cx.pts.size(), -1);  // per vertex: its index in need, -1 if not needed
+  for (std::size_t i = 0; i < need.size(); ++i) slot[static_cast<std::size_t>(need[i])] = static_cast<int>(i);
+  constexpr std::size_t kBlock = std::size_t{1} << 16;
+  const std::size_t blocks = (cx.ok.edge_count() + kBlock - 1) / kBlock;
+  std::vector<std::vector<std::array<int, 2>>> found(blocks);  // (slot, neighbour)
+  with_threads(options, [&] {
+    tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t blk) {
+      const std::size_t last = std::min(cx.ok.edge_count(), (blk + 1) * kBlock);
+      for (std::size_t e = blk * kBlock; e < last; ++e) {
+        if (useful_only && cx.ok.useful_order(e) > cx.k) continue;
+        const auto [a, b] = cx.ok.edge(e);
+        if (const int i = slot[static_cast<std::size_t>(a)]; i >= 0) found[blk].push_back({i, b});
+        if (const int i = slot[static_cast<std::size_t>(b)]; i >= 0) found[blk].push_back({i, a});
+      }
+    });
+  });
+  cx.nb_begin.assign(need.size() + 1, 0);
+  for (const auto& f : found)
+    for (const auto& [i, v] : f) ++cx.nb_begin[static_cast<std::size_t>(i) + 1];
+  for (std::size_t i = 0; i < need.size(); ++i) cx.nb_begin[i + 1] += cx.nb_begin[i];
+  cx.nb.resize(static_cast<std::size_t>(cx.nb_begin.back()));
+  std::vector<int> pos(cx.nb_begin.begin(), cx.nb_begin.end() - 1);
+  for (const auto& f : found)
+    for (const auto& [i, v] : f) cx.nb[static_cast<std::size_t>(pos[static_cast<std::size_t>(i)]++)] = v;
 }
 
 int lowest_domain_order(const Domain& domain, int k, const DomainSolveOptions& options);
@@ -1204,7 +1225,7 @@ bool prepare_regions(const Domain& domain, Context& cx, std::vector<Region>& reg
     for (const auto& c : comps) need.push_back(highest(cx.pts, c));
   }
   if (res.status == DomainSolveResult::Status::TooManyComponents) return false;
-  fill_neighbours(cx, std::move(need), domain.is_point_set());
+  fill_neighbours(cx, std::move(need), domain.is_point_set(), options);
   return true;
 }
 
@@ -1231,12 +1252,7 @@ std::vector<RegionOut> solve_regions(const Context& cx, const std::vector<Region
       }
     });
   };
-  if (options.threads > 0) {
-    tbb::task_arena arena(static_cast<int>(options.threads));
-    arena.execute(work);
-  } else {
-    work();
-  }
+  with_threads(options, work);
   return out;
 }
 
