@@ -435,29 +435,46 @@ RegionOut solve_small_walk(const Context& cx, const std::vector<int>& walk) {
   return out;
 }
 
+/// Runs f on options.threads threads (0: in the caller's arena, all cores by default).
+template <class F>
+void with_threads(const DomainSolveOptions& options, F&& f) {
+  if (options.threads > 0) {
+    tbb::task_arena arena(static_cast<int>(options.threads));
+    arena.execute(f);
+  } else {
+    f();
+  }
+}
+
 /// measure_value(cx.m, domain, t) of the joined triangulation, bitwise equal: the same costs
-/// folded in the same triangle order. For a point set the edges on exactly one triangle of a
-/// triangulation of its convex hull are the hull's sides between consecutive hull points,
-/// `cx.domain_boundary`, so the boundary flags need no edge sort; other domains go through
-/// measure_value.
-double joined_value(const Context& cx, const Domain& domain, const Triangulation& t) {
+/// (computed in parallel) folded in the same triangle order. For a point set the edges on
+/// exactly one triangle of a triangulation of its convex hull are the hull's sides between
+/// consecutive hull points, `cx.domain_boundary`, so the boundary flags need no edge sort;
+/// other domains go through measure_value.
+double joined_value(const Context& cx, const Domain& domain, const Triangulation& t,
+                    const DomainSolveOptions& options) {
   if (!domain.is_point_set() || t.triangles.empty() || t.orders.size() != t.triangles.size() ||
       &cx.pts != &domain.points() || &cx.z != &domain.z())
     return measure_value(cx.m, domain, t);
   // An edge of cx.domain_boundary joins two of its vertices: the others need no search.
   std::vector<char> on_hull(cx.pts.size(), 0);
   for (const Edge& e : cx.domain_boundary) on_hull[static_cast<std::size_t>(e[0])] = on_hull[static_cast<std::size_t>(e[1])] = 1;
-  double value = 0;
-  for (std::size_t i = 0; i < t.triangles.size(); ++i) {
-    const auto& tr = t.triangles[i];
-    TriangleView v{&cx.pts, &cx.z, tr[0], tr[1], tr[2], t.orders[i], {}};
-    for (int e = 0; e < 3; ++e) {
-      const int a = tr[static_cast<std::size_t>(e)], b = tr[static_cast<std::size_t>((e + 1) % 3)];
-      v.boundary_edge[e] = on_hull[static_cast<std::size_t>(a)] && on_hull[static_cast<std::size_t>(b)] && cx.on_boundary(a, b);
-    }
-    const double c = cx.m.cost(v);
-    value = i == 0 ? c : combine(cx.m, value, c);
-  }
+  std::vector<double> cost(t.triangles.size());
+  with_threads(options, [&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t.triangles.size(), 1 << 12), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        const auto& tr = t.triangles[i];
+        TriangleView v{&cx.pts, &cx.z, tr[0], tr[1], tr[2], t.orders[i], {}};
+        for (int e = 0; e < 3; ++e) {
+          const int a = tr[static_cast<std::size_t>(e)], b = tr[static_cast<std::size_t>((e + 1) % 3)];
+          v.boundary_edge[e] = on_hull[static_cast<std::size_t>(a)] && on_hull[static_cast<std::size_t>(b)] && cx.on_boundary(a, b);
+        }
+        cost[i] = cx.m.cost(v);
+      }
+    });
+  });
+  double value = cost[0];
+  for (std::size_t i = 1; i < cost.size(); ++i) value = combine(cx.m, value, cost[i]);
   return value;
 }
 
@@ -1133,17 +1150,6 @@ std::vector<Region> constraint_faces(const Domain& d, std::vector<Edge>& domain_
   return out;
 }
 
-/// Runs f on options.threads threads (0: in the caller's arena, all cores by default).
-template <class F>
-void with_threads(const DomainSolveOptions& options, F&& f) {
-  if (options.threads > 0) {
-    tbb::task_arena arena(static_cast<int>(options.threads));
-    arena.execute(f);
-  } else {
-    f();
-  }
-}
-
 /// The OrderK neighbours of the vertices `need`: edges of order-<=k triangles; for a point set
 /// only the useful order-k edges (a region's triangulation is part of an order-k triangulation
 /// of the whole set, so its edges are useful), which are fewer. Each block of edges is scanned
@@ -1232,12 +1238,18 @@ bool prepare_regions(const Domain& domain, Context& cx, std::vector<Region>& reg
 /// Every region solved, in parallel, largest first (they take longest).
 std::vector<RegionOut> solve_regions(const Context& cx, const std::vector<RegionIn>& in,
                                      const DomainSolveOptions& options) {
+  // Decreasing size, ties in region order: a stable counting sort (sizes are at most n).
+  std::vector<std::size_t> size(in.size());
+  std::size_t largest = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    size[i] = in[i].boundary->size() + in[i].components->size();
+    largest = std::max(largest, size[i]);
+  }
+  std::vector<std::size_t> first(largest + 2, 0);  // first[largest - s]: first slot of size s
+  for (const std::size_t s : size) ++first[largest - s + 1];
+  for (std::size_t s = 1; s < first.size(); ++s) first[s] += first[s - 1];
   std::vector<std::size_t> order(in.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return in[a].boundary->size() + in[a].components->size() >
-           in[b].boundary->size() + in[b].components->size();
-  });
+  for (std::size_t i = 0; i < in.size(); ++i) order[first[largest - size[i]]++] = i;
   std::vector<RegionOut> out(in.size());
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
@@ -1320,7 +1332,7 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
     return res;
   }
   res.result.found = true;
-  res.result.value = joined_value(cx, domain, t);  // = measure_value(m, domain, t)
+  res.result.value = joined_value(cx, domain, t, options);  // = measure_value(m, domain, t)
   res.status = DomainSolveResult::Status::Found;
   res.lower_bound = res.result.value;
   return res;
