@@ -17,6 +17,11 @@
 // most once per walk, so all walks together cost O(n).
 #include "hodt/regions.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -67,6 +72,28 @@ struct Groups {
     for (int i = 0; i < static_cast<int>(key.size()); ++i) items[pos[key[i]]++] = i;
   }
 };
+
+// A CSR of per-region lists computed in parallel: f(r, out) appends region r's list to out, a
+// buffer per block of regions; the blocks are then copied into place in region order.
+template <class F>
+void region_lists(int regions, std::vector<int>& begin, std::vector<int>& items, F&& f) {
+  constexpr int kBlock = 1 << 12;
+  const int blocks = (regions + kBlock - 1) / kBlock;
+  std::vector<std::vector<int>> buf(static_cast<std::size_t>(blocks));
+  begin.assign(static_cast<std::size_t>(regions) + 1, 0);
+  tbb::parallel_for(0, blocks, [&](int b) {
+    for (int r = b * kBlock; r < std::min(regions, (b + 1) * kBlock); ++r) {
+      const std::size_t before = buf[b].size();
+      f(r, buf[b]);
+      begin[r + 1] = static_cast<int>(buf[b].size() - before);
+    }
+  });
+  for (int r = 0; r < regions; ++r) begin[r + 1] += begin[r];
+  items.resize(static_cast<std::size_t>(begin[regions]));
+  tbb::parallel_for(0, blocks, [&](int b) {
+    std::copy(buf[b].begin(), buf[b].end(), items.begin() + begin[b * kBlock]);
+  });
+}
 
 }  // namespace
 
@@ -177,20 +204,25 @@ FixedEdgePartition::Labels FixedEdgePartition::label(int k) const {
   const int H = 3 * T;
   Labels L;
   L.fixed.assign(static_cast<std::size_t>(H), 0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, H, 1 << 14), [&](const tbb::blocked_range<int>& r) {
+    for (int h = r.begin(); h != r.end(); ++h) {
+      const int g = twin_[h];
+      if (g >= 0 && g < h) continue;  // each edge once
+      const bool fixed = ok_->is_fixed(ok_edge_[h], k);
+      HODT_ASSERT(fixed || g >= 0);  // hull edges are fixed
+      L.fixed[h] = fixed;
+      if (g >= 0) L.fixed[g] = fixed;
+    }
+  });
   UnionFind tuf(static_cast<std::size_t>(T));
   UnionFind vuf(static_cast<std::size_t>(n));
   for (int h = 0; h < H; ++h) {
     const int g = twin_[h];
-    if (g >= 0 && g < h) continue;  // each edge once
-    const bool fixed = ok_->is_fixed(ok_edge_[h], k);
-    HODT_ASSERT(fixed || g >= 0);  // hull edges are fixed
-    if (fixed) {
-      L.fixed[h] = 1;
-      if (g >= 0) L.fixed[g] = 1;
+    if (g >= 0 && g < h) continue;
+    if (L.fixed[h])
       vuf.unite(tri[h / 3][h % 3], tri[h / 3][(h % 3 + 1) % 3]);
-    } else {
+    else
       tuf.unite(h / 3, g / 3);
-    }
   }
   // Compact labels, numbered by first triangle / vertex (roots are the smallest members).
   L.region.resize(static_cast<std::size_t>(T));
@@ -249,29 +281,29 @@ std::vector<Region> FixedEdgePartition::regions(int k, std::vector<int>* triangl
   // The regions' triangles; per region, the components met at its corners (the outer one
   // among them) and its lowest-leftmost vertex.
   const Groups by_region(L.region, L.regions);
-  std::vector<int> seen(static_cast<std::size_t>(L.components), -1);
+  // Regions in parallel (a `seen` stamp array per thread).
+  tbb::enumerable_thread_specific<std::vector<int>> seen_of(
+      std::vector<int>(static_cast<std::size_t>(L.components), -1));
   std::vector<int> lowest_of(static_cast<std::size_t>(L.regions), -1);
-  std::vector<int> inner_begin(static_cast<std::size_t>(L.regions) + 1, 0);  // CSR of inner
-  std::vector<int> inner;  // components met, other than the outer one
-  std::vector<int> met;
-  for (int r = 0; r < L.regions; ++r) {
+  std::vector<int> inner_begin, inner;  // CSR: components met, other than the outer one
+  region_lists(L.regions, inner_begin, inner, [&](int r, std::vector<int>& out) {
+    std::vector<int>& seen = seen_of.local();
+    const std::size_t met = out.size();
     int lowest = -1;
-    met.clear();
     for (int i = by_region.begin[r]; i < by_region.begin[r + 1]; ++i)
       for (int v : tri[by_region.items[i]]) {
         if (lowest < 0 || point_less(P[v], P[lowest])) lowest = v;
         const int c = L.component[v];
         if (seen[c] != r) {
           seen[c] = r;
-          met.push_back(c);
+          out.push_back(c);
         }
       }
     lowest_of[r] = lowest;
     const int outer = L.component[lowest];
-    for (int c : met)
-      if (c != outer) inner.push_back(c);
-    inner_begin[r + 1] = static_cast<int>(inner.size());
-  }
+    out.erase(std::remove(out.begin() + static_cast<std::ptrdiff_t>(met), out.end(), outer),
+              out.end());
+  });
 
   // Vertices, fixed edges and lowest-leftmost vertex of the components inside some region only
   // (the others are not listed): `slot` numbers them.
@@ -299,11 +331,9 @@ std::vector<Region> FixedEdgePartition::regions(int k, std::vector<int>* triangl
     for (auto& e : comp_edges) std::sort(e.begin(), e.end());
   }
 
-  // The outer walks, one after the other in `walks` (region r at walk_begin[r]).
-  std::vector<int> walks;
-  walks.reserve(static_cast<std::size_t>(H) / 2 + 3 * static_cast<std::size_t>(L.regions));
-  std::vector<int> walk_begin(static_cast<std::size_t>(L.regions) + 1, 0);
-  for (int r = 0; r < L.regions; ++r) {
+  // The outer walks, one after the other in `walks` (region r at walk_begin[r]), in parallel.
+  std::vector<int> walk_begin, walks;
+  region_lists(L.regions, walk_begin, walks, [&](int r, std::vector<int>& walk) {
     const int lowest = lowest_of[r];
     // The walk starts on a fixed half-edge of R leaving the lowest vertex.
     int start = -1;
@@ -316,20 +346,20 @@ std::vector<Region> FixedEdgePartition::regions(int k, std::vector<int>* triangl
         }
       }
     HODT_ASSERT(start >= 0);
-    const std::size_t b0 = walks.size();
+    const std::size_t b0 = walk.size();
     int h = start;
     do {
-      walks.push_back(from(h));
+      walk.push_back(from(h));
       int g = next_in_triangle(h);
       while (!L.fixed[g]) g = next_in_triangle(twin_[g]);
       HODT_ASSERT(L.region[g / 3] == r);
       h = g;
-      HODT_ASSERT(walks.size() - b0 <= static_cast<std::size_t>(H));
+      HODT_ASSERT(walk.size() - b0 <= static_cast<std::size_t>(H));
     } while (h != start);
     // Canonical start when the lowest vertex is visited more than once: the rotation that is
     // lexicographically least by coordinates.
-    const int* w = walks.data() + b0;
-    const std::size_t m = walks.size() - b0;
+    const int* w = walk.data() + b0;
+    const std::size_t m = walk.size() - b0;
     std::size_t best = 0;
     for (std::size_t i = 1; i < m; ++i) {
       if (w[i] != lowest) continue;
@@ -343,51 +373,58 @@ std::vector<Region> FixedEdgePartition::regions(int k, std::vector<int>* triangl
         if (point_less(q, p)) break;
       }
     }
-    std::rotate(walks.begin() + static_cast<std::ptrdiff_t>(b0),
-                walks.begin() + static_cast<std::ptrdiff_t>(b0 + best), walks.end());
-    walk_begin[r + 1] = static_cast<int>(walks.size());
-  }
+    std::rotate(walk.begin() + static_cast<std::ptrdiff_t>(b0),
+                walk.begin() + static_cast<std::ptrdiff_t>(b0 + best), walk.end());
+  });
 
   // Sort by the boundary walks, point by point (they start at their lowest vertex, so most
-  // comparisons end at the first points, compared from a packed copy).
-  std::vector<Point2> first_point(static_cast<std::size_t>(L.regions));
-  for (int r = 0; r < L.regions; ++r) first_point[r] = P[lowest_of[r]];
-  std::vector<int> order(static_cast<std::size_t>(L.regions));
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const Point2 &pa = first_point[a], &pb = first_point[b];
-    if (point_less(pa, pb)) return true;
-    if (point_less(pb, pa)) return false;
-    return std::lexicographical_compare(walks.begin() + walk_begin[a], walks.begin() + walk_begin[a + 1],
-                                        walks.begin() + walk_begin[b], walks.begin() + walk_begin[b + 1],
-                                        [&](int u, int v) { return point_less(P[u], P[v]); });
+  // comparisons end at the first points, kept in the sorted records). No two regions have the
+  // same walk (a half-edge is in one region), so the order is total: any sort gives it.
+  struct Keyed {
+    Point2 first;
+    int r;
+  };
+  std::vector<Keyed> keyed(static_cast<std::size_t>(L.regions));
+  for (int r = 0; r < L.regions; ++r) keyed[r] = {P[lowest_of[r]], r};
+  tbb::parallel_sort(keyed.begin(), keyed.end(), [&](const Keyed& a, const Keyed& b) {
+    if (point_less(a.first, b.first)) return true;
+    if (point_less(b.first, a.first)) return false;
+    return std::lexicographical_compare(
+        walks.begin() + walk_begin[a.r], walks.begin() + walk_begin[a.r + 1],
+        walks.begin() + walk_begin[b.r], walks.begin() + walk_begin[b.r + 1],
+        [&](int u, int v) { return point_less(P[u], P[v]); });
   });
 
   std::vector<Region> sorted(static_cast<std::size_t>(L.regions));
   std::vector<int> rank(static_cast<std::size_t>(L.regions));
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    const int r = order[i];
-    rank[r] = static_cast<int>(i);
-    Region& R = sorted[i];
-    R.size = static_cast<std::size_t>(by_region.begin[r + 1] - by_region.begin[r]);
-    R.boundary.assign(walks.begin() + walk_begin[r], walks.begin() + walk_begin[r + 1]);
-    // Components strictly inside: every other component met, by lowest-leftmost vertex.
-    const auto first = inner.begin() + inner_begin[r], last = inner.begin() + inner_begin[r + 1];
-    if (first == last) continue;
-    std::sort(first, last, [&](int a, int b) {
-      return point_less(P[comp_lowest[slot[a]]], P[comp_lowest[slot[b]]]);
-    });
-    R.components.reserve(static_cast<std::size_t>(last - first));
-    for (auto it = first; it != last; ++it) {
-      RegionComponent rc;
-      rc.vertices = comp_vertices[slot[*it]];
-      rc.edges = comp_edges[slot[*it]];
-      R.components.push_back(std::move(rc));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, keyed.size(), 1 << 10),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const int r = keyed[i].r;
+      rank[r] = static_cast<int>(i);
+      Region& R = sorted[i];
+      R.size = static_cast<std::size_t>(by_region.begin[r + 1] - by_region.begin[r]);
+      R.boundary.assign(walks.begin() + walk_begin[r], walks.begin() + walk_begin[r + 1]);
+      // Components strictly inside: every other component met, by lowest-leftmost vertex.
+      const auto first = inner.begin() + inner_begin[r], last = inner.begin() + inner_begin[r + 1];
+      if (first == last) continue;
+      std::sort(first, last, [&](int a, int b) {
+        return point_less(P[comp_lowest[slot[a]]], P[comp_lowest[slot[b]]]);
+      });
+      R.components.reserve(static_cast<std::size_t>(last - first));
+      for (auto it = first; it != last; ++it) {
+        RegionComponent rc;
+        rc.vertices = comp_vertices[slot[*it]];
+        rc.edges = comp_edges[slot[*it]];
+        R.components.push_back(std::move(rc));
+      }
     }
-  }
+  });
   if (triangle_region != nullptr) {
     triangle_region->resize(tri.size());
-    for (std::size_t t = 0; t < tri.size(); ++t) (*triangle_region)[t] = rank[L.region[t]];
+    tbb::parallel_for(std::size_t{0}, tri.size(), [&](std::size_t t) {
+      (*triangle_region)[t] = rank[L.region[t]];
+    });
   }
   return sorted;
 }

@@ -58,11 +58,12 @@ struct RegionFigures {
 /// The fixed-edge partitions of a point set for every k <= max_k of an OrderK.
 ///
 /// Construction pairs each Delaunay edge with its OrderK edge (O(n log n); a copy over a full
-/// OrderK's own triangulation, whose build pairs them); each query for a
-/// k is a union-find over the Delaunay triangles across the non-fixed Delaunay edges and over
-/// the vertices along the fixed ones: O(n alpha(n)) for figures, O(n log n) for regions (the
-/// sorting of the lists). Thread-safe for concurrent const queries. Keeps a pointer to the
-/// OrderK, which must outlive it and stay where it is (not be moved from).
+/// OrderK's own triangulation, whose build pairs them); each query for a k is a union-find
+/// over the Delaunay triangles across the non-fixed Delaunay edges and over the vertices along
+/// the fixed ones: O(n alpha(n)) for figures, O(n log n) for regions (the sorting of the
+/// lists), run in parallel in the caller's oneTBB arena. Thread-safe for concurrent const
+/// queries. Keeps a pointer to the OrderK, which must outlive it and stay where it is (not be
+/// moved from).
 class FixedEdgePartition {
  public:
   /// Partitions for the points of `ok`, over the Delaunay triangulation it was built on

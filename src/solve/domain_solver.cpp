@@ -1209,7 +1209,7 @@ bool prepare_regions(const Domain& domain, Context& cx, std::vector<Region>& reg
     const std::vector<int>& hull = cx.ok.delaunay().hull;
     for (std::size_t i = 0; i < hull.size(); ++i)
       cx.domain_boundary.push_back(sorted_edge(hull[i], hull[(i + 1) % hull.size()]));
-    regions = FixedEdgePartition(cx.ok).regions(cx.k);
+    with_threads(options, [&] { regions = FixedEdgePartition(cx.ok).regions(cx.k); });
   } else {
     regions = constraint_faces(domain, cx.domain_boundary);
   }
