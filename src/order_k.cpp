@@ -91,6 +91,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <numeric>
 #include <string>
@@ -229,7 +230,8 @@ struct OrderK::Impl {
   Array<std::size_t> tri_begin;
   Array<ThirdPoint> third;
 
-  OrderKStats stats;
+  OrderKStats stats;  // stats.triangles: counted on the first stats() call (count_triangles)
+  mutable std::once_flag triangles_counted;
   DelaunayTriangulation delaunay_out;  // the Delaunay triangulation built, in input indices
   // Full build: per half-edge h = 3t + i of delaunay_out (triangles[t][i] ->
   // triangles[t][(i + 1) % 3]), the opposite half-edge (-1 on the hull) and its stored edge
@@ -300,6 +302,8 @@ struct OrderK::Impl {
     if (c > f) return !find_internal(f, c).has_value();   // e = (p, r)
     return !find_internal(c, f) && !find_internal(c, t);  // e = (q, r)
   }
+  // Empty triangles of order <= K, each once (at the side that reports it).
+  std::size_t count_triangles() const;
   void store_point(int a, const Evaluator& ev);  // a's results, appended to the global arrays
   void build_parallel(int K, unsigned threads, int chunks);
   void build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh,
@@ -1545,17 +1549,6 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
   const auto t2 = std::chrono::steady_clock::now();
   stats.points = static_cast<std::size_t>(n);
   stats.candidate_edges = from.size();
-  stats.triangles = arena.execute([&] {
-    return tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, from.size(), 1 << 14), std::size_t{0},
-        [&](const tbb::blocked_range<std::size_t>& r, std::size_t tris) {
-          for (std::size_t e = r.begin(); e != r.end(); ++e)
-            for (std::size_t t = tri_begin[2 * e]; t < tri_begin[2 * e + 2]; ++t)
-              if (reports_triangle(e, to_internal[third[t].c])) ++tris;
-          return tris;
-        },
-        std::plus<>());
-  });
   // Memory in use (reserved but untouched capacity is not resident, so sizes, not capacities).
   stats.bytes = input_points.size() * sizeof(Point2) + P.size() * sizeof(Point2) +
                 CP.size() * sizeof(CPoint) +
@@ -1569,6 +1562,16 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
                  delaunay_out.hull.size()) * sizeof(int) +
                 dt_twin.size() * sizeof(int) + dt_edge.size() * sizeof(std::uint32_t);
   stats.build_seconds = std::chrono::duration<double>(t2 - t0).count();
+}
+
+// Not part of the build (a restricted structure needs two edge searches per third point for it,
+// and no solver reads it): stats() counts them once, when first asked.
+std::size_t OrderK::Impl::count_triangles() const {
+  std::size_t tris = 0;
+  for (std::size_t e = 0; e < from.size(); ++e)
+    for (std::size_t t = tri_begin[2 * e]; t < tri_begin[2 * e + 2]; ++t)
+      if (reports_triangle(e, to_internal[third[t].c])) ++tris;
+  return tris;
 }
 
 // The pair evaluations on `threads` threads (see the header comment, "Parallel build"):
@@ -2185,7 +2188,11 @@ int OrderK::max_k() const noexcept { return impl_->max_k; }
 std::size_t OrderK::size() const noexcept { return static_cast<std::size_t>(impl_->n); }
 const std::vector<Point2>& OrderK::points() const noexcept { return impl_->input_points; }
 std::size_t OrderK::edge_count() const noexcept { return impl_->from.size(); }
-const OrderKStats& OrderK::stats() const noexcept { return impl_->stats; }
+const OrderKStats& OrderK::stats() const noexcept {
+  Impl& I = *impl_;
+  std::call_once(I.triangles_counted, [&I] { I.stats.triangles = I.count_triangles(); });
+  return I.stats;
+}
 const DelaunayTriangulation& OrderK::delaunay() const noexcept { return impl_->delaunay_out; }
 const std::vector<int>& OrderK::delaunay_twins() const noexcept { return impl_->dt_twin; }
 const std::vector<std::uint32_t>& OrderK::delaunay_edges() const noexcept {

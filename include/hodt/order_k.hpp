@@ -43,7 +43,8 @@ struct ThirdPoint {
 struct OrderKStats {
   std::size_t points = 0;
   std::size_t candidate_edges = 0;  ///< order-<=K edges stored (edges of empty triangles)
-  std::size_t triangles = 0;        ///< empty triangles of order <= K (each once)
+  std::size_t triangles = 0;        ///< empty triangles of order <= K (each once; counted
+                                    ///< when stats() is first called, not by the build)
   std::size_t bytes = 0;            ///< memory held by the structure
   std::size_t rounds = 0;           ///< restricted build (OrderK::for_polygon): worklist rounds
   double delaunay_seconds = 0;
