@@ -242,20 +242,21 @@ struct OrderK::Impl {
   // Restricted build (a simple polygon's pairs only; see build_restricted). During the build:
   // the two cycle neighbours of each input point (-1: none), the diagonal test, and (internal
   // indices) each vertex's neighbours along the cycle counter-clockwise: ring[v] = {previous,
-  // next}, {-1, -1} off the cycle.
+  // next}, {-1, -1} off the cycle; convex[v]: orient(previous, v, next) >= 0 (InCone's case).
   bool restricted = false;
   std::vector<int> polygon_boundary;  // restricted: the cycle it was built for
   std::vector<int> cycle_nb;
   std::function<bool(int, int)> is_diagonal;
   std::function<void(const DelaunayTriangulation&)> on_delaunay;
   std::vector<std::array<int, 2>> ring;
+  std::vector<std::uint8_t> convex;
   // The segment from vertex v toward w leaves v strictly into the polygon's interior (the open
   // cone of its interior angle; O'Rourke's InCone). Every diagonal vw does, so this exact test
   // only rejects segments that are not diagonals before the caller's test is asked.
   bool in_cone(int v, int w) const {
     const auto [p, q] = ring[v];
     if (p < 0) return true;  // not a boundary vertex: no cone
-    if (orient(p, v, q) >= 0) return orient(v, w, p) > 0 && orient(w, v, q) > 0;
+    if (convex[v]) return orient(v, w, p) > 0 && orient(w, v, q) > 0;
     return !(orient(v, w, q) >= 0 && orient(w, v, p) >= 0);
   }
   // (a, b) may be a boundary edge or a diagonal (the cheap exact necessary conditions).
@@ -1855,6 +1856,9 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
   if (turn == 0) throw InputError("OrderK::for_polygon: the boundary is not a simple polygon");
   if (turn < 0)
     for (auto& r : ring) std::swap(r[0], r[1]);
+  convex.assign(static_cast<std::size_t>(n), 0);
+  for (int v = 0; v < n; ++v)
+    if (ring[v][0] >= 0) convex[v] = orient(ring[v][0], v, ring[v][1]) >= 0;
   std::vector<std::int64_t> head(static_cast<std::size_t>(n), -1);  // last batch of each point
   std::vector<std::unique_ptr<RoundOut>> outs;
   std::vector<std::unique_ptr<Evaluator>> pool(std::max(1u, threads));  // one per chunk slot
@@ -2167,6 +2171,7 @@ OrderK OrderK::for_polygon(const std::vector<Point2>& points, const std::vector<
   impl->on_delaunay = nullptr;
   std::vector<int>().swap(impl->cycle_nb);
   std::vector<std::array<int, 2>>().swap(impl->ring);
+  std::vector<std::uint8_t>().swap(impl->convex);
   return OrderK(std::move(impl));
 }
 
