@@ -1833,6 +1833,35 @@ struct RoundOut {  // what one chunk of one round produced
   std::vector<int> partners;
   std::vector<std::array<int, 2>> late;  // pairs (u, v), u outside the chunk's range
 };
+// The candidate partners of the points of one sweep (j: the sweep's j-th point), in the order
+// they came, without repeats: lists in one pool, so that no point allocates its own.
+struct CandLists {
+  std::vector<int> head, tail;           // per point: first and last node, -1 when none
+  std::vector<std::array<int, 2>> node;  // {partner, next node or -1}
+  explicit CandLists(std::size_t points) : head(points, -1), tail(points, -1) {}
+  bool empty(std::size_t j) const { return head[j] < 0; }
+  // v becomes a candidate of point j, unless it is one.
+  void add(std::size_t j, int v) {
+    for (int x = head[j]; x >= 0; x = node[static_cast<std::size_t>(x)][1])
+      if (node[static_cast<std::size_t>(x)][0] == v) return;
+    append(j, v);
+  }
+  // The same, v known not to be one.
+  void append(std::size_t j, int v) {
+    const int x = static_cast<int>(node.size());
+    node.push_back({v, -1});
+    if (tail[j] < 0)
+      head[j] = x;
+    else
+      node[static_cast<std::size_t>(tail[j])][1] = x;
+    tail[j] = x;
+  }
+  template <class F>
+  void for_each(std::size_t j, F&& f) const {
+    for (int x = head[j]; x >= 0; x = node[static_cast<std::size_t>(x)][1])
+      f(node[static_cast<std::size_t>(x)][0]);
+  }
+};
 constexpr int kOutShift = 32;
 constexpr std::int64_t kEntryMask = (std::int64_t{1} << kOutShift) - 1;
 
@@ -1870,7 +1899,7 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
   // One chunk of a round: the points `pts` (sorted, distinct; dense: every point of [lo, hi))
   // with their candidate partners `cand`, to closure within [lo, hi).
   const auto process = [&](Evaluator& ev, std::size_t out_index, int lo, int hi,
-                           std::vector<int> pts, std::vector<std::vector<int>> cand, bool dense) {
+                           std::vector<int> pts, CandLists cand, bool dense) {
     RoundOut& out = *outs[out_index];
     std::vector<std::array<int, 2>> backlog;
     for (;;) {
@@ -1895,8 +1924,7 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
             }
             j = static_cast<std::size_t>(it - pts.begin());
           }
-          auto& c = cand[j];
-          if (std::find(c.begin(), c.end(), v) == c.end()) c.push_back(v);
+          cand.add(j, v);
           return;
         }
         // Most of these were evaluated already (each side of a triangle is reported by the
@@ -1911,7 +1939,7 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
       };
       for (; i < pts.size(); ++i) {
         const int u = pts[i];
-        if (cand[i].empty()) continue;
+        if (cand.empty(i)) continue;
         ev.begin(u);
         for (std::int64_t id = head[u]; id >= 0;) {
           const auto [o, en] = entry_of(id);
@@ -1919,8 +1947,7 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
             ev.skip_partner(o->partners[p]);
           id = en->prev;
         }
-        for (int v : cand[i]) ev.offer(v);
-        std::vector<int>().swap(cand[i]);
+        cand.for_each(i, [&ev](int v) { ev.offer(v); });
         if (!ev.has_partners()) continue;
         ev.run(pend, false);
         REntry en{u, head[u], out.res.size(), 0, out.partners.size(), 0, out.third.size()};
@@ -1943,13 +1970,12 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
       std::sort(backlog.begin(), backlog.end());
       backlog.erase(std::unique(backlog.begin(), backlog.end()), backlog.end());
       pts.clear();
-      cand.clear();
-      for (const auto& [u, v] : backlog) {
-        if (pts.empty() || pts.back() != u) {
-          pts.push_back(u);
-          cand.emplace_back();
-        }
-        cand.back().push_back(v);
+      for (const auto& [u, v] : backlog)
+        if (pts.empty() || pts.back() != u) pts.push_back(u);
+      cand = CandLists(pts.size());
+      for (std::size_t j = 0, q = 0; q < backlog.size(); ++q) {
+        if (backlog[q][0] != pts[j]) ++j;
+        cand.append(j, backlog[q][1]);
       }
       backlog.clear();
       dense = false;
@@ -1996,13 +2022,11 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
       const int a0 = lo[g], a1 = lo[g + 1];
       std::vector<int> pts(static_cast<std::size_t>(a1 - a0));
       std::iota(pts.begin(), pts.end(), a0);
-      std::vector<std::vector<int>> cand(pts.size());
+      CandLists cand(pts.size());
       for (int a = a0; a < a1; ++a)
         for (int s = 0; s < 2; ++s) {
           const int b = ring[a][s];
-          if (b < 0) continue;
-          auto& c = cand[static_cast<std::size_t>(a - a0)];
-          if (b > a && std::find(c.begin(), c.end(), b) == c.end()) c.push_back(b);
+          if (b > a) cand.add(static_cast<std::size_t>(a - a0), b);
         }
       process(evaluator(g), out_index, a0, a1, std::move(pts), std::move(cand), true);
     });
@@ -2039,10 +2063,10 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
       const int hi = g + 1 == G ? n : pts[first[g + 1]];
       std::vector<int> gp(pts.begin() + static_cast<std::ptrdiff_t>(first[g]),
                           pts.begin() + static_cast<std::ptrdiff_t>(first[g + 1]));
-      std::vector<std::vector<int>> cand(gp.size());
+      CandLists cand(gp.size());
       for (std::size_t i = 0; i < gp.size(); ++i)
         for (std::size_t j = pair_begin[first[g] + i]; j < pair_begin[first[g] + i + 1]; ++j)
-          cand[i].push_back(late[j][1]);
+          cand.append(i, late[j][1]);
       process(evaluator(g), out_index, lo, hi, std::move(gp), std::move(cand), false);
     });
   }
