@@ -2105,6 +2105,30 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
     RoundOut& main = *outs[g];
     std::vector<Src> src;
     for (int a = lo[g]; a < lo[g + 1]; ++a) {
+      if (head[a] < 0) continue;  // no pair
+      // Most points have one batch: its pairs are in partner order, its third points in one
+      // piece (of the first sweep: the next unread part of main.third).
+      if (const auto [o, en] = entry_of(head[a]); en->prev < 0) {
+        std::size_t e = edge_begin[a], h = third_base[a];
+        for (std::size_t r = en->res_begin; r < en->res_end; ++r, ++e) {
+          const RRes& x = o->res[r];
+          from[e] = a;
+          to[e] = x.b;
+          useful[e] = x.useful;
+          tri_begin[2 * e + 1] = h + x.nl;
+          h += x.nl + x.nr;
+          tri_begin[2 * e + 2] = h;
+        }
+        HODT_ASSERT(e == edge_begin[a + 1] && h == third_base[a + 1]);
+        const std::size_t m = h - third_base[a];
+        if (o == &main && en->third_begin < main.main_end) {
+          main.third.take(third.data() + third_base[a], m);
+        } else {
+          for (std::size_t i = 0; i < m; ++i)
+            third[third_base[a] + i] = o->third[en->third_begin + i];
+        }
+        continue;
+      }
       src.clear();
       for (std::int64_t id = head[a]; id >= 0;) {
         const auto [o, en] = entry_of(id);
