@@ -1834,32 +1834,39 @@ struct RoundOut {  // what one chunk of one round produced
   std::vector<std::array<int, 2>> late;  // pairs (u, v), u outside the chunk's range
 };
 // The candidate partners of the points of one sweep (j: the sweep's j-th point), in the order
-// they came, without repeats: lists in one pool, so that no point allocates its own.
+// they came, repeats included (Evaluator::offer tests each partner once): lists in one pool,
+// so that no point allocates its own, and a point's nodes are reused once it is swept.
 struct CandLists {
   std::vector<int> head, tail;           // per point: first and last node, -1 when none
   std::vector<std::array<int, 2>> node;  // {partner, next node or -1}
+  int free = -1;                         // released nodes, linked
   explicit CandLists(std::size_t points) : head(points, -1), tail(points, -1) {}
   bool empty(std::size_t j) const { return head[j] < 0; }
-  // v becomes a candidate of point j, unless it is one.
-  void add(std::size_t j, int v) {
-    for (int x = head[j]; x >= 0; x = node[static_cast<std::size_t>(x)][1])
-      if (node[static_cast<std::size_t>(x)][0] == v) return;
-    append(j, v);
-  }
-  // The same, v known not to be one.
+  // v becomes a candidate of point j.
   void append(std::size_t j, int v) {
-    const int x = static_cast<int>(node.size());
-    node.push_back({v, -1});
+    int x = free;
+    if (x >= 0) {
+      free = node[static_cast<std::size_t>(x)][1];
+      node[static_cast<std::size_t>(x)] = {v, -1};
+    } else {
+      x = static_cast<int>(node.size());
+      node.push_back({v, -1});
+    }
     if (tail[j] < 0)
       head[j] = x;
     else
       node[static_cast<std::size_t>(tail[j])][1] = x;
     tail[j] = x;
   }
+  // Calls f on the candidates of point j, then forgets them.
   template <class F>
-  void for_each(std::size_t j, F&& f) const {
+  void take(std::size_t j, F&& f) {
+    if (head[j] < 0) return;
     for (int x = head[j]; x >= 0; x = node[static_cast<std::size_t>(x)][1])
       f(node[static_cast<std::size_t>(x)][0]);
+    node[static_cast<std::size_t>(tail[j])][1] = free;
+    free = head[j];
+    head[j] = tail[j] = -1;
   }
 };
 constexpr int kOutShift = 32;
@@ -1924,7 +1931,7 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
             }
             j = static_cast<std::size_t>(it - pts.begin());
           }
-          cand.add(j, v);
+          cand.append(j, v);
           return;
         }
         // Most of these were evaluated already (each side of a triangle is reported by the
@@ -1947,7 +1954,7 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
             ev.skip_partner(o->partners[p]);
           id = en->prev;
         }
-        cand.for_each(i, [&ev](int v) { ev.offer(v); });
+        cand.take(i, [&ev](int v) { ev.offer(v); });
         if (!ev.has_partners()) continue;
         ev.run(pend, false);
         REntry en{u, head[u], out.res.size(), 0, out.partners.size(), 0, out.third.size()};
@@ -2026,7 +2033,7 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
       for (int a = a0; a < a1; ++a)
         for (int s = 0; s < 2; ++s) {
           const int b = ring[a][s];
-          if (b > a) cand.add(static_cast<std::size_t>(a - a0), b);
+          if (b > a) cand.append(static_cast<std::size_t>(a - a0), b);
         }
       process(evaluator(g), out_index, a0, a1, std::move(pts), std::move(cand), true);
     });
