@@ -133,10 +133,7 @@ void FixedEdgePartition::init() {
                                   ") is not counter-clockwise");
   }
   if (trusted && ok.delaunay_twins().size() == static_cast<std::size_t>(H)) {
-    // A full build has both arrays already (from CGAL's face links, in its internal order).
-    twin_ = ok.delaunay_twins();
-    ok_edge_ = ok.delaunay_edges();
-    return;
+    return;  // a full build has both arrays already (twins() and edges() read them)
   }
   twin_.assign(static_cast<std::size_t>(H), -1);
   {
@@ -196,7 +193,16 @@ void FixedEdgePartition::init() {
 
 int FixedEdgePartition::max_k() const noexcept { return ok_->max_k(); }
 
+const std::vector<int>& FixedEdgePartition::twins() const noexcept {
+  return twin_.empty() ? ok_->delaunay_twins() : twin_;
+}
+const std::vector<std::uint32_t>& FixedEdgePartition::edges() const noexcept {
+  return ok_edge_.empty() ? ok_->delaunay_edges() : ok_edge_;
+}
+
 FixedEdgePartition::Labels FixedEdgePartition::label(int k) const {
+  const std::vector<int>& twin = twins();
+  const std::vector<std::uint32_t>& edge_of = edges();
   HODT_ASSERT(k >= 0 && k <= ok_->max_k());
   const int n = static_cast<int>(ok_->size());
   const auto& tri = delaunay().triangles;
@@ -206,9 +212,9 @@ FixedEdgePartition::Labels FixedEdgePartition::label(int k) const {
   L.fixed.assign(static_cast<std::size_t>(H), 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, H, 1 << 14), [&](const tbb::blocked_range<int>& r) {
     for (int h = r.begin(); h != r.end(); ++h) {
-      const int g = twin_[h];
+      const int g = twin[h];
       if (g >= 0 && g < h) continue;  // each edge once
-      const bool fixed = ok_->is_fixed(ok_edge_[h], k);
+      const bool fixed = ok_->is_fixed(edge_of[h], k);
       HODT_ASSERT(fixed || g >= 0);  // hull edges are fixed
       L.fixed[h] = fixed;
       if (g >= 0) L.fixed[g] = fixed;
@@ -217,7 +223,7 @@ FixedEdgePartition::Labels FixedEdgePartition::label(int k) const {
   UnionFind tuf(static_cast<std::size_t>(T));
   UnionFind vuf(static_cast<std::size_t>(n));
   for (int h = 0; h < H; ++h) {
-    const int g = twin_[h];
+    const int g = twin[h];
     if (g >= 0 && g < h) continue;
     if (L.fixed[h])
       vuf.unite(tri[h / 3][h % 3], tri[h / 3][(h % 3 + 1) % 3]);
@@ -277,6 +283,7 @@ std::vector<Region> FixedEdgePartition::regions(int k, std::vector<int>* triangl
   const auto& tri = delaunay().triangles;
   const int H = static_cast<int>(3 * tri.size());
   auto from = [&](int h) { return tri[h / 3][h % 3]; };
+  const std::vector<int>& twin = twins();
 
   // The regions' triangles; per region, the components met at its corners (the outer one
   // among them) and its lowest-leftmost vertex.
@@ -323,7 +330,7 @@ std::vector<Region> FixedEdgePartition::regions(int k, std::vector<int>* triangl
       if (low < 0 || point_less(P[v], P[low])) low = v;
     }
     for (int h = 0; h < H; ++h)
-      if (L.fixed[h] && (twin_[h] < 0 || h < twin_[h])) {
+      if (L.fixed[h] && (twin[h] < 0 || h < twin[h])) {
         const int a = from(h), b = tri[h / 3][(h % 3 + 1) % 3];
         const int c = slot[L.component[a]];
         if (c >= 0) comp_edges[c].push_back({std::min(a, b), std::max(a, b)});
@@ -351,7 +358,7 @@ std::vector<Region> FixedEdgePartition::regions(int k, std::vector<int>* triangl
     do {
       walk.push_back(from(h));
       int g = next_in_triangle(h);
-      while (!L.fixed[g]) g = next_in_triangle(twin_[g]);
+      while (!L.fixed[g]) g = next_in_triangle(twin[g]);
       HODT_ASSERT(L.region[g / 3] == r);
       h = g;
       HODT_ASSERT(walk.size() - b0 <= static_cast<std::size_t>(H));

@@ -100,8 +100,11 @@ class FixedEdgePartition {
   const OrderK* ok_;
   bool own_dt_ = false;         // dt_ holds the triangulation, else it is ok_->delaunay()
   DelaunayTriangulation dt_;    // empty unless own_dt_
+  // Empty when ok's own build has them (twins() and edges() return its arrays then).
   std::vector<int> twin_;              // half-edge 3t + i (tri[i] -> tri[i+1]); -1 on the hull
   std::vector<std::uint32_t> ok_edge_;  // OrderK edge of each half-edge
+  const std::vector<int>& twins() const noexcept;
+  const std::vector<std::uint32_t>& edges() const noexcept;
 };
 
 /// The figures of a list of regions.
