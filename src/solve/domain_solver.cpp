@@ -459,22 +459,27 @@ double joined_value(const Context& cx, const Domain& domain, const Triangulation
   // An edge of cx.domain_boundary joins two of its vertices: the others need no search.
   std::vector<char> on_hull(cx.pts.size(), 0);
   for (const Edge& e : cx.domain_boundary) on_hull[static_cast<std::size_t>(e[0])] = on_hull[static_cast<std::size_t>(e[1])] = 1;
-  std::vector<double> cost(t.triangles.size());
+  // The costs of one block of triangles at a time, in parallel, then folded.
+  const std::size_t T = t.triangles.size();
+  std::vector<double> cost(std::min<std::size_t>(T, std::size_t{1} << 16));
+  double value = 0;
   with_threads(options, [&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t.triangles.size(), 1 << 12), [&](const auto& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        const auto& tr = t.triangles[i];
-        TriangleView v{&cx.pts, &cx.z, tr[0], tr[1], tr[2], t.orders[i], {}};
-        for (int e = 0; e < 3; ++e) {
-          const int a = tr[static_cast<std::size_t>(e)], b = tr[static_cast<std::size_t>((e + 1) % 3)];
-          v.boundary_edge[e] = on_hull[static_cast<std::size_t>(a)] && on_hull[static_cast<std::size_t>(b)] && cx.on_boundary(a, b);
+    for (std::size_t b = 0; b < T; b += cost.size()) {
+      const std::size_t m = std::min(cost.size(), T - b);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 1 << 10), [&](const auto& r) {
+        for (std::size_t j = r.begin(); j != r.end(); ++j) {
+          const auto& tr = t.triangles[b + j];
+          TriangleView v{&cx.pts, &cx.z, tr[0], tr[1], tr[2], t.orders[b + j], {}};
+          for (int e = 0; e < 3; ++e) {
+            const int a = tr[static_cast<std::size_t>(e)], c = tr[static_cast<std::size_t>((e + 1) % 3)];
+            v.boundary_edge[e] = on_hull[static_cast<std::size_t>(a)] && on_hull[static_cast<std::size_t>(c)] && cx.on_boundary(a, c);
+          }
+          cost[j] = cx.m.cost(v);
         }
-        cost[i] = cx.m.cost(v);
-      }
-    });
+      });
+      for (std::size_t j = 0; j < m; ++j) value = b + j == 0 ? cost[0] : combine(cx.m, value, cost[j]);
+    }
   });
-  double value = cost[0];
-  for (std::size_t i = 1; i < cost.size(); ++i) value = combine(cx.m, value, cost[i]);
   return value;
 }
 
@@ -1323,9 +1328,15 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
   std::vector<Region> regions;
   std::vector<RegionIn> in;
   if (!prepare_regions(domain, cx, regions, in, res, options)) return res;
-  const std::vector<RegionOut> out = solve_regions(cx, in, options);
+  std::vector<RegionOut> out = solve_regions(cx, in, options);
+  // Only the regions' triangulations are read from here on, and only until joined: what is no
+  // longer needed goes first (the peak memory of a large point set is here).
+  std::vector<RegionIn>().swap(in);
+  std::vector<Region>().swap(regions);
   Triangulation& t = res.result.triangulation;
-  if (!join_regions(out, t)) {
+  const bool joined = join_regions(out, t);
+  std::vector<RegionOut>().swap(out);
+  if (!joined) {
     res.status = DomainSolveResult::Status::NoTriangulation;
     res.result = {};
     if (options.find_lowest_order) res.result.lowest_order = lowest_domain_order(domain, k, options);
