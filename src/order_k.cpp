@@ -1568,11 +1568,18 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
 // Not part of the build (a restricted structure needs two edge searches per third point for it,
 // and no solver reads it): stats() counts them once, when first asked.
 std::size_t OrderK::Impl::count_triangles() const {
-  std::size_t tris = 0;
-  for (std::size_t e = 0; e < from.size(); ++e)
-    for (std::size_t t = tri_begin[2 * e]; t < tri_begin[2 * e + 2]; ++t)
-      if (reports_triangle(e, to_internal[third[t].c])) ++tris;
-  return tris;
+  const auto reported = [&] {
+    std::size_t tris = 0;
+    for (std::size_t e = 0; e < from.size(); ++e)
+      for (std::size_t t = tri_begin[2 * e]; t < tri_begin[2 * e + 2]; ++t)
+        if (reports_triangle(e, to_internal[third[t].c])) ++tris;
+    return tris;
+  };
+  // A full build lists every empty order-<=K triangle on each of its three sides: they have no
+  // point on them (the triangle is closed-empty) and a circle through their ends holding at
+  // most K points, so each is a stored edge whose pencil meets the triangle.
+  HODT_ASSERT(restricted || 3 * reported() == third.size());
+  return restricted ? reported() : third.size() / 3;
 }
 
 // The pair evaluations on `threads` threads (see the header comment, "Parallel build"):
