@@ -1412,7 +1412,8 @@ void OrderK::Impl::mark_crossings(const DT& dt, const std::vector<DT::Vertex_han
 }
 
 // Walks the Delaunay triangulation along the useful non-Delaunay edge e and lowers the `cross`
-// of every Delaunay edge it crosses to e's useful order.
+// of every Delaunay edge it crosses to e's useful order (dt_edge names them: after
+// mark_delaunay_edges).
 void OrderK::Impl::walk_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh,
                                   std::size_t e) {
   const int a = from[e], b = to[e];
@@ -1434,31 +1435,31 @@ void OrderK::Impl::walk_crossings(const DT& dt, const std::vector<DT::Vertex_han
     }
   } while (++fc != done);
   HODT_ASSERT(u >= 0);
-  // Walk: the segment a->b crosses edge (u, w), u right of a->b, w left.
-  DT::Face_handle g = f->neighbor(f->index(vh[a]));
+  // Walk: the segment a->b crosses edge (u, w), u right of a->b, w left: the side of f
+  // opposite its vertex j, f's half-edge (j + 1) % 3 (whose edge dt_edge has), g beyond it.
+  int j = f->index(vh[a]);
+  DT::Face_handle g = f->neighbor(j);
   for (int guard = 0;; ++guard) {
     HODT_ASSERT(guard <= n);
-    const auto ce = find_internal(u, w);
-    HODT_ASSERT(ce.has_value());
-    std::atomic_ref<Order> c(cross[*ce]);
+    const std::uint32_t ce = dt_edge[3 * static_cast<std::size_t>(f->info()) + (j + 1) % 3];
+    HODT_ASSERT(find_internal(u, w) == ce);
+    std::atomic_ref<Order> c(cross[ce]);
     Order cur = c.load(std::memory_order_relaxed);
     while (uo < cur && !c.compare_exchange_weak(cur, uo, std::memory_order_relaxed)) {
     }
-    const int j = g->index(f);
-    const int z = g->vertex(j)->info();
+    const int z = g->vertex(g->index(f))->info();
     if (z == b) break;
     const int oz = orient(a, b, z);
     HODT_ASSERT(oz != 0);
-    DT::Face_handle next;
     if (oz > 0) {  // crosses (u, z) next
-      next = g->neighbor(g->index(vh[w]));
+      j = g->index(vh[w]);
       w = z;
     } else {  // crosses (z, w) next
-      next = g->neighbor(g->index(vh[u]));
+      j = g->index(vh[u]);
       u = z;
     }
     f = g;
-    g = next;
+    g = f->neighbor(j);
   }
 }
 
