@@ -15,6 +15,8 @@
 
 #include "hodt/domain.hpp"
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -104,7 +106,8 @@ std::vector<int> validate_points(const std::vector<Point2>& pts, const std::vect
   for (int i = 0; i < n; ++i)
     sorted[static_cast<std::size_t>(i)] = {pts[static_cast<std::size_t>(i)].x,
                                            pts[static_cast<std::size_t>(i)].y, i};
-  std::sort(sorted.begin(), sorted.end(), [](const Keyed& a, const Keyed& b) {
+  // A total order (the index breaks ties), so the parallel sort gives std::sort's result.
+  tbb::parallel_sort(sorted.begin(), sorted.end(), [](const Keyed& a, const Keyed& b) {
     return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
   });
   std::vector<int> order(static_cast<std::size_t>(n));
