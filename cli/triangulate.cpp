@@ -2,6 +2,7 @@
 // contract (Silveira & van Kreveld: decomposable ones by Theorem 1, k = inf by Klincsek's
 // dynamic program; min-max-degree, min-local-minima and the measures of edge-adjacent
 // triangles by Theorems 2-4), written as JSON, OFF, Triangle's .ele/.node or SVG.
+#include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -228,6 +229,13 @@ struct TriangulateCmd {
   }
 
   void run() const {
+    // Every parallel step (reading, the structure, the regions, writing) on --threads threads.
+    if (threads == 0) return run_on_threads();
+    tbb::task_arena arena(static_cast<int>(threads));
+    arena.execute([&] { run_on_threads(); });
+  }
+
+  void run_on_threads() const {
     const KArg karg = parse_k(k);
     check_triangulation_format(format, common.output);
     const ChosenMeasure m = find_measure(measure);

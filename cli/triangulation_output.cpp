@@ -1,6 +1,8 @@
 #include "triangulation_output.hpp"
 #include "output.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <array>
@@ -80,36 +82,47 @@ std::string compact_triangulation_json(const Domain& d, const Triangulation& t,
   // The small fields through the DOM (the same text as triangulation_json), the large arrays
   // written directly: at 10^6 points the DOM of the arrays takes seconds.
   Json head = triangulation_json(Domain::point_set({{0, 0}, {1, 0}, {0, 1}}), Triangulation{}, info);
+  // The arrays are formatted in blocks in parallel, then joined in order.
+  constexpr std::size_t kBlock = std::size_t{1} << 15;
+  const auto blocks = [&](std::size_t count, std::string& out, auto&& append) {
+    std::vector<std::string> text((count + kBlock - 1) / kBlock);
+    tbb::parallel_for(std::size_t{0}, text.size(), [&](std::size_t b) {
+      const std::size_t last = std::min(count, (b + 1) * kBlock);
+      text[b].reserve(48 * (last - b * kBlock));
+      for (std::size_t i = b * kBlock; i < last; ++i) append(text[b], i);
+    });
+    for (const std::string& s : text) out += s;
+  };
   std::string out;
   out.reserve(48 * d.size() + 40 * t.triangles.size() + 256);
   out += "{\"k\":" + head["k"].dump() + ",\"measure\":" + head["measure"].dump() +
          ",\"value\":" + head["value"].dump() + ",\"vertices\":[";
-  for (std::size_t i = 0; i < d.size(); ++i) {
+  blocks(d.size(), out, [&](std::string& s, std::size_t i) {
     const Point2& p = d.points()[i];
-    out += i ? ",[" : "[";
-    append_number(out, p.x);
-    out += ',';
-    append_number(out, p.y);
+    s += i ? ",[" : "[";
+    append_number(s, p.x);
+    s += ',';
+    append_number(s, p.y);
     if (d.has_z()) {
-      out += ',';
-      append_number(out, d.z()[i]);
+      s += ',';
+      append_number(s, d.z()[i]);
     }
-    out += ']';
-  }
+    s += ']';
+  });
   out += "],\"triangles\":[";
-  for (std::size_t i = 0; i < t.triangles.size(); ++i) {
-    out += i ? ",[" : "[";
+  blocks(t.triangles.size(), out, [&](std::string& s, std::size_t i) {
+    s += i ? ",[" : "[";
     for (int c = 0; c < 3; ++c) {
-      if (c) out += ',';
-      append_int(out, t.triangles[i][static_cast<std::size_t>(c)]);
+      if (c) s += ',';
+      append_int(s, t.triangles[i][static_cast<std::size_t>(c)]);
     }
-    out += ']';
-  }
+    s += ']';
+  });
   out += "],\"orders\":[";
-  for (std::size_t i = 0; i < t.orders.size(); ++i) {
-    if (i) out += ',';
-    append_int(out, t.orders[i]);
-  }
+  blocks(t.orders.size(), out, [&](std::string& s, std::size_t i) {
+    if (i) s += ',';
+    append_int(s, t.orders[i]);
+  });
   out += "],\"max_order\":";
   append_int(out, t.max_order);
   if (head.contains("optimal")) {
