@@ -224,6 +224,7 @@ struct Context {
   int k;
   const Measure& m;
   std::vector<Edge> domain_boundary;  // sorted: triangle sides on the domain's boundary
+  std::vector<char> boundary_vertex;  // per vertex: an end of a domain_boundary edge
   // Non-decomposable measures (solve_domain_nondecomposable): the per-occurrence DPs of
   // nd_walk.hpp replace Equation (1) and a region's value is the DP's. Minima: vertices in
   // more than one region (`shared`) and vertices repeated in a walk are not counted in the
@@ -268,7 +269,9 @@ struct Context {
   std::vector<int> nb_vertex, nb_begin, nb;
 
   bool on_boundary(int a, int b) const {
-    return std::binary_search(domain_boundary.begin(), domain_boundary.end(), sorted_edge(a, b));
+    // Most vertices are on no boundary edge (all but the hull's, for a point set).
+    return boundary_vertex[static_cast<std::size_t>(a)] && boundary_vertex[static_cast<std::size_t>(b)] &&
+           std::binary_search(domain_boundary.begin(), domain_boundary.end(), sorted_edge(a, b));
   }
   std::span<const int> neighbours(int v) const {
     const auto it = std::lower_bound(nb_vertex.begin(), nb_vertex.end(), v);
@@ -456,9 +459,6 @@ double joined_value(const Context& cx, const Domain& domain, const Triangulation
   if (!domain.is_point_set() || t.triangles.empty() || t.orders.size() != t.triangles.size() ||
       &cx.pts != &domain.points() || &cx.z != &domain.z())
     return measure_value(cx.m, domain, t);
-  // An edge of cx.domain_boundary joins two of its vertices: the others need no search.
-  std::vector<char> on_hull(cx.pts.size(), 0);
-  for (const Edge& e : cx.domain_boundary) on_hull[static_cast<std::size_t>(e[0])] = on_hull[static_cast<std::size_t>(e[1])] = 1;
   // The costs of one block of triangles at a time, in parallel, then folded.
   const std::size_t T = t.triangles.size();
   std::vector<double> cost(std::min<std::size_t>(T, std::size_t{1} << 16));
@@ -472,7 +472,7 @@ double joined_value(const Context& cx, const Domain& domain, const Triangulation
           TriangleView v{&cx.pts, &cx.z, tr[0], tr[1], tr[2], t.orders[b + j], {}};
           for (int e = 0; e < 3; ++e) {
             const int a = tr[static_cast<std::size_t>(e)], c = tr[static_cast<std::size_t>((e + 1) % 3)];
-            v.boundary_edge[e] = on_hull[static_cast<std::size_t>(a)] && on_hull[static_cast<std::size_t>(c)] && cx.on_boundary(a, c);
+            v.boundary_edge[e] = cx.on_boundary(a, c);
           }
           cost[j] = cx.m.cost(v);
         }
@@ -1223,6 +1223,9 @@ bool prepare_regions(const Domain& domain, Context& cx, std::vector<Region>& reg
   std::sort(cx.domain_boundary.begin(), cx.domain_boundary.end());
   cx.domain_boundary.erase(std::unique(cx.domain_boundary.begin(), cx.domain_boundary.end()),
                            cx.domain_boundary.end());
+  cx.boundary_vertex.assign(cx.pts.size(), 0);
+  for (const Edge& e : cx.domain_boundary)
+    cx.boundary_vertex[static_cast<std::size_t>(e[0])] = cx.boundary_vertex[static_cast<std::size_t>(e[1])] = 1;
   res.regions = in.size();
   std::vector<int> need;
   for (std::size_t i = 0; i < in.size(); ++i) {
