@@ -1277,14 +1277,29 @@ std::vector<RegionOut> solve_regions(const Context& cx, const std::vector<Region
 }
 
 /// The union of the regions' triangulations (in region order, so the output does not depend
-/// on the threads); false when a region has none.
-bool join_regions(const std::vector<RegionOut>& out, Triangulation& t) {
+/// on the threads; each region copied into its own range in parallel); false when a region has
+/// none.
+bool join_regions(const std::vector<RegionOut>& out, Triangulation& t,
+                  const DomainSolveOptions& options) {
   t = {};
-  for (const RegionOut& o : out) {
-    if (!o.found) return false;
-    t.triangles.insert(t.triangles.end(), o.triangles.begin(), o.triangles.end());
-    t.orders.insert(t.orders.end(), o.orders.begin(), o.orders.end());
+  std::vector<std::size_t> tri_at(out.size() + 1, 0), order_at(out.size() + 1, 0);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (!out[i].found) return false;
+    tri_at[i + 1] = tri_at[i] + out[i].triangles.size();
+    order_at[i + 1] = order_at[i] + out[i].orders.size();
   }
+  t.triangles.resize(tri_at.back());
+  t.orders.resize(order_at.back());
+  with_threads(options, [&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 1 << 10), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        std::copy(out[i].triangles.begin(), out[i].triangles.end(),
+                  t.triangles.begin() + static_cast<std::ptrdiff_t>(tri_at[i]));
+        std::copy(out[i].orders.begin(), out[i].orders.end(),
+                  t.orders.begin() + static_cast<std::ptrdiff_t>(order_at[i]));
+      }
+    });
+  });
   for (const int o : t.orders) t.max_order = std::max(t.max_order, o);
   return true;
 }
@@ -1337,7 +1352,7 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
   std::vector<RegionIn>().swap(in);
   std::vector<Region>().swap(regions);
   Triangulation& t = res.result.triangulation;
-  const bool joined = join_regions(out, t);
+  const bool joined = join_regions(out, t, options);
   std::vector<RegionOut>().swap(out);
   if (!joined) {
     res.status = DomainSolveResult::Status::NoTriangulation;
@@ -1417,7 +1432,7 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
     cx.nd = Context::Nd::Degree;
     cx.fixed_edges = &fixed;
     const std::vector<RegionOut> out = solve_regions(cx, in, options);
-    if (!join_regions(out, t)) return fail();
+    if (!join_regions(out, t, options)) return fail();
     double lb = 0;
     for (const RegionOut& o : out) lb = std::max(lb, o.value);
     std::vector<int> need = fdeg;  // fixed edges + the regions' fewest diagonals
@@ -1506,7 +1521,7 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
         for (std::size_t x = 0; x < todo.size(); ++x)
           if (capped[x].found) sol[static_cast<std::size_t>(todo[x].id)] = std::move(capped[x]);
         Triangulation tc;
-        if (join_regions(sol, tc)) {
+        if (join_regions(sol, tc, options)) {
           const int d = max_vertex_degree(domain, tc);
           HODT_ASSERT(d <= D);
           if (d < best) {
@@ -1606,7 +1621,7 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
     cx.owner = &owner;
     cx.nd = Context::Nd::MinimaLower;
     const std::vector<RegionOut> lo = solve_regions(cx, in, options);
-    if (!join_regions(lo, t)) return fail();
+    if (!join_regions(lo, t, options)) return fail();
     for (const RegionOut& o : lo) lb += o.value;
     res.lower_bound = lb;
     // Upper bound: the better of that triangulation and the upper-bound mode's, then improved
@@ -1616,7 +1631,7 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
     cx.nd = Context::Nd::MinimaUpper;
     std::vector<RegionOut> cur = solve_regions(cx, in, options);
     Triangulation t2;
-    if (!join_regions(cur, t2) || local_minima(domain, t2).size() >= local_minima(domain, t).size())
+    if (!join_regions(cur, t2, options) || local_minima(domain, t2).size() >= local_minima(domain, t).size())
       cur = lo;
     const auto region_kills = [&](const RegionOut& o) {
       std::vector<Edge> es;
@@ -1677,7 +1692,7 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
       if (!improved) break;
     }
     Triangulation t3;
-    if (join_regions(cur, t3) && local_minima(domain, t3).size() <= local_minima(domain, t).size())
+    if (join_regions(cur, t3, options) && local_minima(domain, t3).size() <= local_minima(domain, t).size())
       t = std::move(t3);
     res.result.triangulation = std::move(t);
   }
@@ -1728,7 +1743,7 @@ DomainSolveResult solve_domain_pairs(const Domain& domain, const OrderK& ok, int
   cx.nd = Context::Nd::PairsRelax;
   std::vector<RegionOut> cur = solve_regions(cx, in, options);
   Triangulation t;
-  if (!join_regions(cur, t)) return fail();
+  if (!join_regions(cur, t, options)) return fail();
   double bound = pair_identity(m.combine);
   for (const RegionOut& o : cur) bound = pair_combine(m.combine, bound, o.value);
   std::vector<RegionOut> relaxed;  // kept for the Lagrangian bound of a Sum
@@ -1843,7 +1858,7 @@ DomainSolveResult solve_domain_pairs(const Domain& domain, const OrderK& ok, int
     }
   }
   cx.current = nullptr;
-  if (!join_regions(cur, t)) return fail();
+  if (!join_regions(cur, t, options)) return fail();
   res.result.triangulation = std::move(t);
   res.result.found = true;
   res.result.value = pair_measure_value(m, domain, res.result.triangulation);
