@@ -3,12 +3,14 @@
 /// and point lists (.xyz, .txt, .csv).
 ///
 /// The whole input is read into memory and parsed in place (string_view fields, strict
-/// std::from_chars numbers): a million-point file parses in a fraction of a second. Every error
-/// is an InputError naming the file and the 1-based line, and what was expected there.
+/// std::from_chars numbers; a large point list in pieces of whole lines, in parallel): a
+/// million-point file parses in a fraction of a second. Every error is an InputError naming the
+/// file and the 1-based line, and what was expected there.
 
 #include "hodt/io.hpp"
 
 #include <sys/stat.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cctype>
@@ -19,6 +21,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <istream>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -189,7 +192,99 @@ bool is_header(const Line& line) {
   return true;
 }
 
+/// The point lines of one piece of an .xyz text, for parse_xyz_pieces.
+struct XyzPiece {
+  std::vector<Point2> pts;
+  std::vector<double> z;
+  std::vector<long> line;  // 1-based within the piece
+  std::size_t width = 0;   // of its first point line (0: none)
+  long lines = 0;
+  bool content = false;  // a line with content (a header or a point)
+  bool ok = true;        // no error, every point line as wide as the first
+};
+
+/// parse_xyz of a large text, its pieces (whole lines) parsed in parallel; nullopt when
+/// anything is off (an error, widths that differ, no point, a header-like first line not in
+/// the first piece), for the sequential reader to report exactly as it does.
+std::optional<Domain> parse_xyz_pieces(std::string_view text, const std::string& name,
+                                       std::size_t piece_bytes) {
+  std::vector<std::size_t> start{0};
+  while (start.back() + piece_bytes < text.size()) {
+    const std::size_t nl = text.find('\n', start.back() + piece_bytes);
+    if (nl == std::string_view::npos || nl + 1 >= text.size()) break;
+    start.push_back(nl + 1);
+  }
+  start.push_back(text.size());
+  const std::size_t m = start.size() - 1;
+  std::vector<XyzPiece> pieces(m);
+  tbb::parallel_for(std::size_t{0}, m, [&](std::size_t i) {
+    XyzPiece& pc = pieces[i];
+    const std::string_view part = text.substr(start[i], start[i + 1] - start[i]);
+    if (i > 0 && part.substr(0, 3) == "\xEF\xBB\xBF") {  // Lines would strip it: not a mark here
+      pc.ok = false;
+      return;
+    }
+    try {
+      Lines in(part, name);
+      Line line;
+      while (in.next(line)) {
+        if (!pc.content) {
+          pc.content = true;
+          if (i == 0 && is_header(line)) continue;
+        }
+        const std::size_t w = line.fields.size();
+        if (pc.width == 0) {
+          if (w != 2 && w != 3) throw InputError("width", name, line.number);
+          pc.width = w;
+        } else if (w != pc.width) {
+          throw InputError("width", name, line.number);
+        }
+        const double x = parse_double(in, line, line.fields[0], "x coordinate");
+        const double y = parse_double(in, line, line.fields[1], "y coordinate");
+        pc.pts.push_back({x, y});
+        if (w == 3) pc.z.push_back(parse_double(in, line, line.fields[2], "elevation z"));
+        pc.line.push_back(line.number);
+      }
+      pc.lines = in.last_line();
+    } catch (const InputError&) {
+      pc.ok = false;
+    }
+  });
+  if (!pieces[0].content) return std::nullopt;  // the file's first content line is elsewhere
+  std::size_t width = 0, n = 0;
+  std::vector<std::size_t> first(m + 1, 0);
+  std::vector<long> line_base(m + 1, 0);
+  for (std::size_t i = 0; i < m; ++i) {
+    const XyzPiece& pc = pieces[i];
+    if (!pc.ok || (pc.width != 0 && width != 0 && pc.width != width)) return std::nullopt;
+    if (width == 0) width = pc.width;
+    n += pc.pts.size();
+    first[i + 1] = n;
+    line_base[i + 1] = line_base[i] + pc.lines;
+  }
+  if (n == 0) return std::nullopt;
+  std::vector<Point2> pts(n);
+  std::vector<double> z(width == 3 ? n : 0);
+  SourceInfo src;
+  src.file = name;
+  src.vertex_line.resize(n);
+  src.end_line = line_base[m];
+  tbb::parallel_for(std::size_t{0}, m, [&](std::size_t i) {
+    const XyzPiece& pc = pieces[i];
+    std::copy(pc.pts.begin(), pc.pts.end(), pts.begin() + static_cast<std::ptrdiff_t>(first[i]));
+    std::copy(pc.z.begin(), pc.z.end(), z.begin() + static_cast<std::ptrdiff_t>(pc.z.empty() ? 0 : first[i]));
+    for (std::size_t j = 0; j < pc.line.size(); ++j)
+      src.vertex_line[first[i] + j] = line_base[i] + pc.line[j];
+  });
+  std::vector<XyzPiece>().swap(pieces);
+  return Domain::point_set(std::move(pts), std::move(z), src);
+}
+
 Domain parse_xyz(std::string_view text, const std::string& name) {
+  // Large files in pieces, in parallel (the same points, lines and errors).
+  constexpr std::size_t kPiece = std::size_t{1} << 22;
+  if (text.size() >= 2 * kPiece)
+    if (std::optional<Domain> d = parse_xyz_pieces(text, name, kPiece)) return std::move(*d);
   Lines in(text, name);
   Line line;
   std::vector<Point2> pts;

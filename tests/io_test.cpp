@@ -482,4 +482,41 @@ TEST(IoLarge, MillionPointXyz) {
   std::remove(path.c_str());
 }
 
+// A large text is parsed in pieces in parallel: the same points, lines and first errors as
+// one sequential pass (pieces of 4 MB: these texts have several).
+TEST(IoLarge, PiecesParseLikeOneText) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<std::string> lines;
+  for (int i = 0; i < 400000; ++i) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.3f\r\n", u(rng), u(rng), u(rng));
+    lines.push_back(i % 5000 == 0 ? std::string("# note\n\n") + buf : buf);
+  }
+  const auto text = [&](const std::string& head, std::size_t at = 0, const std::string& line = "") {
+    std::string t = head;
+    for (std::size_t i = 0; i < lines.size(); ++i) t += i == at && !line.empty() ? line : lines[i];
+    return t;
+  };
+  // Line of lines[i] (i not a multiple of 5000) after the head "x,y,z\n": each note adds two
+  // lines before its point.
+  const auto line_of = [](std::size_t i) { return static_cast<long>(2 + i + 2 * (i / 5000 + 1)); };
+  const Domain d = parse(text("x,y,z\n"), InputFormat::Xyz);
+  ASSERT_EQ(d.size(), lines.size());
+  ASSERT_TRUE(d.has_z());
+  EXPECT_EQ(d.points()[123456].x, std::stod(lines[123456]));  // not a note's line
+  const InputError bad = parse_error(text("x,y,z\n", 300001, "1,oops,2\n"), InputFormat::Xyz);
+  EXPECT_EQ(bad.line(), line_of(300001));
+  EXPECT_EQ(bad.description(), "expected a number for the y coordinate, found 'oops'");
+  const InputError wide = parse_error(text("x,y,z\n", 250001, "1,2\n"), InputFormat::Xyz);
+  EXPECT_EQ(wide.line(), line_of(250001));
+  const InputError header = parse_error(text("", 390001, "x,y,z\n"), InputFormat::Xyz);
+  EXPECT_EQ(header.line(), line_of(390001) - 1);
+  const InputError dup = parse_error(text("x,y,z\n", 333333, lines[7]), InputFormat::Xyz);
+  EXPECT_EQ(dup.line(), line_of(333333));
+  // A header after more than a piece of comments is still the first content line.
+  const Domain late = parse(std::string(5'000'000, '#') + "\nx y z\n" + text(""), InputFormat::Xyz);
+  EXPECT_EQ(late.size(), lines.size());
+}
+
 }  // namespace
