@@ -211,12 +211,12 @@ struct OrderK::Impl {
   int n = 0;
   int max_k = 0;
   std::vector<Point2> input_points;  // input order
-  std::vector<Point2> P;             // internal (Hilbert) order
-  std::vector<CPoint> CP;            // the same, as CGAL points
+  std::vector<Point2> P;             // internal (Hilbert) order (during the build only)
+  std::vector<CPoint> CP;            // the same, as CGAL points (during the build only)
   std::vector<int> to_input;         // internal -> input index
   std::vector<int> to_internal;      // input -> internal index
 
-  // Delaunay adjacency (internal indices), CSR.
+  // Delaunay adjacency (internal indices), CSR (during the build only).
   std::vector<int> adj_begin, adj;
 
   // Edges, CSR by lower internal endpoint; edge e = (from[e], to[e]), from < to internally.
@@ -224,7 +224,7 @@ struct OrderK::Impl {
   Array<int> from, to;
   Array<Order> useful;  // useful order, kNone when > K
   std::vector<Order> cross;   // least useful order of a crossing edge, kNone when none
-  std::vector<std::uint8_t> is_dt;
+  std::vector<std::uint8_t> is_dt;  // Delaunay edge (during the build only)
   // Third points: entries [tri_begin[2e], tri_begin[2e+1]) left of from->to,
   // [tri_begin[2e+1], tri_begin[2e+2]) right of it. Third point indices are INPUT indices.
   Array<std::size_t> tri_begin;
@@ -1551,6 +1551,12 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
   const auto t2 = std::chrono::steady_clock::now();
   stats.points = static_cast<std::size_t>(n);
   stats.candidate_edges = from.size();
+  // What only the build reads goes (the queries read none of it): 69 MB at 10^6 points.
+  std::vector<std::uint8_t>().swap(is_dt);
+  std::vector<int>().swap(adj_begin);
+  std::vector<int>().swap(adj);
+  std::vector<CPoint>().swap(CP);
+  std::vector<Point2>().swap(P);
   // Memory in use (reserved but untouched capacity is not resident, so sizes, not capacities).
   stats.bytes = input_points.size() * sizeof(Point2) + P.size() * sizeof(Point2) +
                 CP.size() * sizeof(CPoint) +
