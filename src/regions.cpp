@@ -23,6 +23,7 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <atomic>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -41,22 +42,38 @@ inline bool point_less(const Point2& p, const Point2& q) {
   return p.x < q.x || (p.x == q.x && p.y < q.y);
 }
 
+// A union-find whose unions may run concurrently: a root is linked below a smaller root by a
+// compare-and-swap (tried again when another union changed it first), and a find halves the
+// path, which only points a member to a smaller one. So each set's root is its smallest member
+// (labels do not depend on luck), whatever the order of the unions.
 struct UnionFind {
   std::vector<int> parent;
   explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
   int find(int x) {
-    while (parent[x] != x) {
-      parent[x] = parent[parent[x]];  // path halving
-      x = parent[x];
+    for (;;) {
+      std::atomic_ref<int> px(parent[x]);
+      int p = px.load(std::memory_order_relaxed);
+      if (p == x) return x;
+      const int g = std::atomic_ref<int>(parent[p]).load(std::memory_order_relaxed);
+      if (g != p) px.compare_exchange_weak(p, g, std::memory_order_relaxed);  // path halving
+      x = g;
     }
-    return x;
   }
   void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return;
-    if (a > b) std::swap(a, b);  // the smaller index is the root: labels do not depend on luck
-    parent[b] = a;
+    for (;;) {
+      a = find(a);
+      b = find(b);
+      if (a == b) return;
+      if (a > b) std::swap(a, b);
+      int root = b;
+      if (std::atomic_ref<int>(parent[b]).compare_exchange_strong(root, a, std::memory_order_relaxed))
+        return;
+    }
+  }
+  // find once no union runs any more.
+  int root(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
   }
 };
 
@@ -210,6 +227,8 @@ FixedEdgePartition::Labels FixedEdgePartition::label(int k) const {
   const int H = 3 * T;
   Labels L;
   L.fixed.assign(static_cast<std::size_t>(H), 0);
+  UnionFind tuf(static_cast<std::size_t>(T));
+  UnionFind vuf(static_cast<std::size_t>(n));
   tbb::parallel_for(tbb::blocked_range<int>(0, H, 1 << 14), [&](const tbb::blocked_range<int>& r) {
     for (int h = r.begin(); h != r.end(); ++h) {
       const int g = twin[h];
@@ -218,27 +237,21 @@ FixedEdgePartition::Labels FixedEdgePartition::label(int k) const {
       HODT_ASSERT(fixed || g >= 0);  // hull edges are fixed
       L.fixed[h] = fixed;
       if (g >= 0) L.fixed[g] = fixed;
+      if (fixed)
+        vuf.unite(tri[h / 3][h % 3], tri[h / 3][(h % 3 + 1) % 3]);
+      else
+        tuf.unite(h / 3, g / 3);
     }
   });
-  UnionFind tuf(static_cast<std::size_t>(T));
-  UnionFind vuf(static_cast<std::size_t>(n));
-  for (int h = 0; h < H; ++h) {
-    const int g = twin[h];
-    if (g >= 0 && g < h) continue;
-    if (L.fixed[h])
-      vuf.unite(tri[h / 3][h % 3], tri[h / 3][(h % 3 + 1) % 3]);
-    else
-      tuf.unite(h / 3, g / 3);
-  }
   // Compact labels, numbered by first triangle / vertex (roots are the smallest members).
   L.region.resize(static_cast<std::size_t>(T));
   for (int t = 0; t < T; ++t) {
-    const int r = tuf.find(t);
+    const int r = tuf.root(t);
     L.region[t] = r == t ? L.regions++ : L.region[r];
   }
   L.component.resize(static_cast<std::size_t>(n));
   for (int v = 0; v < n; ++v) {
-    const int r = vuf.find(v);
+    const int r = vuf.root(v);
     L.component[v] = r == v ? L.components++ : L.component[r];
   }
   return L;
