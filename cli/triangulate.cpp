@@ -2,6 +2,7 @@
 // contract (Silveira & van Kreveld: decomposable ones by Theorem 1, k = inf by Klincsek's
 // dynamic program; min-max-degree, min-local-minima and the measures of edge-adjacent
 // triangles by Theorems 2-4), written as JSON, OFF, Triangle's .ele/.node or SVG.
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 #include <unistd.h>
 
@@ -229,9 +230,13 @@ struct TriangulateCmd {
   }
 
   void run() const {
-    // Every parallel step (reading, the structure, the regions, writing) on --threads threads.
+    // Every parallel step (reading, the structure, the regions, writing) on --threads threads
+    // (at most as many as the process may use: more would only make oneTBB warn).
     if (threads == 0) return run_on_threads();
-    tbb::task_arena arena(static_cast<int>(threads));
+    const std::size_t limit =
+        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+    tbb::task_arena arena(
+        static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(limit, 1))));
     arena.execute([&] { run_on_threads(); });
   }
 

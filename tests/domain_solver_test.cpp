@@ -97,6 +97,26 @@ TEST(DomainSolver, ThreadCountDoesNotChangeTheResult) {
   EXPECT_GT(a.regions, 1000u);
 }
 
+// Large enough that the parallel steps (the partition's unions and lists in blocks, the join,
+// the joined value) split the work; a grid subset has cocircular cells and collinear rows.
+TEST(DomainSolver, ThreadCountDoesNotChangeTheResultOnLargerInputs) {
+  for (const auto& pts : {hodt::random_points(40000, 6), grid_subset(20000, 200, 3)}) {
+    const hodt::Domain d = hodt::Domain::point_set(pts);
+    const hodt::OrderK ok(d.points(), 2, 2);
+    hodt::DomainSolveOptions one, three;
+    one.threads = 1;
+    three.threads = 3;
+    const auto a = hodt::solve_domain(d, ok, 2, hodt::decomposable_measure("min-weight"), one);
+    const auto b = hodt::solve_domain(d, ok, 2, hodt::decomposable_measure("min-weight"), three);
+    ASSERT_TRUE(a.result.found && b.result.found);
+    EXPECT_EQ(a.regions, b.regions);
+    EXPECT_EQ(a.result.triangulation.triangles, b.result.triangulation.triangles);
+    EXPECT_EQ(a.result.triangulation.orders, b.result.triangulation.orders);
+    EXPECT_EQ(a.result.value, b.result.value);
+    EXPECT_GT(a.regions, 4096u);  // more than one block of regions
+  }
+}
+
 TEST(DomainSolver, TooManyComponentsNamesTheRegion) {
   // A 5 x 5 grid at k = 4: nothing but the hull is fixed, one region with 9 points inside.
   std::vector<hodt::Point2> g;

@@ -30,6 +30,7 @@
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -438,11 +439,15 @@ RegionOut solve_small_walk(const Context& cx, const std::vector<int>& walk) {
   return out;
 }
 
-/// Runs f on options.threads threads (0: in the caller's arena, all cores by default).
+/// Runs f on options.threads threads (0: in the caller's arena, all cores by default; more than
+/// the process may use would only make oneTBB warn).
 template <class F>
 void with_threads(const DomainSolveOptions& options, F&& f) {
   if (options.threads > 0) {
-    tbb::task_arena arena(static_cast<int>(options.threads));
+    const std::size_t limit =
+        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+    tbb::task_arena arena(
+        static_cast<int>(std::min<std::size_t>(options.threads, std::max<std::size_t>(limit, 1))));
     arena.execute(f);
   } else {
     f();
