@@ -57,10 +57,10 @@
 // it), the Delaunay edge flags (each point marks its own edges) and the crossing walks (each
 // only lowers entries of `cross` by an atomic minimum, so their order does not matter).
 //
-// Restricted build (OrderK::for_polygon). For a simple polygon only its boundary edges and
-// diagonals reached from the boundary edges are evaluated, in rounds of a worklist: see
-// "Restricted build" below for why that is complete for the polygon solvers and independent
-// of the thread count.
+// Restricted build (OrderK::for_polygon). For a simple polygon only its root edge (the polygon
+// solvers' first chord) and the diagonals reached from it and from the Delaunay diagonals are
+// evaluated, in rounds of a worklist: see "Restricted build" below for why that is complete
+// for the polygon solvers and independent of the thread count.
 //
 // Exactness. s is computed in double together with an error bound; whenever two intervals
 // overlap or an orientation is uncertain, CGAL's exact filtered predicates decide. No epsilon
@@ -242,7 +242,8 @@ struct OrderK::Impl {
   // Restricted build (a simple polygon's pairs only; see build_restricted). During the build:
   // the two cycle neighbours of each input point (-1: none), the diagonal test, and (internal
   // indices) each vertex's neighbours along the cycle counter-clockwise: ring[v] = {previous,
-  // next}, {-1, -1} off the cycle; convex[v]: orient(previous, v, next) >= 0 (InCone's case).
+  // next}, {-1, -1} off the cycle; convex[v]: orient(previous, v, next) >= 0 (InCone's case);
+  // root: the root edge (polygon_boundary's last and first vertex), lower index first.
   bool restricted = false;
   std::vector<int> polygon_boundary;  // restricted: the cycle it was built for
   std::vector<int> cycle_nb;
@@ -250,6 +251,7 @@ struct OrderK::Impl {
   std::function<void(const DelaunayTriangulation&)> on_delaunay;
   std::vector<std::array<int, 2>> ring;
   std::vector<std::uint8_t> convex;
+  std::array<int, 2> root{-1, -1};
   // The segment from vertex v toward w leaves v strictly into the polygon's interior (the open
   // cone of its interior angle; O'Rourke's InCone). Every diagonal vw does, so this exact test
   // only rejects segments that are not diagonals before the caller's test is asked.
@@ -259,13 +261,17 @@ struct OrderK::Impl {
     if (convex[v]) return orient(v, w, p) > 0 && orient(w, v, q) > 0;
     return !(orient(v, w, q) >= 0 && orient(w, v, p) >= 0);
   }
-  // (a, b) may be a boundary edge or a diagonal (the cheap exact necessary conditions).
+  // (a, b) is a boundary edge (then inside_pair takes it only when it is the root edge).
+  bool boundary_pair(int a, int b) const { return ring[a][0] == b || ring[a][1] == b; }
+  bool is_root(int a, int b) const { return std::min(a, b) == root[0] && std::max(a, b) == root[1]; }
+  // (a, b) may be the root edge or a diagonal (the cheap exact necessary conditions).
   bool maybe_inside(int a, int b) const {
-    return ring[a][0] == b || ring[a][1] == b || (in_cone(a, b) && in_cone(b, a));
+    if (boundary_pair(a, b)) return is_root(a, b);
+    return in_cone(a, b) && in_cone(b, a);
   }
-  // (a, b) (internal indices) is a boundary edge or a diagonal of the polygon.
+  // (a, b) (internal indices) is the root edge or a diagonal of the polygon.
   bool inside_pair(int a, int b) const {
-    if (ring[a][0] == b || ring[a][1] == b) return true;
+    if (boundary_pair(a, b)) return is_root(a, b);
     if (!in_cone(a, b) || !in_cone(b, a)) return false;
     return is_diagonal(to_input[a], to_input[b]);
   }
@@ -1791,23 +1797,30 @@ void OrderK::Impl::build_parallel(int K, unsigned threads, int chunks) {
 // ---------------------------------------------------------------------------------------------
 // Restricted build for a simple polygon (OrderK::for_polygon).
 //
-// What is evaluated. The polygon solvers (Equation (1) and the DPs of Section 4) start at the
-// root boundary edge and read, for each chord they reach, the empty order-<=k triangles on its
-// inner side whose two other sides are boundary edges or diagonals; those sides are the chords
-// they read next. So every triangle of every order-<=K triangulation of the polygon is reached
-// from a boundary edge through a chain of diagonals, each a side of an empty order-<=K triangle
-// found when the previous pair of the chain was evaluated. The restricted build evaluates
-// exactly the closure of that rule: the seeds are the boundary edges (as pairs (min, max); a
-// boundary edge need not be a Delaunay edge, nor an order-<=K edge at all); evaluating a pair
-// (a, b) gives its empty order-<=K triangles (a, b, x) on both sides, exactly as the full build
-// (the same Evaluator: same third points, orders and sweep order), and each makes (a, x) and
-// (b, x) candidate pairs, kept when the segment is a boundary edge or a diagonal (the caller's
-// exact test). Every pair the solvers read is in the closure and is stored with the full
-// build's third points; pairs outside the polygon are never evaluated. The closure is the least
-// set closed under the rule, so it does not depend on the order in which pairs are taken: each
-// pair of it is evaluated exactly once (by the one task owning its smaller point in that round,
-// which skips the partners evaluated before), and the results are merged sorted by (a, b), so
-// the structure is identical for every processing order and thread count.
+// What is evaluated. The polygon solvers (Equation (1) and the DPs of Section 4, all through
+// build_chord_graph) start at the root edge (p_0, p_{n-1}) of the polygon's boundary and read,
+// for each chord they reach, the empty order-<=k triangles on its inner side; of such a
+// triangle (p_s, p_q, p_t) they look up the sides that are not boundary edges (diagonals, the
+// chords they read next), and use the triangle only when both are stored. They never look up
+// a boundary edge but the root. The restricted build evaluates the closure of that rule: the
+// seeds are the root edge and the Delaunay edges of the points that are diagonals (any
+// diagonals would do; these make the closure grow from everywhere at once, so that the sweeps
+// below rarely meet a pair for a point already swept); evaluating a pair (a, b) gives its
+// empty order-<=K triangles (a, b, x) on both sides, exactly as the full build (the same
+// Evaluator: same third points, orders and sweep order), and each makes (a, x) and (b, x)
+// candidate pairs, kept when the segment is the root edge or a diagonal (the caller's exact
+// test). So every chord a solver reads from this root is in the closure (by induction from the
+// root: each is a side of a triangle found on the chord before), stored with the full build's
+// third points, and every diagonal it looks up on the way is stored iff the full build's
+// structure has it; the solvers' chord graph is the same as on the full build, and so are
+// their answers. A solver given the polygon with another root edge (the cycle rotated)
+// rebuilds the structure for it (build_chord_graph). Pairs outside the polygon and boundary
+// edges other than the root (a quarter of the polygon pairs at k = 3, read by no solver) are
+// never evaluated. The closure is the least set closed under the rule, so it does not depend
+// on the order in which pairs are taken: each pair of it is evaluated exactly once (by the one
+// task owning its smaller point in that round, which skips the partners evaluated before), and
+// the results are merged sorted by (a, b), so the structure is identical for every processing
+// order and thread count.
 //
 // Worklist. Unlike the full build (where a point's pairs are all met from its Delaunay edges by
 // the time it is processed, see run_chunk), a pair may be discovered for a point already
@@ -1906,6 +1919,10 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
   if (turn == 0) throw InputError("OrderK::for_polygon: the boundary is not a simple polygon");
   if (turn < 0)
     for (auto& r : ring) std::swap(r[0], r[1]);
+  {
+    const int r0 = to_internal[polygon_boundary.front()], r1 = to_internal[polygon_boundary.back()];
+    root = {std::min(r0, r1), std::max(r0, r1)};
+  }
   convex.assign(static_cast<std::size_t>(n), 0);
   for (int v = 0; v < n; ++v)
     if (ring[v][0] >= 0) convex[v] = orient(ring[v][0], v, ring[v][1]) >= 0;
@@ -2031,7 +2048,8 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
     });
   };
 
-  // Round 1: Hilbert chunks, seeded with the boundary edges (a, b), a < b internally.
+  // Round 1: Hilbert chunks, seeded with the root edge and the Delaunay edges (a, b), a < b
+  // internally, that are not boundary edges (offer keeps the diagonals among them).
   const std::size_t G1 = std::min<std::size_t>(std::max(1u, threads), static_cast<std::size_t>(n));
   std::vector<int> lo(G1 + 1);  // chunk g of round 1: points [lo[g], lo[g + 1]), output g
   {
@@ -2044,11 +2062,12 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
       std::vector<int> pts(static_cast<std::size_t>(a1 - a0));
       std::iota(pts.begin(), pts.end(), a0);
       CandLists cand(pts.size());
-      for (int a = a0; a < a1; ++a)
-        for (int s = 0; s < 2; ++s) {
-          const int b = ring[a][s];
-          if (b > a) cand.append(static_cast<std::size_t>(a - a0), b);
-        }
+      for (int a = a0; a < a1; ++a) {
+        if (a == root[0]) cand.append(static_cast<std::size_t>(a - a0), root[1]);
+        for (int q = adj_begin[a]; q < adj_begin[a + 1]; ++q)
+          if (adj[q] > a && !boundary_pair(a, adj[q]))
+            cand.append(static_cast<std::size_t>(a - a0), adj[q]);
+      }
       process(evaluator(g), out_index, a0, a1, std::move(pts), std::move(cand), true);
     });
   }

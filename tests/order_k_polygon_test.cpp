@@ -1,9 +1,10 @@
 // The restricted OrderK of a simple polygon (OrderK::for_polygon, polygon_order_k) against the
-// full OrderK of its vertex set: every stored edge is a boundary edge or diagonal (checked by a
+// full OrderK of its vertex set: every stored edge is the root edge or a diagonal (checked by a
 // brute-force O(n) segment test written here, not the oracle of the library) and has exactly
-// the full build's third points and useful order; every empty triangle of the full build whose
-// three sides are boundary edges or diagonals is stored; the polygon DP gives the same answers
-// on both; the structure is the same for every thread count and either cycle orientation.
+// the full build's third points and useful order; the stored pairs are the closure, from the
+// root edge and the Delaunay diagonals, over the full build's triangles; the polygon DP gives
+// the same answers on both (also for the cycle given from another vertex); the structure is the
+// same for every thread count and either cycle orientation.
 
 #include <gtest/gtest.h>
 
@@ -125,10 +126,13 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
   ASSERT_EQ(full.max_k(), r.max_k());
   ASSERT_EQ(full.size(), r.size());
   ASSERT_LE(r.edge_count(), full.edge_count());
-  // Stored edges: inside the polygon, and as in the full build.
+  const std::vector<int>& bnd = poly.boundary();
+  const std::array<int, 2> root{std::min(bnd.front(), bnd.back()), std::max(bnd.front(), bnd.back())};
+  // Stored edges: the root edge or diagonals, and as in the full build.
   for (std::size_t e = 0; e < r.edge_count(); ++e) {
     const auto [a, b] = r.edge(e);
-    ASSERT_TRUE(seg.inside(a, b)) << "stored edge " << a << "-" << b << " is outside the polygon";
+    ASSERT_TRUE(seg.diagonal(a, b) || r.edge(e) == root)
+        << "stored edge " << a << "-" << b << " is neither the root edge nor a diagonal";
     ASSERT_EQ(r.find_edge(a, b), e);
     ASSERT_EQ(r.find_edge(b, a), e);
     const auto fe = full.find_edge(a, b);
@@ -144,21 +148,24 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
       }
     }
   }
-  // The closure, by brute force over the full build: from the boundary edges, through every
-  // stored triangle, to its sides that are boundary edges or diagonals. The restricted build
-  // stores exactly the closure's pairs that the full build stores.
+  // The closure, by brute force over the full build: from the root edge and the Delaunay edges
+  // that are diagonals, through every stored triangle, to its sides that are diagonals (or the
+  // root edge). The restricted build stores exactly the closure's pairs that the full build
+  // stores.
   {
-    const std::vector<int>& bnd = poly.boundary();
     std::set<std::array<int, 2>> seen;
     std::vector<std::array<int, 2>> todo;
     const auto offer = [&](int u, int v) {
       const std::array<int, 2> p{std::min(u, v), std::max(u, v)};
-      if (!seen.count(p) && seg.inside(p[0], p[1])) {
+      if (!seen.count(p) && (p == root || seg.diagonal(p[0], p[1]))) {
         seen.insert(p);
         todo.push_back(p);
       }
     };
-    for (std::size_t i = 0; i < bnd.size(); ++i) offer(bnd[i], bnd[(i + 1) % bnd.size()]);
+    offer(root[0], root[1]);
+    const hodt::DelaunayTriangulation& dt = full.delaunay();
+    for (int v = 0; v + 1 < static_cast<int>(dt.adjacency_begin.size()); ++v)
+      for (int q = dt.adjacency_begin[v]; q < dt.adjacency_begin[v + 1]; ++q) offer(v, dt.adjacency[q]);
     std::set<std::array<int, 2>> want;
     while (!todo.empty()) {
       const auto [a, b] = todo.back();
@@ -178,7 +185,8 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
     ASSERT_TRUE(want == got) << "the stored pairs are not the closure";
   }
   // Every empty order-<=K triangle of the full build whose three sides are boundary edges or
-  // diagonals is stored, with its three sides.
+  // diagonals and one of whose sides is stored has its diagonal sides stored (the solvers'
+  // lookups).
   const int K = full.max_k();
   const auto rt = r.triangles(K);
   const std::set<hodt::OrderKTriangle> rset(rt.begin(), rt.end());
@@ -187,17 +195,20 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
     ASSERT_EQ(full.triangle_order(t.a, t.b, t.c), t.order) << t.a << "," << t.b << "," << t.c;
     ASSERT_EQ(r.triangle_order(t.a, t.b, t.c), t.order);
   }
-  std::size_t inside_triangles = 0;
   for (const auto& t : full.triangles(K)) {
     if (!seg.inside(t.a, t.b) || !seg.inside(t.b, t.c) || !seg.inside(t.a, t.c)) continue;
-    ++inside_triangles;
+    const std::array<std::array<int, 2>, 3> sides{{{t.a, t.b}, {t.b, t.c}, {t.a, t.c}}};
+    bool any = false;
+    for (const auto& [u, v] : sides) any = any || r.find_edge(u, v).has_value();
+    if (!any) continue;
     ASSERT_TRUE(rset.count(t)) << "triangle " << t.a << "," << t.b << "," << t.c << " (order "
                                << t.order << ") missing from the restricted build";
-    for (const auto& [u, v] : {std::array<int, 2>{t.a, t.b}, {t.b, t.c}, {t.a, t.c}})
-      ASSERT_TRUE(r.find_edge(u, v).has_value()) << "side " << u << "-" << v;
+    for (const auto& [u, v] : sides)
+      if (seg.diagonal(u, v)) ASSERT_TRUE(r.find_edge(u, v).has_value()) << "side " << u << "-" << v;
   }
-  // Every polygon with n >= 3 is triangulable with some triangles inside: the seeds work.
-  if (K >= static_cast<int>(poly.size()) - 3) ASSERT_GT(inside_triangles, 0u);
+  // Every polygon with n >= 3 is triangulable (every triangle of order <= n - 3): its root
+  // edge bounds one, so it is stored.
+  if (K >= static_cast<int>(poly.size()) - 3) ASSERT_TRUE(r.find_edge(root[0], root[1]).has_value());
   // Counts of a k < K: the same filter.
   if (K > 0) {
     const auto low = r.triangles(K - 1);
@@ -322,7 +333,9 @@ TEST(OrderKPolygonTest, ThreadCountIndependence) {
                                                    : hodt::random_simple_polygon(10000, 3));
     const OrderK one = hodt::polygon_order_k(poly, 3, 1);
     ASSERT_EQ(one.stats().rounds, 1u);
-    ASSERT_GE(one.edge_count(), poly.size());  // at least the polygon's own triangulation
+    // The Delaunay polygon: at least its own triangulation's diagonals (Delaunay edges, useful
+    // at order 0) and the root edge (also one).
+    if (which == 0) ASSERT_GE(one.edge_count(), poly.size() - 2);
     for (unsigned t : {2u, 4u}) {
       const OrderK many = hodt::polygon_order_k(poly, 3, t);
       expect_identical(one, many, std::string(which == 0 ? "delaunay" : "simple") +
@@ -375,15 +388,17 @@ TEST(OrderKPolygonTest, BadInput) {
   hodt::test::input_error([&] { (void)OrderK::for_polygon(pts, {0, 1, 2, 3}, nullptr, 1); });
   const Domain set = Domain::point_set(pts);
   hodt::test::input_error([&] { (void)hodt::polygon_order_k(set, 1); });
-  // A square: its two diagonals both cocircular (order 0), both stored.
+  // A square: its two diagonals both cocircular (order 0), both stored, with the root edge.
   const Domain sq = Domain::polygon(pts);
   const OrderK r = hodt::polygon_order_k(sq, 1);
   EXPECT_TRUE(r.restricted());
-  EXPECT_EQ(r.edge_count(), 6u);
+  EXPECT_EQ(r.edge_count(), 3u);
+  EXPECT_TRUE(r.find_edge(sq.boundary().front(), sq.boundary().back()).has_value());
   EXPECT_TRUE(r.find_edge(0, 2).has_value());
   EXPECT_TRUE(r.find_edge(1, 3).has_value());
-  // Solvers take it for the same cycle (any rotation or direction) and refuse another
-  // polygon on the same points (its diagonals were never tested).
+  // Solvers take it for the same cycle (any rotation or direction: from another vertex, with
+  // another root edge, they build the polygon's own first) and refuse another polygon on the
+  // same points (its diagonals were never tested).
   const hodt::Measure& mw = hodt::decomposable_measure("min-weight");
   EXPECT_EQ(r.polygon_boundary(), sq.boundary());
   EXPECT_TRUE(OrderK(pts, 1).polygon_boundary().empty());

@@ -65,14 +65,16 @@ class OrderK {
   OrderK(const std::vector<Point2>& points, int max_k, unsigned threads = 1);
 
   /// The structure restricted to a simple polygon (what the polygon DPs of Sections 3 and 4
-  /// read): only the pairs that are boundary edges or diagonals of the polygon, reached from
-  /// the boundary edges through the empty order-<=max_k triangles, are evaluated and stored.
-  /// Every stored edge has exactly the third points (same list, same order, same orders) and
-  /// the useful order the full build gives it, and every empty order-<=max_k triangle whose
-  /// three sides are boundary edges or diagonals is stored, so solve_polygon and the other
-  /// polygon solvers give the same answers as on the full build. Identical for every thread
-  /// count. Usually much faster and smaller than the full build (pairs outside the polygon are
-  /// never evaluated).
+  /// read): only its root edge (boundary.front(), boundary.back()) -- the first chord of the
+  /// polygon solvers -- and the diagonals reached from it and from the Delaunay edges that are
+  /// diagonals, through the empty order-<=max_k triangles, are evaluated and stored; no other
+  /// boundary edge (the solvers never read one). Every stored edge has exactly the third
+  /// points (same list, same order, same orders) and the useful order the full build gives
+  /// it, and every diagonal the polygon solvers look up from that root edge is stored iff the
+  /// full build has it, so solve_polygon and the other polygon solvers give the same answers
+  /// as on the full build (given the polygon with another root edge, they build its own
+  /// structure first). Identical for every thread count. Usually much faster and smaller than
+  /// the full build (pairs outside the polygon are never evaluated).
   /// In the result restricted() is true; useful_order(e) is still the edge's useful order in
   /// the vertex set (computed with its third points), but crossings are not: is_fixed() is
   /// always false and useful_edges(), fixed_edges(), useful_triangles() throw InputError.
@@ -80,7 +82,8 @@ class OrderK {
   /// the stored edges (a triangle is listed when at least one of its sides is stored).
   /// \param points as for the full build
   /// \param boundary the polygon's vertices (indices into points) in order, either
-  ///        orientation, each at most once; its consecutive pairs are the boundary edges
+  ///        orientation, each at most once; its consecutive pairs are the boundary edges, its
+  ///        last and first vertex the root edge (as the Domain's boundary() for the solvers)
   /// \param is_diagonal (input indices u != v, never a boundary edge) true when the segment
   ///        uv is a diagonal of the polygon: inside it, crossing no boundary edge, no point on
   ///        its relative interior. Called concurrently when threads != 1 (must be thread-safe);

@@ -361,8 +361,8 @@ bool DiagonalOracle::is_diagonal(int u, int v) const {
 }
 
 namespace {
-// True when `ok` holds only the polygon's own pairs (OrderK::for_polygon: every stored edge is a
-// polygon edge or a diagonal), so that no diagonal test is needed. Written against any OrderK
+// True when `ok` holds only the polygon's own pairs (OrderK::for_polygon: every stored edge is
+// its root edge or a diagonal), so that no diagonal test is needed. Written against any OrderK
 // type: false where it has no restricted().
 template <class O>
 bool only_polygon_pairs(const O& ok) {
@@ -384,6 +384,19 @@ ChordGraph build_chord_graph(const Domain& polygon, const OrderK& ok, int k,
 
 ChordGraph build_chord_graph(const Domain& polygon, const OrderK& ok, int k,
                              const DiagonalOracle* oracle_or_null, const ChordFilter& allowed) {
+  // A structure of the polygon's own pairs holds the chords reached from the root edge it was
+  // built for (order_k.cpp, "Restricted build"): for another root edge (the same cycle from
+  // another vertex), the polygon's own structure.
+  if (stores_only_diagonals(ok)) {
+    const std::vector<int>& b = polygon.boundary();
+    const std::vector<int>& c = ok.polygon_boundary();
+    const bool same_root = !b.empty() && !c.empty() &&
+                           std::minmax(b.front(), b.back()) == std::minmax(c.front(), c.back());
+    if (!same_root) {
+      const OrderK own = polygon_order_k(polygon, ok.max_k());
+      return build_chord_graph(polygon, own, k, nullptr, allowed);
+    }
+  }
   // A structure of the polygon's own pairs needs no test (the same answers: its edges are
   // exactly the pairs the oracle accepts).
   const DiagonalOracle* oracle = stores_only_diagonals(ok) ? nullptr : oracle_or_null;

@@ -91,11 +91,13 @@ using ChordFilter = std::function<bool(int s, int t)>;
 ChordGraph build_chord_graph(const Domain& polygon, const OrderK& ok, int k,
                              const DiagonalOracle& oracle, const ChordFilter& allowed = nullptr);
 /// The same; `oracle` may be null when stores_only_diagonals(ok). On such an OrderK the oracle
-/// is never asked (either overload): its edges are the polygon's edges and diagonals.
+/// is never asked (either overload): its edges are the polygon's root edge and diagonals; when
+/// it was built for another root edge (the cycle from another vertex), the polygon's own
+/// (polygon_order_k) is built and used instead.
 ChordGraph build_chord_graph(const Domain& polygon, const OrderK& ok, int k,
                              const DiagonalOracle* oracle, const ChordFilter& allowed = nullptr);
 /// True when `ok` was built for a polygon's own pairs only (OrderK::for_polygon, where that
-/// exists): every stored edge is a boundary edge or a diagonal of that polygon, and the polygon
+/// exists): every stored edge is the root edge or a diagonal of that polygon, and the polygon
 /// solvers must be given that same polygon.
 bool stores_only_diagonals(const OrderK& ok);
 
