@@ -58,8 +58,9 @@
 // only lowers entries of `cross` by an atomic minimum, so their order does not matter).
 //
 // Restricted build (OrderK::for_polygon). For a simple polygon only its root edge (the polygon
-// solvers' first chord) and the diagonals reached from it and from the Delaunay diagonals are
-// evaluated, in rounds of a worklist: see "Restricted build" below for why that is complete
+// solvers' first chord) and the diagonals reached from it and from the Delaunay diagonals
+// (through the triangles on each chord's inner side) are evaluated, in rounds of a worklist,
+// each by the graph search: see "Restricted build" below for why that is complete
 // for the polygon solvers and independent of the thread count.
 //
 // Exactness. s is computed in double together with an error bound; whenever two intervals
@@ -252,6 +253,18 @@ struct OrderK::Impl {
   std::vector<std::array<int, 2>> ring;
   std::vector<std::uint8_t> convex;
   std::array<int, 2> root{-1, -1};
+  // Position of each point along polygon_boundary (internal indices; -1 off the cycle).
+  std::vector<int> cycle_pos;
+  // x is on the inner side of the chord (a, b) as the polygon solvers read it: the side of
+  // the sub-polygon p_s, ..., p_t (s < t the chord's positions; the whole polygon for the root
+  // edge), the side away from the root edge. A triangle (a, b, x) inside the polygon is on
+  // that side iff s < pos(x) < t; the solvers read no other triangle of a chord, so only
+  // these lead to further chords. Points off the cycle are taken on either side.
+  bool inner_third(int a, int b, int x) const {
+    const int pa = cycle_pos[a], pb = cycle_pos[b], px = cycle_pos[x];
+    if (px < 0 || pa < 0 || pb < 0) return true;
+    return std::min(pa, pb) < px && px < std::max(pa, pb);
+  }
   // The segment from vertex v toward w leaves v strictly into the polygon's interior (the open
   // cone of its interior angle; O'Rourke's InCone). Every diagonal vw does, so this exact test
   // only rejects segments that are not diagonals before the caller's test is asked.
@@ -875,7 +888,7 @@ class Evaluator {
   Evaluator(const OrderK::Impl& I, int K)
       : I_(I),
         K_(K),
-        local_hops_(K + 4),
+        local_hops_(I.restricted ? 0 : K + 4),
         local_cap_(64 + 24 * static_cast<std::size_t>(K + 2) * (K + 2)),
         L_(I.n),
         seen_(I.n, 0) {
@@ -935,7 +948,8 @@ class Evaluator {
   const OrderK::Impl& I_;
   const int K_;
   // Neighbourhoods: at most K + 4 hops, gathered on demand, and at most local_cap points (a
-  // point of huge degree, e.g. the centre of many cocircular points, leaves it to the search).
+  // point of huge degree, e.g. the centre of many cocircular points, leaves it to the search);
+  // none in a restricted build (see "Restricted build").
   const int local_hops_;
   const std::size_t local_cap_;
   int a_ = -1;
@@ -1101,6 +1115,7 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
       // Restricted build: the sides (a, x) and (b, x) of every empty order-<=K triangle
       // (a, b, x), for any point (earlier ones too); the receiver tests them (offer).
       for (int x : tri_w_) {
+        if (!I.inner_third(a, b, x)) continue;
         if (x > a)
           offer(x);
         else
@@ -1807,16 +1822,21 @@ void OrderK::Impl::build_parallel(int K, unsigned threads, int chunks) {
 // diagonals would do; these make the closure grow from everywhere at once, so that the sweeps
 // below rarely meet a pair for a point already swept); evaluating a pair (a, b) gives its
 // empty order-<=K triangles (a, b, x) on both sides, exactly as the full build (the same
-// Evaluator: same third points, orders and sweep order), and each makes (a, x) and (b, x)
-// candidate pairs, kept when the segment is the root edge or a diagonal (the caller's exact
-// test). So every chord a solver reads from this root is in the closure (by induction from the
+// Evaluator: same third points, orders and sweep order), and each on the chord's inner side
+// (x strictly between a and b along the cycle: the side away from the root edge, see
+// Impl::inner_third) makes (a, x) and (b, x) candidate pairs, kept when the segment is the
+// root edge or a diagonal (the caller's exact test). The triangles on a chord's other side
+// are stored but lead nowhere: a solver reads them from no chord. So every chord a solver reads from this root is in the closure (by induction from the
 // root: each is a side of a triangle found on the chord before), stored with the full build's
 // third points, and every diagonal it looks up on the way is stored iff the full build's
 // structure has it; the solvers' chord graph is the same as on the full build, and so are
 // their answers. A solver given the polygon with another root edge (the cycle rotated)
-// rebuilds the structure for it (build_chord_graph). Pairs outside the polygon and boundary
-// edges other than the root (a quarter of the polygon pairs at k = 3, read by no solver) are
-// never evaluated. The closure is the least set closed under the rule, so it does not depend
+// rebuilds the structure for it (build_chord_graph). Pairs outside the polygon, boundary
+// edges other than the root (a quarter of the polygon pairs at k = 3, read by no solver) and
+// diagonals met only from the far side of a chord are never evaluated.
+// The pencils are evaluated by the graph search (search_pencil) alone: a polygon point has
+// about two pairs, too few to pay for gathering its neighbourhood (evaluate_local), measured
+// 12.9 -> 11.2 ms per build at n = 2000, k = 3. The closure is the least set closed under the rule, so it does not depend
 // on the order in which pairs are taken: each pair of it is evaluated exactly once (by the one
 // task owning its smaller point in that round, which skips the partners evaluated before), and
 // the results are merged sorted by (a, b), so the structure is identical for every processing
@@ -1906,6 +1926,9 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
   // counter-clockwise iff it turns left at its lexicographically smallest vertex (an extreme
   // vertex of a simple polygon: never collinear with its two neighbours).
   ring.assign(static_cast<std::size_t>(n), {-1, -1});
+  cycle_pos.assign(static_cast<std::size_t>(n), -1);
+  for (std::size_t i = 0; i < polygon_boundary.size(); ++i)
+    cycle_pos[to_internal[polygon_boundary[i]]] = static_cast<int>(i);
   int low = -1;
   for (int v = 0; v < n; ++v) {
     const int iv = to_input[v];
@@ -2259,6 +2282,7 @@ OrderK OrderK::for_polygon(const std::vector<Point2>& points, const std::vector<
   impl->on_delaunay = nullptr;
   std::vector<int>().swap(impl->cycle_nb);
   std::vector<std::array<int, 2>>().swap(impl->ring);
+  std::vector<int>().swap(impl->cycle_pos);
   std::vector<std::uint8_t>().swap(impl->convex);
   return OrderK(std::move(impl));
 }

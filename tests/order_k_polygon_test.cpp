@@ -148,10 +148,19 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
       }
     }
   }
+  // The inner side of a chord (u, v) as the solvers read it: x strictly between u and v along
+  // the cycle (the sub-polygon away from the root edge; the whole polygon for the root edge).
+  std::vector<int> pos(poly.size(), -1);
+  for (std::size_t i = 0; i < bnd.size(); ++i) pos[static_cast<std::size_t>(bnd[i])] = static_cast<int>(i);
+  const auto inner = [&pos](int u, int v, int x) {
+    const int pu = pos[static_cast<std::size_t>(u)], pv = pos[static_cast<std::size_t>(v)];
+    const int px = pos[static_cast<std::size_t>(x)];
+    return std::min(pu, pv) < px && px < std::max(pu, pv);
+  };
   // The closure, by brute force over the full build: from the root edge and the Delaunay edges
-  // that are diagonals, through every stored triangle, to its sides that are diagonals (or the
-  // root edge). The restricted build stores exactly the closure's pairs that the full build
-  // stores.
+  // that are diagonals, through every stored triangle on a chord's inner side, to its sides
+  // that are diagonals (or the root edge). The restricted build stores exactly the closure's
+  // pairs that the full build stores.
   {
     std::set<std::array<int, 2>> seen;
     std::vector<std::array<int, 2>> todo;
@@ -175,6 +184,7 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
       want.insert({a, b});
       for (int side = 0; side < 2; ++side)
         for (const auto& tp : full.third_points(*fe, side)) {
+          if (!inner(a, b, tp.c)) continue;
           offer(a, tp.c);
           offer(b, tp.c);
         }
@@ -185,8 +195,8 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
     ASSERT_TRUE(want == got) << "the stored pairs are not the closure";
   }
   // Every empty order-<=K triangle of the full build whose three sides are boundary edges or
-  // diagonals and one of whose sides is stored has its diagonal sides stored (the solvers'
-  // lookups).
+  // diagonals and that lies on the inner side of a stored side is listed, and has its diagonal
+  // sides stored (the solvers' lookups).
   const int K = full.max_k();
   const auto rt = r.triangles(K);
   const std::set<hodt::OrderKTriangle> rset(rt.begin(), rt.end());
@@ -198,8 +208,11 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
   for (const auto& t : full.triangles(K)) {
     if (!seg.inside(t.a, t.b) || !seg.inside(t.b, t.c) || !seg.inside(t.a, t.c)) continue;
     const std::array<std::array<int, 2>, 3> sides{{{t.a, t.b}, {t.b, t.c}, {t.a, t.c}}};
+    const int third[3] = {t.c, t.a, t.b};  // the vertex opposite each side
     bool any = false;
-    for (const auto& [u, v] : sides) any = any || r.find_edge(u, v).has_value();
+    for (int i = 0; i < 3; ++i)
+      any = any || (r.find_edge(sides[i][0], sides[i][1]).has_value() &&
+                    inner(sides[i][0], sides[i][1], third[i]));
     if (!any) continue;
     ASSERT_TRUE(rset.count(t)) << "triangle " << t.a << "," << t.b << "," << t.c << " (order "
                                << t.order << ") missing from the restricted build";

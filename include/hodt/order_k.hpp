@@ -67,7 +67,9 @@ class OrderK {
   /// The structure restricted to a simple polygon (what the polygon DPs of Sections 3 and 4
   /// read): only its root edge (boundary.front(), boundary.back()) -- the first chord of the
   /// polygon solvers -- and the diagonals reached from it and from the Delaunay edges that are
-  /// diagonals, through the empty order-<=max_k triangles, are evaluated and stored; no other
+  /// diagonals, through the empty order-<=max_k triangles on their inner sides (a chord's side
+  /// away from the root edge: the triangles (u, v, x) with x strictly between u and v along
+  /// the cycle, the only ones the solvers read), are evaluated and stored; no other
   /// boundary edge (the solvers never read one). Every stored edge has exactly the third
   /// points (same list, same order, same orders) and the useful order the full build gives
   /// it, and every diagonal the polygon solvers look up from that root edge is stored iff the
