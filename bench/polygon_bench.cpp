@@ -8,12 +8,17 @@
 // own pairs, as `hodt triangulate` builds it), "full" (OrderK of the vertex set), or "both"
 // (one row each, restricted first; the measure column says which; peak MB is the process's
 // peak so far, so the full row's includes the restricted run's).
+// HODT_BENCH_REPEAT=R (Klincsek table only) times the order-k run R times in the process and
+// reports the median (the first run includes the process's cold start: page faults, caches);
+// every run's time goes to stderr.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <string>
+#include <vector>
 
 #include "bench_util.hpp"
 #include "hodt/delaunay.hpp"
@@ -56,7 +61,35 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool labelled = which == "both";
+  const char* repeat_env = std::getenv("HODT_BENCH_REPEAT");
+  const int repeat = klincsek && repeat_env ? std::max(1, std::atoi(repeat_env)) : 1;
   const auto run = [&](bool restricted) {
+    if (repeat > 1) {  // the order-k run alone, repeat times: its median, then one row below
+      std::vector<double> ts;
+      for (int i = 0; i < repeat; ++i) {
+        const std::clock_t t = std::clock();
+        const auto w0 = std::chrono::steady_clock::now();
+        const hodt::OrderK ok = restricted ? hodt::polygon_order_k(poly, k, threads)
+                                           : hodt::OrderK(poly.points(), k, threads);
+        (void)hodt::solve_polygon(poly, ok, k, m);
+        ts.push_back(threads == 1 ? seconds_since(t)
+                                  : std::chrono::duration<double>(
+                                        std::chrono::steady_clock::now() - w0).count());
+        std::fprintf(stderr, "  order-k run %d: %.4f s\n", i + 1, ts.back());
+      }
+      std::sort(ts.begin(), ts.end());
+      const double med = ts[ts.size() / 2];
+      std::clock_t t = std::clock();
+      const hodt::SolveResult u = hodt::solve_polygon_unrestricted(poly, m);
+      const double tu = seconds_since(t);
+      const hodt::OrderK ok = restricted ? hodt::polygon_order_k(poly, k, threads)
+                                         : hodt::OrderK(poly.points(), k, threads);
+      const hodt::SolveResult r = hodt::solve_polygon(poly, ok, k, m);
+      std::printf("| %zu | %d | %.4f | %.3f | %.0f | %.6g | %.6g |%s median of %d\n", n, k, med, tu,
+                  tu / med, r.found ? r.value : -1.0, u.value,
+                  labelled ? (restricted ? " restricted" : " full") : "", repeat);
+      return;
+    }
     std::clock_t t = std::clock();
     const auto w0 = std::chrono::steady_clock::now();
     const hodt::OrderK ok = restricted ? hodt::polygon_order_k(poly, k, threads)
