@@ -274,7 +274,7 @@ struct TriangulateCmd {
     } else {
       // No order limit for a non-decomposable measure: every triangle has order <= n - 3.
       const int kk = karg.inf ? std::max(0, n - 3) : karg.value;
-      // Only the polygon's own pairs (boundary edges and diagonals): what the DPs read.
+      // Only the polygon's own pairs (its root edge and diagonals): what the DPs read.
       progress.begin("OrderK (k = " + std::to_string(kk) + ")");
       const OrderK ok = polygon_order_k(domain, kk, threads);
       progress.end();

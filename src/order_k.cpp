@@ -265,6 +265,15 @@ struct OrderK::Impl {
     if (px < 0 || pa < 0 || pb < 0) return true;
     return std::min(pa, pb) < px && px < std::max(pa, pb);
   }
+  bool cycle_ccw = true;  // polygon_boundary runs counter-clockwise
+  // The side of a -> b (0 left, 1 right) that holds the chord's inner side: the sub-polygon
+  // p_s, ..., p_t (s < t), closed by p_t -> p_s, turns like the cycle, so it lies right of
+  // p_s -> p_t on a counter-clockwise cycle. -1 when an end is off the cycle.
+  int inner_side(int a, int b) const {
+    const int pa = cycle_pos[a], pb = cycle_pos[b];
+    if (pa < 0 || pb < 0) return -1;
+    return cycle_ccw == (pa < pb) ? 1 : 0;
+  }
   // The segment from vertex v toward w leaves v strictly into the polygon's interior (the open
   // cone of its interior angle; O'Rourke's InCone). Every diagonal vw does, so this exact test
   // only rejects segments that are not diagonals before the caller's test is asked.
@@ -313,14 +322,23 @@ struct OrderK::Impl {
   void build(const std::vector<Point2>& points, int K, unsigned threads, bool restricted_build);
   void build_restricted(int K, unsigned threads);  // from cycle_nb and is_diagonal
   // Edge e with third point c (internal) is where triangles() reports the triangle: its first
-  // stored side among (p, q), (p, r), (q, r), p < q < r internal (always (p, q) in a full
-  // build, where every side of an empty order-<=K triangle is stored).
+  // side among (p, q), (p, r), (q, r), p < q < r internal, that lists it (always (p, q) in a
+  // full build, where every side of an empty order-<=K triangle lists it; in a restricted
+  // one, only the sides it is on the inner side of do).
   bool reports_triangle(std::size_t e, int c) const {
     const int f = from[e], t = to[e];
-    if (c > t) return true;                               // e = (p, q)
+    if (c > t) return true;  // e = (p, q)
     if (!restricted) return false;
-    if (c > f) return !find_internal(f, c).has_value();   // e = (p, r)
-    return !find_internal(c, f) && !find_internal(c, t);  // e = (q, r)
+    const auto lists = [this](int u, int v, int x) {  // u < v internal
+      const auto e2 = find_internal(u, v);
+      if (!e2) return false;
+      const int xi = to_input[x];
+      for (std::size_t i = tri_begin[2 * *e2]; i < tri_begin[2 * *e2 + 2]; ++i)
+        if (third[i].c == xi) return true;
+      return false;
+    };
+    if (c > f) return !lists(f, c, t);              // e = (p, r)
+    return !lists(c, f, t) && !lists(c, t, f);      // e = (q, r)
   }
   // Empty triangles of order <= K, each once (at the side that reports it).
   std::size_t count_triangles() const;
@@ -373,7 +391,19 @@ struct Search {
   std::vector<int> stack;     // points to expand
 };
 
-static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, Pencil& pen) {
+//
+// With only = 0 or 1, only the third points of side `only` are wanted (the restricted build:
+// a chord's inner side): the other side is expanded only as far as the counts of side
+// `only`'s points need, i.e. up to key -(s - err) of side `only`'s expanded point of least
+// s - err (a point x of side `only` has at most the other side's points of key < -s(x) inside
+// C(a, b, x)), or K + 1 points, whichever comes first; without that bound (side `only` has no
+// expanded point, or has uncertain ones) as far as usual. Side `only` holds the same points
+// as with only = -1 (possibly in another order among equal keys: the caller redoes a pencil
+// whose third points tie), and the counts of its points are the same: every other-side point
+// of key <= -s(x) is connected to a and b inside the closed disk of C(a, b, x), through points
+// expanded on either side, so it is met and expanded before that side stops.
+static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, Pencil& pen,
+                         int only = -1) {
   const std::size_t keep = static_cast<std::size_t>(K) + 1;
   const Point2 &pa = I.P[a], &pb = I.P[b];
   const double bx = pb.x - pa.x, by = pb.y - pa.y;
@@ -451,13 +481,22 @@ static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, 
       expand(v);
       progress = true;
     }
-    for (int s = 0; s < 2; ++s) {
+    for (int j = 0; j < 2; ++j) {
+      const int s = only < 0 ? j : (j == 0 ? only : 1 - only);
       Side& sd = pen.side[s];
       auto& h = S.heap[s];
+      // The other side's bound (see above); +infinity: none.
+      double bound = inf;
+      if (j == 1 && only >= 0 && !pen.side[only].near.empty() && pen.side[only].uncertain.empty()) {
+        double lo = inf;
+        for (const auto& p : pen.side[only].near) lo = std::min(lo, p.s - p.err);
+        bound = -lo;
+      }
       while (!h.empty()) {
         const PencilPoint top = h.front();
         auto& hi = S.hi[s];
         if (hi.size() >= keep && top.s - top.err > hi[keep - 1]) break;
+        if (top.s - top.err > bound) break;
         std::pop_heap(h.begin(), h.end(), heap_greater);
         h.pop_back();
         hi.push_back(top.s + top.err);
@@ -998,10 +1037,17 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
     // is the search's).
     bool local = false;
     int c0 = 0;
+    // Restricted build: the third points of the chord's inner side only (the only ones a
+    // solver reads; see "Restricted build"); its useful order is not computed.
+    // The other side is then searched only as far as the inner side's counts need, except
+    // when the inner side's third points have a tie: their order is the unbounded search's.
+    const int only = I.restricted ? I.inner_side(a, b) : -1;
+    bool bounded = only >= 0;
+    HODT_ASSERT(only < 0 || !local_ok);  // the local evaluation gives both sides
     if (local_ok && L.contains(b))
       local =
           evaluate_local(I, L, L.index[b], K, pen, c0, local_cap, local_hops) == LocalResult::ok;
-    if (!local) c0 = search_pencil(I, a, b, K, S, pen);
+    if (!local) c0 = search_pencil(I, a, b, K, S, pen, only);
   evaluate:
     tri_w_.clear();
     const PencilCounter pc{I, pen, a, b};
@@ -1025,6 +1071,10 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
       for (std::size_t j = nn; j > 0; --j) sl[j - 1] = std::min(sl[j], nr[j - 1].s - nr[j - 1].err);
     }
     for (int s = 0; s < 2 && !tie; ++s) {
+      if (only >= 0 && s != only) {
+        if (s == 0) r.left_end = pair_third.size();
+        continue;
+      }
       const Side& sd = pen.side[s];
       int first_count = -1;  // count at the side's first touching point (Lemma 1)
       const Side& ot = pen.side[1 - s];
@@ -1093,7 +1143,7 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
         return I.inside_exact(a, b, y.w, x.w) > 0;
       };
       std::sort(side_tris.begin(), side_tris.end(), before);
-      if (local)
+      if (local || bounded)
         for (std::size_t j = 1; j < side_tris.size() && !tie; ++j)
           tie = !before(side_tris[j - 1], side_tris[j]);
       for (const auto& t : side_tris) {
@@ -1107,6 +1157,7 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
       // Third points on one circle: their order is the one the graph search gives.
       pair_third.resize(r.left_begin);
       local = false;
+      bounded = false;
       c0 = search_pencil(I, a, b, K, S, pen);
       goto evaluate;
     }
@@ -1129,7 +1180,7 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
         if (u > a) pending(u, v);
       }
     }
-    const int uo = c0 > 0 ? K + 1 : std::max(side_useful[0], side_useful[1]);
+    const int uo = c0 > 0 || only >= 0 ? K + 1 : std::max(side_useful[0], side_useful[1]);
     if (uo <= K) r.useful = static_cast<Order>(uo);
     if (uo > K && r.right_end == r.left_begin) {  // no use for this edge
       if (keep_dropped) dropped.push_back(b);
@@ -1821,15 +1872,16 @@ void OrderK::Impl::build_parallel(int K, unsigned threads, int chunks) {
 // seeds are the root edge and the Delaunay edges of the points that are diagonals (any
 // diagonals would do; these make the closure grow from everywhere at once, so that the sweeps
 // below rarely meet a pair for a point already swept); evaluating a pair (a, b) gives its
-// empty order-<=K triangles (a, b, x) on both sides, exactly as the full build (the same
-// Evaluator: same third points, orders and sweep order), and each on the chord's inner side
-// (x strictly between a and b along the cycle: the side away from the root edge, see
-// Impl::inner_third) makes (a, x) and (b, x) candidate pairs, kept when the segment is the
-// root edge or a diagonal (the caller's exact test). The triangles on a chord's other side
-// are stored but lead nowhere: a solver reads them from no chord. So every chord a solver reads from this root is in the closure (by induction from the
+// empty order-<=K triangles (a, b, x) on its inner side (the side away from the root edge,
+// Impl::inner_side: the only side a solver reads), exactly as the full build (the same
+// Evaluator: same third points, orders and sweep order; the other side is searched only as
+// far as their counts need, see search_pencil), and each with x strictly between a and b
+// along the cycle (Impl::inner_third; the others are outside the polygon) makes (a, x) and
+// (b, x) candidate pairs, kept when the segment is the root edge or a diagonal (the caller's
+// exact test). A pair is stored when it has such a triangle. So every chord a solver reads from this root is in the closure (by induction from the
 // root: each is a side of a triangle found on the chord before), stored with the full build's
-// third points, and every diagonal it looks up on the way is stored iff the full build's
-// structure has it; the solvers' chord graph is the same as on the full build, and so are
+// third points of its inner side, and every diagonal it looks up on the way is stored iff the
+// full build's structure has a triangle on its inner side (else the solver cannot use it); the solvers' chord graph is the same as on the full build, and so are
 // their answers. A solver given the polygon with another root edge (the cycle rotated)
 // rebuilds the structure for it (build_chord_graph). Pairs outside the polygon, boundary
 // edges other than the root (a quarter of the polygon pairs at k = 3, read by no solver) and
@@ -1940,6 +1992,7 @@ void OrderK::Impl::build_restricted(int K, unsigned threads) {
   HODT_ASSERT(low >= 0);
   const int turn = orient(ring[low][0], low, ring[low][1]);
   if (turn == 0) throw InputError("OrderK::for_polygon: the boundary is not a simple polygon");
+  cycle_ccw = turn > 0;
   if (turn < 0)
     for (auto& r : ring) std::swap(r[0], r[1]);
   {
@@ -2294,7 +2347,8 @@ namespace {
 [[noreturn]] void restricted_error(const char* what) {
   throw InputError(std::string("OrderK::") + what +
                    ": the structure was built for a polygon (OrderK::for_polygon / "
-                   "polygon_order_k), which holds only the polygon's edges and diagonals");
+                   "polygon_order_k), which holds only its root edge and diagonals, with the triangles on "
+                   "their inner sides; build the full structure");
 }
 }  // namespace
 OrderK::~OrderK() = default;
@@ -2328,6 +2382,7 @@ std::optional<std::size_t> OrderK::find_edge(int a, int b) const {
 }
 
 int OrderK::useful_order(std::size_t e) const {
+  if (impl_->restricted) restricted_error("useful_order");
   const auto u = impl_->useful[e];
   return u == kNone ? kNotUseful : u;
 }
@@ -2395,8 +2450,8 @@ std::vector<OrderKTriangle> OrderK::useful_triangles(int k) const {
 }
 
 std::optional<int> OrderK::triangle_order(int a, int b, int c) const {
-  // A full build stores every side of every empty order-<=K triangle; a restricted one may
-  // store only some of them (those inside the polygon).
+  // A full build lists every empty order-<=K triangle on each of its sides; a restricted one
+  // on the stored sides whose inner side it is on (see for_polygon), so all three are read.
   const std::array<std::array<int, 3>, 3> sides = {{{a, b, c}, {b, c, a}, {a, c, b}}};
   for (int i = 0; i < (impl_->restricted ? 3 : 1); ++i) {
     const auto e = find_edge(sides[i][0], sides[i][1]);
@@ -2404,7 +2459,7 @@ std::optional<int> OrderK::triangle_order(int a, int b, int c) const {
     for (int side = 0; side < 2; ++side)
       for (const ThirdPoint& tp : third_points(*e, side))
         if (tp.c == sides[i][2]) return tp.order;
-    return std::nullopt;  // the side is stored with all its triangles
+    if (!impl_->restricted) return std::nullopt;  // the side is stored with all its triangles
   }
   return std::nullopt;
 }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cstdint>
 #include <set>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/predicates.hpp"
+#include "hodt/nondecomposable.hpp"
 #include "hodt/solve.hpp"
 #include "hodt/solve_domain.hpp"
 #include "test_util.hpp"
@@ -105,7 +107,7 @@ void expect_identical(const OrderK& want, const OrderK& got, const std::string& 
   EXPECT_EQ(want.stats().triangles, got.stats().triangles);
   for (std::size_t e = 0; e < want.edge_count(); ++e) {
     ASSERT_EQ(want.edge(e), got.edge(e)) << "edge " << e;
-    ASSERT_EQ(want.useful_order(e), got.useful_order(e)) << "edge " << e;
+    if (!want.restricted()) ASSERT_EQ(want.useful_order(e), got.useful_order(e)) << "edge " << e;
     for (int side = 0; side < 2; ++side) {
       const auto w = want.third_points(e, side), g = got.third_points(e, side);
       ASSERT_EQ(w.size(), g.size()) << "edge " << e << " side " << side;
@@ -128,26 +130,6 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
   ASSERT_LE(r.edge_count(), full.edge_count());
   const std::vector<int>& bnd = poly.boundary();
   const std::array<int, 2> root{std::min(bnd.front(), bnd.back()), std::max(bnd.front(), bnd.back())};
-  // Stored edges: the root edge or diagonals, and as in the full build.
-  for (std::size_t e = 0; e < r.edge_count(); ++e) {
-    const auto [a, b] = r.edge(e);
-    ASSERT_TRUE(seg.diagonal(a, b) || r.edge(e) == root)
-        << "stored edge " << a << "-" << b << " is neither the root edge nor a diagonal";
-    ASSERT_EQ(r.find_edge(a, b), e);
-    ASSERT_EQ(r.find_edge(b, a), e);
-    const auto fe = full.find_edge(a, b);
-    ASSERT_TRUE(fe.has_value()) << "edge " << a << "-" << b << " not in the full build";
-    ASSERT_EQ(full.useful_order(*fe), r.useful_order(e)) << a << "-" << b;
-    ASSERT_FALSE(r.is_fixed(e, r.max_k()));
-    for (int side = 0; side < 2; ++side) {
-      const auto w = full.third_points(*fe, side), g = r.third_points(e, side);
-      ASSERT_EQ(w.size(), g.size()) << a << "-" << b << " side " << side;
-      for (std::size_t i = 0; i < w.size(); ++i) {
-        ASSERT_EQ(w[i].c, g[i].c) << a << "-" << b << " side " << side << " #" << i;
-        ASSERT_EQ(w[i].order, g[i].order) << a << "-" << b << " side " << side << " #" << i;
-      }
-    }
-  }
   // The inner side of a chord (u, v) as the solvers read it: x strictly between u and v along
   // the cycle (the sub-polygon away from the root edge; the whole polygon for the root edge).
   std::vector<int> pos(poly.size(), -1);
@@ -157,10 +139,39 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
     const int px = pos[static_cast<std::size_t>(x)];
     return std::min(pu, pv) < px && px < std::max(pu, pv);
   };
+  // Its side as third_points numbers them for the edge (u, v), u < v (0: left of u -> v): the
+  // sub-polygon p_s, ..., p_t (s < t) of the counter-clockwise cycle lies right of p_s -> p_t.
+  const auto inner_side = [&pos](int u, int v) {
+    return pos[static_cast<std::size_t>(u)] < pos[static_cast<std::size_t>(v)] ? 1 : 0;
+  };
+  // Stored edges: the root edge or diagonals, and the third points of their inner side as in
+  // the full build (at least one); none on the other side.
+  for (std::size_t e = 0; e < r.edge_count(); ++e) {
+    const auto [a, b] = r.edge(e);
+    ASSERT_TRUE(seg.diagonal(a, b) || r.edge(e) == root)
+        << "stored edge " << a << "-" << b << " is neither the root edge nor a diagonal";
+    ASSERT_EQ(r.find_edge(a, b), e);
+    ASSERT_EQ(r.find_edge(b, a), e);
+    const auto fe = full.find_edge(a, b);
+    ASSERT_TRUE(fe.has_value()) << "edge " << a << "-" << b << " not in the full build";
+    hodt::test::input_error([&] { (void)r.useful_order(e); });
+    ASSERT_FALSE(r.is_fixed(e, r.max_k()));
+    ASSERT_FALSE(r.third_points(e, inner_side(a, b)).empty()) << a << "-" << b;
+    for (int side = 0; side < 2; ++side) {
+      const auto w = side == inner_side(a, b) ? full.third_points(*fe, side)
+                                              : std::span<const hodt::ThirdPoint>();
+      const auto g = r.third_points(e, side);
+      ASSERT_EQ(w.size(), g.size()) << a << "-" << b << " side " << side;
+      for (std::size_t i = 0; i < w.size(); ++i) {
+        ASSERT_EQ(w[i].c, g[i].c) << a << "-" << b << " side " << side << " #" << i;
+        ASSERT_EQ(w[i].order, g[i].order) << a << "-" << b << " side " << side << " #" << i;
+      }
+    }
+  }
   // The closure, by brute force over the full build: from the root edge and the Delaunay edges
-  // that are diagonals, through every stored triangle on a chord's inner side, to its sides
-  // that are diagonals (or the root edge). The restricted build stores exactly the closure's
-  // pairs that the full build stores.
+  // that are diagonals, through every triangle on a chord's inner side, to its sides that are
+  // diagonals (or the root edge). The restricted build stores exactly the closure's pairs with
+  // a triangle on their inner side.
   {
     std::set<std::array<int, 2>> seen;
     std::vector<std::array<int, 2>> todo;
@@ -180,14 +191,13 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
       const auto [a, b] = todo.back();
       todo.pop_back();
       const auto fe = full.find_edge(a, b);
-      if (!fe) continue;
+      if (!fe || full.third_points(*fe, inner_side(a, b)).empty()) continue;
       want.insert({a, b});
-      for (int side = 0; side < 2; ++side)
-        for (const auto& tp : full.third_points(*fe, side)) {
-          if (!inner(a, b, tp.c)) continue;
-          offer(a, tp.c);
-          offer(b, tp.c);
-        }
+      for (const auto& tp : full.third_points(*fe, inner_side(a, b))) {
+        if (!inner(a, b, tp.c)) continue;
+        offer(a, tp.c);
+        offer(b, tp.c);
+      }
     }
     std::set<std::array<int, 2>> got;
     for (std::size_t e = 0; e < r.edge_count(); ++e) got.insert(r.edge(e));
@@ -195,8 +205,8 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
     ASSERT_TRUE(want == got) << "the stored pairs are not the closure";
   }
   // Every empty order-<=K triangle of the full build whose three sides are boundary edges or
-  // diagonals and that lies on the inner side of a stored side is listed, and has its diagonal
-  // sides stored (the solvers' lookups).
+  // diagonals and that lies on the inner side of a stored side is listed, and its diagonal
+  // sides (the solvers' lookups) are stored iff they have a triangle on their inner side.
   const int K = full.max_k();
   const auto rt = r.triangles(K);
   const std::set<hodt::OrderKTriangle> rset(rt.begin(), rt.end());
@@ -216,8 +226,12 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
     if (!any) continue;
     ASSERT_TRUE(rset.count(t)) << "triangle " << t.a << "," << t.b << "," << t.c << " (order "
                                << t.order << ") missing from the restricted build";
-    for (const auto& [u, v] : sides)
-      if (seg.diagonal(u, v)) ASSERT_TRUE(r.find_edge(u, v).has_value()) << "side " << u << "-" << v;
+    for (const auto& [u, v] : sides) {
+      if (!seg.diagonal(u, v)) continue;
+      const auto fe = full.find_edge(u, v);
+      const bool usable = fe && !full.third_points(*fe, inner_side(std::min(u, v), std::max(u, v))).empty();
+      ASSERT_EQ(usable, r.find_edge(u, v).has_value()) << "side " << u << "-" << v;
+    }
   }
   // Every polygon with n >= 3 is triangulable (every triangle of order <= n - 3): its root
   // edge bounds one, so it is stored.
@@ -338,6 +352,56 @@ TEST(OrderKPolygonTest, HandMadePolygons) {
   check_polygon(comb, "comb", 5);
 }
 
+// Every polygon solver (decomposable, non-decomposable, min-max-order) and lowest_order give
+// the same answers on the restricted structure -- built for the polygon's own cycle, for the
+// cycle rotated (another root edge: the solvers build the polygon's own structure) and
+// reversed (the same root edge) -- as on the full build; random simple, Delaunay and integer
+// grid polygons, elevations with ties.
+TEST(OrderKPolygonTest, EverySolverAndRootAgreeWithTheFullBuild) {
+  std::vector<std::string> names{"min-weight", "max-min-angle", "min-max-order", "min-max-edge"};
+  for (const auto& nm : hodt::nondecomposable_measure_names()) names.push_back(nm);
+  int compared = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed)
+    for (int kind = 0; kind < 3; ++kind)
+      for (std::size_t n : {8, 15, 26}) {
+        const std::vector<Point2> v = kind == 0   ? hodt::random_simple_polygon(n, seed)
+                                      : kind == 1 ? hodt::random_delaunay_polygon(n, seed)
+                                                  : hodt::random_grid_polygon(n, 6, seed);
+        std::vector<double> z(v.size());
+        for (std::size_t i = 0; i < z.size(); ++i) z[i] = double((i * 7 + seed) % 4);
+        const Domain poly = Domain::polygon(v, z);
+        const std::vector<int>& cyc = poly.boundary();
+        std::vector<int> rot(cyc.begin() + 3, cyc.end());
+        rot.insert(rot.end(), cyc.begin(), cyc.begin() + 3);
+        const std::vector<int> rev(cyc.rbegin(), cyc.rend());
+        const BruteSegments seg(poly.points(), cyc);
+        const auto diagonal = [&seg](int a, int b) { return seg.diagonal(a, b); };
+        for (int K : {0, 2, 3}) {
+          const std::string what = "kind " + std::to_string(kind) + " n=" + std::to_string(n) +
+                                   " seed=" + std::to_string(seed) + " K=" + std::to_string(K);
+          SCOPED_TRACE(what);
+          const OrderK full(poly.points(), K);
+          const OrderK own = hodt::polygon_order_k(poly, K);
+          const OrderK rotated = OrderK::for_polygon(poly.points(), rot, diagonal, K, 2);
+          const OrderK reversed = OrderK::for_polygon(poly.points(), rev, diagonal, K);
+          const OrderK* rs[3] = {&own, &rotated, &reversed};
+          for (const std::string& name : names)
+            for (int k = 0; k <= K; ++k) {
+              const std::string want =
+                  hodt::test::describe(hodt::solve_polygon_by_name(poly, full, k, name));
+              for (int i = 0; i < 3; ++i) {
+                ASSERT_EQ(want, hodt::test::describe(hodt::solve_polygon_by_name(poly, *rs[i], k, name)))
+                    << name << " k=" << k << " structure #" << i << " (own, rotated, reversed)";
+                ++compared;
+              }
+            }
+          const int lowest = hodt::lowest_order(poly, full);
+          for (const OrderK* r : rs) ASSERT_EQ(lowest, hodt::lowest_order(poly, *r));
+        }
+      }
+  EXPECT_GT(compared, 1000);
+}
+
 // The same structure on 1, 2 and 4 threads, on polygons of 10^4 vertices (the spiky
 // random_simple_polygon needs many rounds across chunks).
 TEST(OrderKPolygonTest, ThreadCountIndependence) {
@@ -377,13 +441,20 @@ TEST(OrderKPolygonTest, LargePolygonSolutions) {
       ASSERT_EQ(a.triangulation.orders, b.triangulation.orders) << name << " k=" << k;
     }
   }
-  // Stored edges and their third points as in the full build (sampled: every 7th edge).
+  // Stored edges and the third points of their inner side as in the full build, none on the
+  // other side (sampled: every 7th edge). The inner side of (a, b), a < b: right of a -> b
+  // (side 1) when a comes first along the counter-clockwise cycle.
+  std::vector<int> pos(poly.size());
+  for (std::size_t i = 0; i < poly.boundary().size(); ++i)
+    pos[static_cast<std::size_t>(poly.boundary()[i])] = static_cast<int>(i);
   for (std::size_t e = 0; e < r.edge_count(); e += 7) {
     const auto [a, b] = r.edge(e);
     const auto fe = full.find_edge(a, b);
     ASSERT_TRUE(fe.has_value());
+    const int inner = pos[static_cast<std::size_t>(a)] < pos[static_cast<std::size_t>(b)] ? 1 : 0;
     for (int side = 0; side < 2; ++side) {
-      const auto w = full.third_points(*fe, side), g = r.third_points(e, side);
+      const auto w = side == inner ? full.third_points(*fe, side) : std::span<const hodt::ThirdPoint>();
+      const auto g = r.third_points(e, side);
       ASSERT_TRUE(std::equal(w.begin(), w.end(), g.begin(), g.end(),
                              [](const hodt::ThirdPoint& p, const hodt::ThirdPoint& q) {
                                return p.c == q.c && p.order == q.order;

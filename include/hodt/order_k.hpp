@@ -67,21 +67,25 @@ class OrderK {
   /// The structure restricted to a simple polygon (what the polygon DPs of Sections 3 and 4
   /// read): only its root edge (boundary.front(), boundary.back()) -- the first chord of the
   /// polygon solvers -- and the diagonals reached from it and from the Delaunay edges that are
-  /// diagonals, through the empty order-<=max_k triangles on their inner sides (a chord's side
-  /// away from the root edge: the triangles (u, v, x) with x strictly between u and v along
-  /// the cycle, the only ones the solvers read), are evaluated and stored; no other
-  /// boundary edge (the solvers never read one). Every stored edge has exactly the third
-  /// points (same list, same order, same orders) and the useful order the full build gives
-  /// it, and every diagonal the polygon solvers look up from that root edge is stored iff the
-  /// full build has it, so solve_polygon and the other polygon solvers give the same answers
-  /// as on the full build (given the polygon with another root edge, they build its own
-  /// structure first). Identical for every thread count. Usually much faster and smaller than
-  /// the full build (pairs outside the polygon are never evaluated).
-  /// In the result restricted() is true; useful_order(e) is still the edge's useful order in
-  /// the vertex set (computed with its third points), but crossings are not: is_fixed() is
-  /// always false and useful_edges(), fixed_edges(), useful_triangles() throw InputError.
-  /// triangles(k), find_edge, third_points, triangle_order, edge_count, delaunay() work over
-  /// the stored edges (a triangle is listed when at least one of its sides is stored).
+  /// diagonals, through the empty order-<=max_k triangles on their inner sides, are evaluated;
+  /// no other boundary edge (the solvers never read one). A chord's inner side is its side
+  /// away from the root edge (the sub-polygon between its ends; the whole polygon for the root
+  /// edge), the only side the solvers read: a triangle (u, v, x) there leads on to (u, x) and
+  /// (v, x) when x lies strictly between u and v along the cycle. A chord is stored when its
+  /// inner side has an empty order-<=max_k triangle, with exactly the third points of that side
+  /// the full build gives it (same list, same order, same orders) and none on the other side;
+  /// so every diagonal the polygon solvers look up from that root edge is stored iff the full
+  /// build has a triangle there, and solve_polygon and the other polygon solvers give the same
+  /// answers as on the full build (given the polygon with another root edge, they build its
+  /// own structure first, on every call and on one thread: pass the Domain's boundary(), or
+  /// its reverse, as polygon_order_k does). Identical for every thread count. Much faster and smaller than the
+  /// full build (pairs outside the polygon are never evaluated, and a chord's other side only
+  /// as far as the counts of its inner side need).
+  /// In the result restricted() is true; useful orders and crossings are not computed:
+  /// useful_order(), useful_edges(), fixed_edges(), useful_triangles() throw InputError and
+  /// is_fixed() is always false. triangles(k), find_edge, third_points, triangle_order,
+  /// edge_count, delaunay() work over the stored edges and sides (a triangle is listed when it
+  /// is on the inner side of a stored chord).
   /// \param points as for the full build
   /// \param boundary the polygon's vertices (indices into points) in order, either
   ///        orientation, each at most once; its consecutive pairs are the boundary edges, its
@@ -104,7 +108,7 @@ class OrderK {
   OrderK& operator=(OrderK&&) noexcept;
 
   int max_k() const noexcept;
-  /// True when built by for_polygon (only a polygon's edges and diagonals).
+  /// True when built by for_polygon (only a polygon's root edge and diagonals).
   bool restricted() const noexcept;
   /// The boundary cycle a restricted() structure was built for (empty otherwise): the
   /// polygon solvers refuse another polygon (its diagonals were never tested).
