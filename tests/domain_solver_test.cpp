@@ -3,6 +3,7 @@
 // every point a vertex, every order <= k, the value recomputed from the triangles, never worse
 // for a larger k, the same for any thread count; integer grids (cocircular, collinear) too.
 #include <gtest/gtest.h>
+#include <tbb/info.h>
 
 #include <algorithm>
 #include <array>
@@ -100,6 +101,9 @@ TEST(DomainSolver, ThreadCountDoesNotChangeTheResult) {
 // Large enough that the parallel steps (the partition's unions and lists in blocks, the join,
 // the joined value) split the work; a grid subset has cocircular cells and collinear rows.
 TEST(DomainSolver, ThreadCountDoesNotChangeTheResultOnLargerInputs) {
+  // The solver clamps its threads to what the process may use: on one CPU both runs would
+  // be one thread.
+  if (tbb::info::default_concurrency() < 2) GTEST_SKIP() << "one CPU: nothing to compare";
   for (const auto& pts : {hodt::random_points(40000, 6), grid_subset(20000, 200, 3)}) {
     const hodt::Domain d = hodt::Domain::point_set(pts);
     const hodt::OrderK ok(d.points(), 2, 2);

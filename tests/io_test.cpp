@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -504,7 +505,19 @@ TEST(IoLarge, PiecesParseLikeOneText) {
   const Domain d = parse(text("x,y,z\n"), InputFormat::Xyz);
   ASSERT_EQ(d.size(), lines.size());
   ASSERT_TRUE(d.has_z());
-  EXPECT_EQ(d.points()[123456].x, std::stod(lines[123456]));  // not a note's line
+  // Every point and elevation as written (%.17g round-trips; z as strtod reads "%.3f").
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& l = lines[i];
+    const std::size_t at = l.find_last_of('\n', l.size() - 3);  // after a note's two lines
+    const char* c = l.c_str() + (at == std::string::npos ? 0 : at + 1);
+    char* end = nullptr;
+    const double x = std::strtod(c, &end);
+    const double y = std::strtod(end + 1, &end);
+    const double z = std::strtod(end + 1, &end);
+    ASSERT_EQ(d.points()[i].x, x) << "point " << i;
+    ASSERT_EQ(d.points()[i].y, y) << "point " << i;
+    ASSERT_EQ(d.z()[i], z) << "point " << i;
+  }
   const InputError bad = parse_error(text("x,y,z\n", 300001, "1,oops,2\n"), InputFormat::Xyz);
   EXPECT_EQ(bad.line(), line_of(300001));
   EXPECT_EQ(bad.description(), "expected a number for the y coordinate, found 'oops'");
@@ -517,6 +530,17 @@ TEST(IoLarge, PiecesParseLikeOneText) {
   // A header after more than a piece of comments is still the first content line.
   const Domain late = parse(std::string(5'000'000, '#') + "\nx y z\n" + text(""), InputFormat::Xyz);
   EXPECT_EQ(late.size(), lines.size());
+  // A whole-file error names the last line, in pieces as in one pass (a first piece with no
+  // content leaves the text to the sequential pass: one line more).
+  std::string col = "x,y,z\n";
+  for (int i = 0; i < 700000; ++i) col += std::to_string(i) + "," + std::to_string(2 * i) + ",1\n";
+  ASSERT_GT(col.size(), std::size_t{9} << 20);  // more than two pieces
+  const InputError ce = parse_error(col, InputFormat::Xyz);
+  EXPECT_EQ(ce.line(), 700001);
+  EXPECT_EQ(ce.description(), "all 700000 points are collinear");
+  const InputError cs = parse_error(std::string(5'000'000, '#') + "\n" + col, InputFormat::Xyz);
+  EXPECT_EQ(cs.line(), 700002);
+  EXPECT_EQ(cs.description(), ce.description());
 }
 
 }  // namespace
