@@ -72,9 +72,10 @@ int main(int argc, char** argv) {
         const hodt::OrderK ok = restricted ? hodt::polygon_order_k(poly, k, threads)
                                            : hodt::OrderK(poly.points(), k, threads);
         (void)hodt::solve_polygon(poly, ok, k, m);
-        ts.push_back(threads == 1 ? seconds_since(t)
-                                  : std::chrono::duration<double>(
-                                        std::chrono::steady_clock::now() - w0).count());
+        ts.push_back(
+            threads == 1
+                ? seconds_since(t)
+                : std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
         std::fprintf(stderr, "  order-k run %d: %.4f s\n", i + 1, ts.back());
       }
       std::sort(ts.begin(), ts.end());

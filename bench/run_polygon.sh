@@ -14,4 +14,5 @@ done
 echo
 echo "| n | k | order-k run s | unrestricted DP s | speed-up | order-k value | unrestricted value |"
 echo "|---|---|---|---|---|---|---|"
-for n in 1000 2000; do "$bin" --klincsek "$n" 3 1; done
+# The order-k run is about 10 ms: the median of 9 runs in the process (HODT_BENCH_REPEAT).
+for n in 1000 2000; do HODT_BENCH_REPEAT=${HODT_BENCH_REPEAT:-9} "$bin" --klincsek "$n" 3 1 2>/dev/null; done

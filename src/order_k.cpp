@@ -337,8 +337,8 @@ struct OrderK::Impl {
         if (third[i].c == xi) return true;
       return false;
     };
-    if (c > f) return !lists(f, c, t);              // e = (p, r)
-    return !lists(c, f, t) && !lists(c, t, f);      // e = (q, r)
+    if (c > f) return !lists(f, c, t);          // e = (p, r)
+    return !lists(c, f, t) && !lists(c, t, f);  // e = (q, r)
   }
   // Empty triangles of order <= K, each once (at the side that reports it).
   std::size_t count_triangles() const;
@@ -1164,7 +1164,8 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
     r.right_end = pair_third.size();
     if (I.restricted) {
       // Restricted build: the sides (a, x) and (b, x) of every empty order-<=K triangle
-      // (a, b, x), for any point (earlier ones too); the receiver tests them (offer).
+      // (a, b, x) inside the chord's sub-polygon, for any point (earlier ones too); the
+      // receiver tests them (offer).
       for (int x : tri_w_) {
         if (!I.inner_third(a, b, x)) continue;
         if (x > a)
@@ -1864,35 +1865,35 @@ void OrderK::Impl::build_parallel(int K, unsigned threads, int chunks) {
 // Restricted build for a simple polygon (OrderK::for_polygon).
 //
 // What is evaluated. The polygon solvers (Equation (1) and the DPs of Section 4, all through
-// build_chord_graph) start at the root edge (p_0, p_{n-1}) of the polygon's boundary and read,
-// for each chord they reach, the empty order-<=k triangles on its inner side; of such a
-// triangle (p_s, p_q, p_t) they look up the sides that are not boundary edges (diagonals, the
-// chords they read next), and use the triangle only when both are stored. They never look up
-// a boundary edge but the root. The restricted build evaluates the closure of that rule: the
-// seeds are the root edge and the Delaunay edges of the points that are diagonals (any
-// diagonals would do; these make the closure grow from everywhere at once, so that the sweeps
-// below rarely meet a pair for a point already swept); evaluating a pair (a, b) gives its
-// empty order-<=K triangles (a, b, x) on its inner side (the side away from the root edge,
-// Impl::inner_side: the only side a solver reads), exactly as the full build (the same
-// Evaluator: same third points, orders and sweep order; the other side is searched only as
-// far as their counts need, see search_pencil), and each with x strictly between a and b
-// along the cycle (Impl::inner_third; the others are outside the polygon) makes (a, x) and
-// (b, x) candidate pairs, kept when the segment is the root edge or a diagonal (the caller's
-// exact test). A pair is stored when it has such a triangle. So every chord a solver reads from this root is in the closure (by induction from the
-// root: each is a side of a triangle found on the chord before), stored with the full build's
-// third points of its inner side, and every diagonal it looks up on the way is stored iff the
-// full build's structure has a triangle on its inner side (else the solver cannot use it); the solvers' chord graph is the same as on the full build, and so are
-// their answers. A solver given the polygon with another root edge (the cycle rotated)
-// rebuilds the structure for it (build_chord_graph). Pairs outside the polygon, boundary
-// edges other than the root (a quarter of the polygon pairs at k = 3, read by no solver) and
-// diagonals met only from the far side of a chord are never evaluated.
-// The pencils are evaluated by the graph search (search_pencil) alone: a polygon point has
-// about two pairs, too few to pay for gathering its neighbourhood (evaluate_local), measured
-// 12.9 -> 11.2 ms per build at n = 2000, k = 3. The closure is the least set closed under the rule, so it does not depend
-// on the order in which pairs are taken: each pair of it is evaluated exactly once (by the one
-// task owning its smaller point in that round, which skips the partners evaluated before), and
-// the results are merged sorted by (a, b), so the structure is identical for every processing
-// order and thread count.
+// build_chord_graph) start at the root edge (p_0, p_{n-1}) of the polygon's boundary and read, for
+// each chord they reach, the empty order-<=k triangles on its inner side; of such a triangle (p_s,
+// p_q, p_t) they look up the sides that are not boundary edges (diagonals, the chords they read
+// next), and use the triangle only when both are stored. They never look up a boundary edge but the
+// root. The restricted build evaluates the closure of that rule: the seeds are the root edge and
+// the Delaunay edges of the points that are diagonals (any diagonals would do; these make the
+// closure grow from everywhere at once, so that the sweeps below rarely meet a pair for a point
+// already swept); evaluating a pair (a, b) gives its empty order-<=K triangles (a, b, x) on its
+// inner side (the side away from the root edge, Impl::inner_side: the only side a solver reads),
+// exactly as the full build (the same Evaluator: same third points, orders and sweep order; the
+// other side is searched only as far as their counts need, see search_pencil), and each with x
+// strictly between a and b along the cycle (Impl::inner_third; the others are outside the polygon)
+// makes (a, x) and (b, x) candidate pairs, kept when the segment is the root edge or a diagonal
+// (the caller's exact test). A pair is stored when it has such a triangle. So every chord a solver
+// reads from this root is in the closure (by induction from the root: each is a side of a triangle
+// found on the chord before), stored with the full build's third points of its inner side, and
+// every diagonal it looks up on the way is stored iff the full build's structure has a triangle on
+// its inner side (else the solver cannot use it); the solvers' chord graph is the same as on the
+// full build, and so are their answers. A solver given the polygon with another root edge (the
+// cycle rotated) rebuilds the structure for it (build_chord_graph). Pairs outside the polygon,
+// boundary edges other than the root (a quarter of the polygon pairs at k = 3, read by no solver)
+// and diagonals met only from the far side of a chord are never evaluated. The pencils are
+// evaluated by the graph search (search_pencil) alone: a polygon point has about two pairs, too few
+// to pay for gathering its neighbourhood (evaluate_local), measured 12.9 -> 11.2 ms per build
+// at n = 2000, k = 3. The closure is the least set closed under the rule, so it does not depend on
+// the order in which pairs are taken: each pair of it is evaluated exactly once (by the one task
+// owning its smaller point in that round, which skips the partners evaluated before), and the
+// results are merged sorted by (a, b), so the structure is identical for every processing order and
+// thread count.
 //
 // Worklist. Unlike the full build (where a point's pairs are all met from its Delaunay edges by
 // the time it is processed, see run_chunk), a pair may be discovered for a point already
@@ -2347,8 +2348,8 @@ namespace {
 [[noreturn]] void restricted_error(const char* what) {
   throw InputError(std::string("OrderK::") + what +
                    ": the structure was built for a polygon (OrderK::for_polygon / "
-                   "polygon_order_k), which holds only its root edge and diagonals, with the triangles on "
-                   "their inner sides; build the full structure");
+                   "polygon_order_k), which holds only its root edge and diagonals, with the "
+                   "triangles on their inner sides; build the full structure");
 }
 }  // namespace
 OrderK::~OrderK() = default;

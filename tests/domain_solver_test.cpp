@@ -13,13 +13,12 @@
 #include <set>
 #include <vector>
 
-#include "hodt/error.hpp"
-#include "hodt/predicates.hpp"
-
 #include "hodt/domain.hpp"
+#include "hodt/error.hpp"
 #include "hodt/generate.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
+#include "hodt/predicates.hpp"
 #include "hodt/solve_domain.hpp"
 #include "hodt/triangulation.hpp"
 

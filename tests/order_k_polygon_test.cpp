@@ -20,9 +20,9 @@
 #include "hodt/error.hpp"
 #include "hodt/generate.hpp"
 #include "hodt/measure.hpp"
+#include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/predicates.hpp"
-#include "hodt/nondecomposable.hpp"
 #include "hodt/solve.hpp"
 #include "hodt/solve_domain.hpp"
 #include "test_util.hpp"
@@ -133,7 +133,8 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
   // The inner side of a chord (u, v) as the solvers read it: x strictly between u and v along
   // the cycle (the sub-polygon away from the root edge; the whole polygon for the root edge).
   std::vector<int> pos(poly.size(), -1);
-  for (std::size_t i = 0; i < bnd.size(); ++i) pos[static_cast<std::size_t>(bnd[i])] = static_cast<int>(i);
+  for (std::size_t i = 0; i < bnd.size(); ++i)
+    pos[static_cast<std::size_t>(bnd[i])] = static_cast<int>(i);
   const auto inner = [&pos](int u, int v, int x) {
     const int pu = pos[static_cast<std::size_t>(u)], pv = pos[static_cast<std::size_t>(v)];
     const int px = pos[static_cast<std::size_t>(x)];
@@ -229,7 +230,8 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
     for (const auto& [u, v] : sides) {
       if (!seg.diagonal(u, v)) continue;
       const auto fe = full.find_edge(u, v);
-      const bool usable = fe && !full.third_points(*fe, inner_side(std::min(u, v), std::max(u, v))).empty();
+      const bool usable =
+          fe && !full.third_points(*fe, inner_side(std::min(u, v), std::max(u, v))).empty();
       ASSERT_EQ(usable, r.find_edge(u, v).has_value()) << "side " << u << "-" << v;
     }
   }
@@ -390,7 +392,8 @@ TEST(OrderKPolygonTest, EverySolverAndRootAgreeWithTheFullBuild) {
               const std::string want =
                   hodt::test::describe(hodt::solve_polygon_by_name(poly, full, k, name));
               for (int i = 0; i < 3; ++i) {
-                ASSERT_EQ(want, hodt::test::describe(hodt::solve_polygon_by_name(poly, *rs[i], k, name)))
+                ASSERT_EQ(want,
+                          hodt::test::describe(hodt::solve_polygon_by_name(poly, *rs[i], k, name)))
                     << name << " k=" << k << " structure #" << i << " (own, rotated, reversed)";
                 ++compared;
               }
@@ -453,7 +456,8 @@ TEST(OrderKPolygonTest, LargePolygonSolutions) {
     ASSERT_TRUE(fe.has_value());
     const int inner = pos[static_cast<std::size_t>(a)] < pos[static_cast<std::size_t>(b)] ? 1 : 0;
     for (int side = 0; side < 2; ++side) {
-      const auto w = side == inner ? full.third_points(*fe, side) : std::span<const hodt::ThirdPoint>();
+      const auto w =
+          side == inner ? full.third_points(*fe, side) : std::span<const hodt::ThirdPoint>();
       const auto g = r.third_points(e, side);
       ASSERT_TRUE(std::equal(w.begin(), w.end(), g.begin(), g.end(),
                              [](const hodt::ThirdPoint& p, const hodt::ThirdPoint& q) {

@@ -78,9 +78,9 @@ class OrderK {
   /// build has a triangle there, and solve_polygon and the other polygon solvers give the same
   /// answers as on the full build (given the polygon with another root edge, they build its
   /// own structure first, on every call and on one thread: pass the Domain's boundary(), or
-  /// its reverse, as polygon_order_k does). Identical for every thread count. Much faster and smaller than the
-  /// full build (pairs outside the polygon are never evaluated, and a chord's other side only
-  /// as far as the counts of its inner side need).
+  /// its reverse, as polygon_order_k does). Identical for every thread count. Much faster and
+  /// smaller than the full build (pairs outside the polygon are never evaluated, and a chord's
+  /// other side only as far as the counts of its inner side need).
   /// In the result restricted() is true; useful orders and crossings are not computed:
   /// useful_order(), useful_edges(), fixed_edges(), useful_triangles() throw InputError and
   /// is_fixed() is always false. triangles(k), find_edge, third_points, triangle_order,
