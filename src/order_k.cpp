@@ -1224,16 +1224,12 @@ class Blocks {
     take(&v, 1);
     return v;
   }
-  // Copies the next `count` unread elements to `out`.
+  // Copies the next `count` unread elements to `out`; the blocks read to their end go.
   void take(T* out, std::size_t count) {
-    while (count > 0) {
-      const std::size_t b = read_ / kPer, i = read_ % kPer, m = std::min(count, kPer - i);
-      std::memcpy(out, blocks_[b] + i, m * sizeof(T));
-      out += m;
-      count -= m;
-      read_ += m;
-      if (read_ % kPer == 0) unmap(b);
-    }
+    copy(read_, out, count);
+    const std::size_t end = read_ + count;
+    for (std::size_t b = read_ / kPer; b < end / kPer; ++b) unmap(b);
+    read_ = end;
   }
   void release() {
     for (std::size_t b = 0; b < blocks_.size(); ++b) unmap(b);
