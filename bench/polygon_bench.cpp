@@ -63,41 +63,21 @@ int main(int argc, char** argv) {
   const bool labelled = which == "both";
   const char* repeat_env = std::getenv("HODT_BENCH_REPEAT");
   const int repeat = klincsek && repeat_env ? std::max(1, std::atoi(repeat_env)) : 1;
+  const auto build = [&](bool restricted) {
+    return restricted ? hodt::polygon_order_k(poly, k, threads)
+                      : hodt::OrderK(poly.points(), k, threads);
+  };
+  // CPU seconds since `c` on one thread, elapsed seconds since `w` on several.
+  const auto since = [&](std::clock_t c, std::chrono::steady_clock::time_point w) {
+    return threads == 1
+               ? seconds_since(c)
+               : std::chrono::duration<double>(std::chrono::steady_clock::now() - w).count();
+  };
   const auto run = [&](bool restricted) {
-    if (repeat > 1) {  // the order-k run alone, repeat times: its median, then one row below
-      std::vector<double> ts;
-      for (int i = 0; i < repeat; ++i) {
-        const std::clock_t t = std::clock();
-        const auto w0 = std::chrono::steady_clock::now();
-        const hodt::OrderK ok = restricted ? hodt::polygon_order_k(poly, k, threads)
-                                           : hodt::OrderK(poly.points(), k, threads);
-        (void)hodt::solve_polygon(poly, ok, k, m);
-        ts.push_back(
-            threads == 1
-                ? seconds_since(t)
-                : std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
-        std::fprintf(stderr, "  order-k run %d: %.4f s\n", i + 1, ts.back());
-      }
-      std::sort(ts.begin(), ts.end());
-      const double med = ts[ts.size() / 2];
-      std::clock_t t = std::clock();
-      const hodt::SolveResult u = hodt::solve_polygon_unrestricted(poly, m);
-      const double tu = seconds_since(t);
-      const hodt::OrderK ok = restricted ? hodt::polygon_order_k(poly, k, threads)
-                                         : hodt::OrderK(poly.points(), k, threads);
-      const hodt::SolveResult r = hodt::solve_polygon(poly, ok, k, m);
-      std::printf("| %zu | %d | %.4f | %.3f | %.0f | %.6g | %.6g |%s median of %d\n", n, k, med, tu,
-                  tu / med, r.found ? r.value : -1.0, u.value,
-                  labelled ? (restricted ? " restricted" : " full") : "", repeat);
-      return;
-    }
     std::clock_t t = std::clock();
     const auto w0 = std::chrono::steady_clock::now();
-    const hodt::OrderK ok = restricted ? hodt::polygon_order_k(poly, k, threads)
-                                       : hodt::OrderK(poly.points(), k, threads);
-    const double tk =
-        threads == 1 ? seconds_since(t)
-                     : std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    const hodt::OrderK ok = build(restricted);
+    const double tk = since(t, w0);
     t = std::clock();
     const hodt::SolveResult r = hodt::solve_polygon(poly, ok, k, m);
     const double tdp = seconds_since(t);
@@ -114,12 +94,28 @@ int main(int argc, char** argv) {
                      double(ok.stats().bytes) / 1048576.0, ok.stats().rounds);
       return;
     }
+    double tr = tk + tdp;  // the order-k run
+    if (repeat > 1) {      // its median over `repeat` runs, this one the first
+      std::vector<double> ts{tr};
+      std::fprintf(stderr, "  order-k run 1: %.4f s\n", tr);
+      for (int i = 1; i < repeat; ++i) {
+        const std::clock_t c = std::clock();
+        const auto w = std::chrono::steady_clock::now();
+        const hodt::OrderK again = build(restricted);
+        (void)hodt::solve_polygon(poly, again, k, m);
+        ts.push_back(since(c, w));
+        std::fprintf(stderr, "  order-k run %d: %.4f s\n", i + 1, ts.back());
+      }
+      std::sort(ts.begin(), ts.end());
+      tr = ts[ts.size() / 2];
+    }
     t = std::clock();
     const hodt::SolveResult u = hodt::solve_polygon_unrestricted(poly, m);
     const double tu = seconds_since(t);
-    std::printf("| %zu | %d | %.4f | %.3f | %.0f | %.6g | %.6g |%s\n", n, k, tk + tdp, tu,
-                tu / (tk + tdp), r.found ? r.value : -1.0, u.value,
-                labelled ? (restricted ? " restricted" : " full") : "");
+    std::printf("| %zu | %d | %.4f | %.3f | %.0f | %.6g | %.6g |%s%s\n", n, k, tr, tu, tu / tr,
+                r.found ? r.value : -1.0, u.value,
+                labelled ? (restricted ? " restricted" : " full") : "",
+                repeat > 1 ? (" median of " + std::to_string(repeat)).c_str() : "");
   };
   if (which != "full") run(true);
   if (which != "restricted") run(false);
