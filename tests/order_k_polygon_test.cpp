@@ -90,6 +90,19 @@ class BruteSegments {
     return !(left_on(a, b, next) && left_on(b, a, prev));
   }
   bool inside(int a, int b) const { return boundary_edge(a, b) || diagonal(a, b); }
+  // The inner side of a chord (u, v) as the solvers read it: the sub-polygon between u and v
+  // along the cycle (away from the root edge; the whole polygon for the root edge). x is on it
+  // when strictly between u and v; inner_side is its side as third_points numbers them for
+  // the edge (u, v), u < v (0: left of u -> v): the sub-polygon p_s, ..., p_t (s < t) turns
+  // like the cycle, so it lies right of p_s -> p_t on a counter-clockwise cycle.
+  bool between(int u, int v, int x) const {
+    const int pu = pos_[static_cast<std::size_t>(u)], pv = pos_[static_cast<std::size_t>(v)];
+    const int px = pos_[static_cast<std::size_t>(x)];
+    return std::min(pu, pv) < px && px < std::max(pu, pv);
+  }
+  int inner_side(int u, int v) const {
+    return (pos_[static_cast<std::size_t>(u)] < pos_[static_cast<std::size_t>(v)]) == ccw_ ? 1 : 0;
+  }
 
  private:
   const Point2& P(int v) const { return pts_[static_cast<std::size_t>(v)]; }
@@ -129,22 +142,8 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
   ASSERT_EQ(full.size(), r.size());
   ASSERT_LE(r.edge_count(), full.edge_count());
   const std::vector<int>& bnd = poly.boundary();
-  const std::array<int, 2> root{std::min(bnd.front(), bnd.back()), std::max(bnd.front(), bnd.back())};
-  // The inner side of a chord (u, v) as the solvers read it: x strictly between u and v along
-  // the cycle (the sub-polygon away from the root edge; the whole polygon for the root edge).
-  std::vector<int> pos(poly.size(), -1);
-  for (std::size_t i = 0; i < bnd.size(); ++i)
-    pos[static_cast<std::size_t>(bnd[i])] = static_cast<int>(i);
-  const auto inner = [&pos](int u, int v, int x) {
-    const int pu = pos[static_cast<std::size_t>(u)], pv = pos[static_cast<std::size_t>(v)];
-    const int px = pos[static_cast<std::size_t>(x)];
-    return std::min(pu, pv) < px && px < std::max(pu, pv);
-  };
-  // Its side as third_points numbers them for the edge (u, v), u < v (0: left of u -> v): the
-  // sub-polygon p_s, ..., p_t (s < t) of the counter-clockwise cycle lies right of p_s -> p_t.
-  const auto inner_side = [&pos](int u, int v) {
-    return pos[static_cast<std::size_t>(u)] < pos[static_cast<std::size_t>(v)] ? 1 : 0;
-  };
+  const std::array<int, 2> root{std::min(bnd.front(), bnd.back()),
+                                std::max(bnd.front(), bnd.back())};
   // Stored edges: the root edge or diagonals, and the third points of their inner side as in
   // the full build (at least one); none on the other side.
   for (std::size_t e = 0; e < r.edge_count(); ++e) {
@@ -157,10 +156,10 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
     ASSERT_TRUE(fe.has_value()) << "edge " << a << "-" << b << " not in the full build";
     hodt::test::input_error([&] { (void)r.useful_order(e); });
     ASSERT_FALSE(r.is_fixed(e, r.max_k()));
-    ASSERT_FALSE(r.third_points(e, inner_side(a, b)).empty()) << a << "-" << b;
+    ASSERT_FALSE(r.third_points(e, seg.inner_side(a, b)).empty()) << a << "-" << b;
     for (int side = 0; side < 2; ++side) {
-      const auto w = side == inner_side(a, b) ? full.third_points(*fe, side)
-                                              : std::span<const hodt::ThirdPoint>();
+      const auto w = side == seg.inner_side(a, b) ? full.third_points(*fe, side)
+                                                  : std::span<const hodt::ThirdPoint>();
       const auto g = r.third_points(e, side);
       ASSERT_EQ(w.size(), g.size()) << a << "-" << b << " side " << side;
       for (std::size_t i = 0; i < w.size(); ++i) {
@@ -192,10 +191,10 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
       const auto [a, b] = todo.back();
       todo.pop_back();
       const auto fe = full.find_edge(a, b);
-      if (!fe || full.third_points(*fe, inner_side(a, b)).empty()) continue;
+      if (!fe || full.third_points(*fe, seg.inner_side(a, b)).empty()) continue;
       want.insert({a, b});
-      for (const auto& tp : full.third_points(*fe, inner_side(a, b))) {
-        if (!inner(a, b, tp.c)) continue;
+      for (const auto& tp : full.third_points(*fe, seg.inner_side(a, b))) {
+        if (!seg.between(a, b, tp.c)) continue;
         offer(a, tp.c);
         offer(b, tp.c);
       }
@@ -223,7 +222,7 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
     bool any = false;
     for (int i = 0; i < 3; ++i)
       any = any || (r.find_edge(sides[i][0], sides[i][1]).has_value() &&
-                    inner(sides[i][0], sides[i][1], third[i]));
+                    seg.between(sides[i][0], sides[i][1], third[i]));
     if (!any) continue;
     ASSERT_TRUE(rset.count(t)) << "triangle " << t.a << "," << t.b << "," << t.c << " (order "
                                << t.order << ") missing from the restricted build";
@@ -231,7 +230,7 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
       if (!seg.diagonal(u, v)) continue;
       const auto fe = full.find_edge(u, v);
       const bool usable =
-          fe && !full.third_points(*fe, inner_side(std::min(u, v), std::max(u, v))).empty();
+          fe && !full.third_points(*fe, seg.inner_side(std::min(u, v), std::max(u, v))).empty();
       ASSERT_EQ(usable, r.find_edge(u, v).has_value()) << "side " << u << "-" << v;
     }
   }
@@ -445,16 +444,13 @@ TEST(OrderKPolygonTest, LargePolygonSolutions) {
     }
   }
   // Stored edges and the third points of their inner side as in the full build, none on the
-  // other side (sampled: every 7th edge). The inner side of (a, b), a < b: right of a -> b
-  // (side 1) when a comes first along the counter-clockwise cycle.
-  std::vector<int> pos(poly.size());
-  for (std::size_t i = 0; i < poly.boundary().size(); ++i)
-    pos[static_cast<std::size_t>(poly.boundary()[i])] = static_cast<int>(i);
+  // other side (sampled: every 7th edge).
+  const BruteSegments seg(poly.points(), poly.boundary());
   for (std::size_t e = 0; e < r.edge_count(); e += 7) {
     const auto [a, b] = r.edge(e);
     const auto fe = full.find_edge(a, b);
     ASSERT_TRUE(fe.has_value());
-    const int inner = pos[static_cast<std::size_t>(a)] < pos[static_cast<std::size_t>(b)] ? 1 : 0;
+    const int inner = seg.inner_side(a, b);
     for (int side = 0; side < 2; ++side) {
       const auto w =
           side == inner ? full.third_points(*fe, side) : std::span<const hodt::ThirdPoint>();
