@@ -122,6 +122,13 @@ struct PencilPoint {
 };
 
 inline double abs_(double v) { return std::fabs(v); }
+// The floating-point filters bound the rounding error of products relative to their size;
+// a product that underflows (subnormal or zero) has an absolute error of up to 2^-1075 instead.
+// Every filter adds this much to its bound, far above those errors and far below any nonzero
+// product of normal-scale coordinates (the build scales the points to unit size by a power of
+// two when that is exact: see Impl::build), so that only such products go to the exact
+// predicates.
+constexpr double kUnderflow = 1e-300;
 
 class Evaluator;  // evaluates the pencils of one point after another (below)
 
@@ -204,6 +211,24 @@ void hilbert_recurse(HilbertItem* m0, HilbertItem* m4) {
 void hilbert_sort(std::vector<HilbertItem>& items) {
   CGAL::cpp98::random_shuffle(items.begin(), items.end());  // CGAL::hilbert_sort's first step
   hilbert_recurse<0, false, false>(items.data(), items.data() + items.size());
+}
+
+// A power of two that brings the largest coordinate to [1, 2), or 1 when that would not be
+// exact for every coordinate (one would become subnormal). Orientation and circle tests are
+// invariant under such a scaling, so the build decides everything on the scaled points (P, CP)
+// and gets the same answers; the floating-point filters then meet no underflow or overflow on
+// inputs of extreme scale (1e-160, 1e200), which would send nearly every decision to the exact
+// predicates.
+double unit_scale(const std::vector<Point2>& points) {
+  double m = 0;
+  for (const Point2& p : points) m = std::max({m, std::fabs(p.x), std::fabs(p.y)});
+  if (!(m > 0) || !std::isfinite(m)) return 1.0;
+  const int e = std::clamp(-std::ilogb(m), -1000, 1000);
+  if (e == 0) return 1.0;
+  const double s = std::ldexp(1.0, e), inv = std::ldexp(1.0, -e);
+  for (const Point2& p : points)
+    if ((p.x * s) * inv != p.x || (p.y * s) * inv != p.y) return 1.0;
+  return s;
 }
 
 }  // namespace
@@ -312,7 +337,7 @@ struct OrderK::Impl {
   [[gnu::always_inline]] int orient(int i, int j, int l) const {
     const Point2 &p = P[i], &q = P[j], &r = P[l];
     const double t1 = (q.x - p.x) * (r.y - p.y), t2 = (q.y - p.y) * (r.x - p.x);
-    const double d = t1 - t2, e = 4e-16 * (abs_(t1) + abs_(t2));
+    const double d = t1 - t2, e = 4e-16 * (abs_(t1) + abs_(t2)) + kUnderflow;
     if (d > e) return 1;
     if (d < -e) return -1;
     return orient_exact_cold(i, j, l);
@@ -434,24 +459,28 @@ static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, 
     const double wx = pw.x - pa.x, wy = pw.y - pa.y;
     const double t1 = bx * wy, t2 = by * wx;
     const double D = t1 - t2;
-    const double eD = 6e-16 * (abs_(t1) + abs_(t2));
+    const double eD = 6e-16 * (abs_(t1) + abs_(t2)) + kUnderflow;
     const double aD = abs_(D);
     if (aD > 2 * eD) {
       const double ux = pw.x - pb.x, uy = pw.y - pb.y;
       const double n1 = wx * ux, n2 = wy * uy;
       const double N = n1 + n2;
-      const double eN = 6e-16 * (abs_(n1) + abs_(n2));
+      const double eN = 6e-16 * (abs_(n1) + abs_(n2)) + kUnderflow;
       const double inv = 1.0 / aD;
       const double v = N * inv;
       // |v - exact| <= (eN + |v| eD) / (aD - eD) + rounding, with aD - eD >= aD / 2; doubled.
       const double e = 4 * (eN + abs_(v) * eD) * inv + 1e-15 * abs_(v) + 1e-300;
-      const int s = D > 0 ? 0 : 1;
-      // Once K + 1 points are expanded on this side, their (K + 1)-th smallest s + err only
-      // decreases: a point above it is never expanded.
-      if (S.hi[s].size() >= keep && v - e > S.hi[s][keep - 1]) return;
-      S.heap[s].push_back({v, e, w});
-      std::push_heap(S.heap[s].begin(), S.heap[s].end(), heap_greater);
-      return;
+      // (An infinite one: the products overflowed, at mixed extreme scales that no scaling
+      // brings to unit size, see unit_scale; decided exactly below.)
+      if (e < inf) {
+        const int s = D > 0 ? 0 : 1;
+        // Once K + 1 points are expanded on this side, their (K + 1)-th smallest s + err only
+        // decreases: a point above it is never expanded.
+        if (S.hi[s].size() >= keep && v - e > S.hi[s][keep - 1]) return;
+        S.heap[s].push_back({v, e, w});
+        std::push_heap(S.heap[s].begin(), S.heap[s].end(), heap_greater);
+        return;
+      }
     }
     const int o = I.orient_exact(a, b, w);
     if (o == 0) {
@@ -701,6 +730,7 @@ struct LayerScan {
   constexpr double inf = std::numeric_limits<double>::infinity();
   const V2d vbx = {bx, bx}, vby = {by, by}, vpbx = {pbx, pbx}, vpby = {pby, pby};
   const V2d c6 = {6e-16, 6e-16}, c4 = {4.0, 4.0}, c15 = {1e-15, 1e-15}, c300 = {1e-300, 1e-300};
+  const V2d cuf = {kUnderflow, kUnderflow};
   const V2d one = {1.0, 1.0}, two = {2.0, 2.0}, zero = {0.0, 0.0}, vinf = {inf, inf};
   const V2i vinfi = reinterpret_cast<V2i>(vinf);
   V2d thr0 = {t[0][keep - 1], t[0][keep - 1]}, thr1 = {t[1][keep - 1], t[1][keep - 1]};
@@ -712,19 +742,21 @@ struct LayerScan {
     const V2d wx = load2(X + j), wy = load2(Y + j);
     const V2d t1 = vbx * wy, t2 = vby * wx;
     const V2d D = t1 - t2;
-    const V2d eD = c6 * (vabs(t1) + vabs(t2));
+    const V2d eD = c6 * (vabs(t1) + vabs(t2)) + cuf;
     const V2d aD = vabs(D);
     const V2d ux = load2(PX + j) - vpbx, uy = load2(PY + j) - vpby;
     const V2d n1 = wx * ux, n2 = wy * uy;
     const V2d N = n1 + n2;
-    const V2d eN = c6 * (vabs(n1) + vabs(n2));
+    const V2d eN = c6 * (vabs(n1) + vabs(n2)) + cuf;
     const V2d inv = one / aD;
     const V2d v = N * inv;
     const V2d av = vabs(v);
     const V2d e = c4 * (eN + av * eD) * inv + c15 * av + c300;
     store2(V + j, v);
     store2(E + j, e);
-    const V2i sure = (aD > two * eD) & valid, left = D > zero;
+    // A finite error is needed too: products of far-apart and nearly equal coordinates may
+    // overflow when no scaling brings them to unit size (Impl::build).
+    const V2i sure = (aD > two * eD) & (e < vinf) & valid, left = D > zero;
     const V2i is0 = sure & left, is1 = sure & ~left;
     unsure |= ~sure & valid;
     any0 |= is0;
@@ -809,8 +841,8 @@ static LocalResult evaluate_local(const OrderK::Impl& I, Local& L, int jb, int K
         const double wx = L.X[j], wy = L.Y[j];
         const double t1 = bx * wy, t2 = by * wx;
         const double D = t1 - t2;
-        const double eD = 6e-16 * (abs_(t1) + abs_(t2));
-        if (abs_(D) > 2.0 * eD) continue;
+        const double eD = 6e-16 * (abs_(t1) + abs_(t2)) + kUnderflow;
+        if (abs_(D) > 2.0 * eD && L.e[j] < inf) continue;  // e: as scan_layer stored it
         const int w = L.id[j];
         const int o = I.orient_exact(a, b, w);
         if (o == 0) {
@@ -1568,11 +1600,12 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
     to_internal.resize(n);
     P.resize(n);
     CP.resize(n);
+    const double s = unit_scale(points);
     for (int i = 0; i < n; ++i) {
       to_input[i] = items[i].i;
       to_internal[items[i].i] = i;
-      P[i] = {items[i].x, items[i].y};
-      CP[i] = CPoint(items[i].x, items[i].y);
+      P[i] = {items[i].x * s, items[i].y * s};
+      CP[i] = CPoint(P[i].x, P[i].y);
     }
   }
 

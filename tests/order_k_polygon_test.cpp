@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <set>
 #include <string>
@@ -41,14 +42,16 @@ class BruteSegments {
   BruteSegments(const std::vector<Point2>& pts, const std::vector<int>& cycle)
       : pts_(pts), cyc_(cycle), pos_(pts.size(), -1) {
     for (std::size_t i = 0; i < cycle.size(); ++i) pos_[static_cast<std::size_t>(cycle[i])] = static_cast<int>(i);
-    // Orientation from the signed area (exact enough: only its sign, and the generators'
-    // polygons are far from degenerate in area).
-    double area = 0;
-    for (std::size_t i = 0; i < cycle.size(); ++i) {
-      const Point2 &p = P(cycle[i]), &q = P(cycle[(i + 1) % cycle.size()]);
-      area += p.x * q.y - p.y * q.x;
+    // Orientation: the turn at the lowest (then leftmost) vertex, a strictly convex one, by
+    // the exact predicate (a signed area in doubles vanishes at extreme scales).
+    std::size_t lo = 0;
+    for (std::size_t i = 1; i < cycle.size(); ++i) {
+      const Point2 &p = P(cycle[i]), &q = P(cycle[lo]);
+      if (p.y < q.y || (p.y == q.y && p.x < q.x)) lo = i;
     }
-    ccw_ = area > 0;
+    const std::size_t m = cycle.size();
+    ccw_ = hodt::orientation(P(cycle[(lo + m - 1) % m]), P(cycle[lo]), P(cycle[(lo + 1) % m])) ==
+           Sign::Positive;
   }
   bool boundary_edge(int a, int b) const {
     const int n = static_cast<int>(cyc_.size());
@@ -326,6 +329,25 @@ TEST(OrderKPolygonTest, IntegerGridPolygons) {
                     "random_grid_polygon(" + std::to_string(n) + ", " + std::to_string(g) + ", " +
                         std::to_string(seed) + ")",
                     5);
+      if (HasFatalFailure()) return;
+    }
+}
+
+// Polygons at extreme scales (vertices of size 1e-160 and 1e200: products of coordinate
+// differences underflow or overflow), integer-grid ones among them.
+TEST(OrderKPolygonTest, ExtremeScalePolygons) {
+  const auto scaled = [](std::vector<hodt::Point2> p, int e) {
+    for (auto& q : p) q = {std::ldexp(q.x, e), std::ldexp(q.y, e)};
+    return p;
+  };
+  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    for (const int e : {-530, -1000, 660}) {
+      const std::string at = ", " + std::to_string(seed) + ") scaled by 2^" + std::to_string(e);
+      check_polygon(scaled(hodt::random_simple_polygon(17, seed), e),
+                    "random_simple_polygon(17" + at, 5);
+      if (HasFatalFailure()) return;
+      check_polygon(scaled(hodt::random_grid_polygon(16, 4, seed), e),
+                    "random_grid_polygon(16, 4" + at, 5);
       if (HasFatalFailure()) return;
     }
 }

@@ -588,6 +588,37 @@ TEST(OrderKTest, RandomNearlyCollinear) {
   });
 }
 
+// Coordinates of extreme scale: products of coordinate differences of 1e-160 points are
+// subnormal (their rounding error is absolute, not relative) and those of 1e200 points overflow.
+// The answers must still be the brute force's (exact rationals): regression for point sets
+// scaled by 1e-160, which lost every triangle.
+static std::vector<Point2> scaled(std::vector<Point2> p, int e) {
+  for (auto& q : p) q = {std::ldexp(q.x, e), std::ldexp(q.y, e)};
+  return p;
+}
+TEST(OrderKTest, RandomTinyAndHugeScales) {
+  run(9009, 40, [](Rng& r, int n) { return scaled(uniform_doubles(r, n), -530); });
+  run(9010, 40, [](Rng& r, int n) { return scaled(grid_subset(r, n, 4), -1040); });
+  run(9011, 40, [](Rng& r, int n) { return scaled(uniform_doubles(r, n), 660); });
+  run(9012, 40, [](Rng& r, int n) { return scaled(grid_subset(r, n, 5), 1000); });
+}
+// Mixed scales that no power of two brings to unit size: a cluster of 1e-300 points beside
+// points of size 1 (products of the cluster's differences underflow) and beside points of
+// size 1e300 (their products overflow).
+TEST(OrderKTest, RandomMixedScales) {
+  run(9013, 40, [](Rng& r, int n) {
+    std::vector<Point2> p = scaled(uniform_doubles(r, n - 2), -1000);
+    p.push_back({1.0, 0.5});
+    p.push_back({0.25, 1.0});
+    return p;
+  });
+  run(9014, 40, [](Rng& r, int n) {
+    std::vector<Point2> p = scaled(grid_subset(r, n - 1, 4), -990);
+    p.push_back({std::ldexp(1.0, 995), std::ldexp(3.0, 993)});
+    return p;
+  });
+}
+
 // Orders above 254 (`--k inf` on a few hundred points means K = n - 3): regression for the
 // one-byte order storage that made such builds trip an internal assertion.
 TEST(OrderKTest, LargeMaxK) {
