@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 
@@ -23,20 +24,47 @@ std::array<double, 3> edge_lengths(const TriangleView& t) {
 }
 
 double twice_area(const TriangleView& t) {
-  const Point2 &a = t.p(0), &b = t.p(1), &c = t.p(2);
-  return std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  return std::abs(twice_signed_area(t.p(0), t.p(1), t.p(2)));
 }
 
-/// Interior angle at corner i in degrees (atan2 of cross and dot: accurate near 0 and 180).
+// A power of two 2^e that brings the largest of the values to [1, 2) (1 when all are 0), so
+// that the products below neither overflow nor underflow at extreme coordinate scales (1e200,
+// 1e-160): lengths scale by 2^e, areas by 2^2e, angles and ratios not at all.
+int unit_exponent(std::initializer_list<double> values) {
+  double m = 0;
+  for (double v : values) m = std::max(m, std::abs(v));
+  return m > 0 && std::isfinite(m) ? std::clamp(-std::ilogb(m), -1000, 1000) : 0;
+}
+
+/// Interior angle at corner i in degrees (atan2 of cross and dot: accurate near 0 and 180; the
+/// cross product is the triangle's doubled area, exact where the plain formula cancels).
 double angle_deg(const TriangleView& t, int i) {
   const Point2 &o = t.p(i), &u = t.p((i + 1) % 3), &v = t.p((i + 2) % 3);
   const double ux = u.x - o.x, uy = u.y - o.y, vx = v.x - o.x, vy = v.y - o.y;
-  return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * (180.0 / std::numbers::pi);
+  const int e = unit_exponent({ux, uy, vx, vy});
+  const double cross = std::abs(twice_signed_area(o, u, v, e));
+  const double dot = std::ldexp(ux, e) * std::ldexp(vx, e) + std::ldexp(uy, e) * std::ldexp(vy, e);
+  return std::atan2(cross, dot) * (180.0 / std::numbers::pi);
 }
 
-double circumradius(const TriangleView& t) {
+// The circumradius l0 l1 l2 / (2 * doubled area), computed at unit scale (see unit_exponent),
+// times 2^-e; the radius over the shortest edge is scale-free.
+double circumradius_at_unit(const TriangleView& t, int& e) {
   const auto l = edge_lengths(t);
-  return l[0] * l[1] * l[2] / (2.0 * twice_area(t));
+  e = unit_exponent({l[0], l[1], l[2]});
+  const double a = std::abs(twice_signed_area(t.p(0), t.p(1), t.p(2), e));
+  return std::ldexp(l[0], e) * std::ldexp(l[1], e) * std::ldexp(l[2], e) / (2.0 * a);
+}
+double circumradius(const TriangleView& t) {
+  int e = 0;
+  const double r = circumradius_at_unit(t, e);
+  return std::ldexp(r, -e);
+}
+double radius_edge(const TriangleView& t) {
+  int e = 0;
+  const double r = circumradius_at_unit(t, e);
+  const auto l = edge_lengths(t);
+  return r / std::ldexp(std::min({l[0], l[1], l[2]}), e);
 }
 
 double min_angle(const TriangleView& t) {
@@ -83,11 +111,7 @@ const std::vector<Measure>& builtins() {
                      [](const TriangleView& t) { return 0.5 * twice_area(t); }));
     v.push_back(make("min-max-circumradius", Combine::Max, Sense::Minimize, circumradius));
     v.push_back(make("max-min-circumradius", Combine::Min, Sense::Maximize, circumradius));
-    v.push_back(make("min-max-radius-edge", Combine::Max, Sense::Minimize,
-                     [](const TriangleView& t) {
-                       const auto l = edge_lengths(t);
-                       return circumradius(t) / std::min({l[0], l[1], l[2]});
-                     }));
+    v.push_back(make("min-max-radius-edge", Combine::Max, Sense::Minimize, radius_edge));
     v.push_back(make(
         "min-max-order", Combine::Max, Sense::Minimize,
         [](const TriangleView& t) { return static_cast<double>(t.order); }, true));

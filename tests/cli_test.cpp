@@ -230,6 +230,32 @@ std::vector<std::array<int, 2>> pairs(const json& edges) {
   return v;
 }
 
+// The same four points at unit scale, times 1e-160 (products of coordinate differences are
+// subnormal) and times 1e200 (they overflow): the same edges, triangles and orders, the same
+// optimal triangulation, and angles that do not depend on the scale.
+TEST_F(Cli, ExtremeScalesGiveTheUnitScaleAnswers) {
+  const std::string unit = quote(data("cli-scale-unit.xyz"));
+  for (const char* name : {"cli-scale-tiny.xyz", "cli-scale-huge.xyz"}) {
+    SCOPED_TRACE(name);
+    const std::string f = quote(data(name));
+    for (const char* k : {"0", "1"}) {
+      EXPECT_EQ(run_json("edges " + f + " --k " + k + " --fixed").dump(),
+                run_json("edges " + unit + " --k " + k + " --fixed").dump());
+      EXPECT_EQ(run_json("triangles " + f + " --k " + k).dump(),
+                run_json("triangles " + unit + " --k " + k).dump());
+    }
+    EXPECT_EQ(run_json("triangles " + f + " --k 1")["triangles"].size(), 4u);
+    for (const char* m : {"min-weight", "max-min-angle", "min-max-radius-edge"}) {
+      const json a = run_json("triangulate " + f + " --k 1 --measure " + m);
+      const json b = run_json("triangulate " + unit + " --k 1 --measure " + m);
+      EXPECT_EQ(a["triangles"], b["triangles"]) << m;
+      EXPECT_EQ(a["orders"], b["orders"]) << m;
+      if (std::string(m) != "min-weight")
+        EXPECT_NEAR(a["value"].get<double>(), b["value"].get<double>(), 1e-12) << m;
+    }
+  }
+}
+
 TEST_F(Cli, EdgesOfTheKite) {
   const std::string kite = quote(data("cli-kite.xyz"));
   // k = 0: the Delaunay edges (edge 0-1 has the empty triangles (0,1,2) and (0,1,3)... of

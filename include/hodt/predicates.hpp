@@ -27,4 +27,12 @@ Sign in_circle(const Point2& a, const Point2& b, const Point2& c, const Point2& 
 /// True when p lies on the closed segment [a, b] (a != b). Exact.
 bool on_segment(const Point2& a, const Point2& b, const Point2& p);
 
+/// Twice the signed area of (a, b, c) (positive when counter-clockwise) times 2^(2 e): the
+/// exact value, rounded toward zero to a double (+-infinity above the largest double). The plain
+/// floating-point formula is used where its error bound allows a relative error of at most
+/// 2^-40; nearly collinear corners (where it loses every digit) and extreme scales (where its
+/// products underflow or overflow) get the exact value. A scale 2^e (|e| <= 1000) that brings
+/// the coordinate differences near 1 keeps the result representable at any input scale.
+double twice_signed_area(const Point2& a, const Point2& b, const Point2& c, int e = 0);
+
 }  // namespace hodt

@@ -53,8 +53,9 @@ namespace {
 
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 
+// Exact where the plain formula cancels (nearly collinear corners) or under- or overflows.
 double twice_area(const Point2& a, const Point2& b, const Point2& c) {
-  return std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  return std::abs(twice_signed_area(a, b, c));
 }
 
 PairMeasure make_pair(const char* name, Combine c, Sense s, bool needs_z, double none,
