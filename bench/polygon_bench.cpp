@@ -94,21 +94,35 @@ int main(int argc, char** argv) {
                      double(ok.stats().bytes) / 1048576.0, ok.stats().rounds);
       return;
     }
-    double tr = tk + tdp;  // the order-k run
-    if (repeat > 1) {      // its median over `repeat` runs, this one the first
-      std::vector<double> ts{tr};
-      std::fprintf(stderr, "  order-k run 1: %.4f s\n", tr);
-      for (int i = 1; i < repeat; ++i) {
-        const std::clock_t c = std::clock();
-        const auto w = std::chrono::steady_clock::now();
-        const hodt::OrderK again = build(restricted);
-        (void)hodt::solve_polygon(poly, again, k, m);
-        ts.push_back(since(c, w));
-        std::fprintf(stderr, "  order-k run %d: %.4f s\n", i + 1, ts.back());
-      }
-      std::sort(ts.begin(), ts.end());
-      tr = ts[ts.size() / 2];
+    // The order-k run; with HODT_BENCH_VERBOSE its parts go to stderr: the build (and its
+    // Delaunay stage: renumbering, CGAL's triangulation, its arrays), the DP, and CGAL's
+    // Delaunay triangulation of the same vertices alone (medians with HODT_BENCH_REPEAT).
+    std::vector<double> ts{tk + tdp}, tks{tk}, tdps{tdp}, tds{ok.stats().delaunay_seconds},
+        tcgal{hodt::time_cgal_delaunay(poly.points())};
+    if (repeat > 1) std::fprintf(stderr, "  order-k run 1: %.4f s\n", ts[0]);
+    for (int i = 1; i < repeat; ++i) {
+      std::clock_t c = std::clock();
+      const auto w = std::chrono::steady_clock::now();
+      const hodt::OrderK again = build(restricted);
+      tks.push_back(since(c, w));
+      c = std::clock();
+      (void)hodt::solve_polygon(poly, again, k, m);
+      tdps.push_back(seconds_since(c));
+      ts.push_back(tks.back() + tdps.back());
+      tds.push_back(again.stats().delaunay_seconds);
+      tcgal.push_back(hodt::time_cgal_delaunay(poly.points()));
+      std::fprintf(stderr, "  order-k run %d: %.4f s\n", i + 1, ts.back());
     }
+    const auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    const double tr = median(ts);
+    if (std::getenv("HODT_BENCH_VERBOSE"))
+      std::fprintf(stderr,
+                   "  parts (medians): build %.4f s (its Delaunay stage %.4f s), DP %.4f s; "
+                   "CGAL Delaunay alone %.4f s\n",
+                   median(tks), median(tds), median(tdps), median(tcgal));
     t = std::clock();
     const hodt::SolveResult u = hodt::solve_polygon_unrestricted(poly, m);
     const double tu = seconds_since(t);
