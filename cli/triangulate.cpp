@@ -202,7 +202,9 @@ struct TriangulateCmd {
         "a face are joined to its boundary by every combination of candidate edges, at most\n"
         "--max-components of them per face); a point set (.xyz, .node, ...: its convex hull,\n"
         "cut by the fixed order-k edges into regions solved in parallel and joined). On the\n"
-        "last two, a finite k, the decomposable measures exactly, and the others with a\n"
+        "last two, K = inf is k = n - 3 (no triangle has more points inside; few edges are\n"
+        "fixed then, so only small inputs stay within --max-components), the decomposable\n"
+        "measures exactly, and the others with a\n"
         "proven bound: the regions share the vertices and edges on their sides, which couples\n"
         "them for min-max-degree and min-local-minima (vertices) and for the measures of\n"
         "adjacent triangles (the edges between regions), so each region is solved on a\n"
@@ -295,10 +297,10 @@ struct TriangulateCmd {
   SolveResult solve_general(const Domain& domain, const ChosenMeasure& m, const KArg& karg,
                             Progress& progress, std::optional<double>& bound) const {
     const std::string what = domain.is_point_set() ? "point sets" : "polygons with points inside";
-    if (karg.inf)
-      throw UsageError("--k inf is for simple polygons; give a finite --k for " + what);
-    progress.begin("OrderK (k = " + karg.text() + ")");
-    const OrderK ok(domain.points(), karg.value, threads);
+    // No order limit: every triangle has order <= n - 3.
+    const int k = karg.inf ? std::max(0, static_cast<int>(domain.size()) - 3) : karg.value;
+    progress.begin("OrderK (k = " + std::to_string(k) + ")");
+    const OrderK ok(domain.points(), k, threads);
     progress.end();
     DomainSolveOptions opt;
     opt.max_components = max_components;
@@ -307,8 +309,8 @@ struct TriangulateCmd {
       progress.begin("regions");
       opt.progress = [&progress](std::size_t done, std::size_t all) { progress.bar(done, all); };
     }
-    DomainSolveResult d = m.dec ? solve_domain(domain, ok, karg.value, *m.dec, opt)
-                                : solve_domain_nondecomposable(domain, ok, karg.value, m.name, opt);
+    DomainSolveResult d = m.dec ? solve_domain(domain, ok, k, *m.dec, opt)
+                                : solve_domain_nondecomposable(domain, ok, k, m.name, opt);
     progress.end();
     if (d.status == DomainSolveResult::Status::TooManyComponents) {
       std::string walk;

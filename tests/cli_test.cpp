@@ -757,7 +757,9 @@ TEST_F(Cli, TriangulateBadInputs) {
       {"triangulate " + poly + " --k 1 --measure min-wieght" + o,
        "hodt: error: --measure: unknown measure 'min-wieght'", "min-max-radius-edge"},
       {"triangulate " + poly + " --k 1 --measure min-local-minima" + o,
-       "hodt: error: --measure: 'min-local-minima' needs elevations (z) and " + data("cli-no-order0.poly"), "has none"},
+       "hodt: error: --measure: 'min-local-minima' needs elevations (z) and " +
+           data("cli-no-order0.poly"),
+       "has none"},
       {"triangulate " + poly + " --k 1 --measure max-convex-edges" + o,
        "hodt: error: --measure: 'max-convex-edges' needs elevations (z)", "has none"},
       {"triangulate " + poly + " --k 1 --measure min-weight --format png" + o,
@@ -767,14 +769,8 @@ TEST_F(Cli, TriangulateBadInputs) {
       {"triangulate " + poly + " --k 1.5 --measure min-weight" + o, "hodt: error: --k: ", ""},
       {"triangulate " + poly + " --measure min-weight" + o, "hodt: error: --k", ""},
       {"triangulate " + poly + " --k 1" + o, "hodt: error: --measure", ""},
-      {"triangulate " + quote(data("cli-kite.xyz")) + " --k inf --measure min-max-area-ratio" + o,
-       "hodt: error: --k inf is for simple polygons; give a finite --k for point sets", ""},
-      {"triangulate " + quote(data("cli-kite.xyz")) + " --k inf --measure min-weight" + o,
-       "hodt: error: --k inf is for simple polygons; give a finite --k for point sets", ""},
-      {"triangulate " + quote(data("interior-segments.poly")) + " --k inf --measure max-convex-edges" + o,
-       "hodt: error: --k inf is for simple polygons; give a finite --k for polygons with points "
-       "inside", ""},
-      {"triangulate " + quote(data("grid5.xyz")) + " --k 4 --measure min-weight --max-components 2" + o,
+      {"triangulate " + quote(data("grid5.xyz")) +
+           " --k 4 --measure min-weight --max-components 2" + o,
        "hodt: error: a region of " + data("grid5.xyz") + " (boundary ",
        "has 9 components inside, more than --max-components 2"},
   };
@@ -791,6 +787,34 @@ TEST_F(Cli, TriangulateBadInputs) {
   for (const char* name : {"min-max-degree", "min-local-minima", "min-max-area-ratio",
                            "max-convex-edges"})
     EXPECT_TRUE(Contains(line, name));
+}
+
+// --k inf on a point set or a polygon with points inside is k = n - 3 (no triangle has more
+// points inside its circumcircle): the same triangulation, written with "k":"inf".
+TEST_F(Cli, TriangulateInfOnPointSetsAndPolygonsWithPoints) {
+  struct Case {
+    std::string file, measure;
+    int n;
+  };
+  for (const Case& c :
+       {Case{"cli-kite.xyz", "min-weight", 6}, Case{"cli-kite.xyz", "max-min-angle", 6},
+        Case{"cli-kite.xyz", "min-max-area-ratio", 6},
+        Case{"interior-segments.poly", "max-convex-edges", 9}}) {
+    SCOPED_TRACE(c.file + " " + c.measure);
+    const std::string args = "triangulate " + quote(data(c.file)) + " --measure " + c.measure;
+    const CliRun inf = run(args + " --k inf");
+    ASSERT_EQ(inf.status, 0) << inf.err;
+    json a = json::parse(inf.out), b = run_json(args + " --k " + std::to_string(c.n - 3));
+    EXPECT_EQ(a["k"], "inf");
+    a.erase("k");
+    b.erase("k");
+    EXPECT_EQ(a.dump(), b.dump());
+  }
+  // Few edges are fixed at k = n - 3: a larger point set is one region with many components.
+  expect_error(run("triangulate " + quote(data("cli-random-30.csv")) +
+                   " --k inf --measure min-weight -o " + quote(out_path())),
+               "hodt: error: a region of ", "more than --max-components 6");
+  EXPECT_FALSE(fs::exists(out_path()));
 }
 
 TEST_F(Cli, TriangulateAndGenerateHelp) {
