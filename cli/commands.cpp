@@ -185,19 +185,23 @@ std::string regions_svg(const std::vector<Point2>& points, const DelaunayTriangu
                         const std::vector<Region>& regions, const std::vector<int>& tri_region,
                         const std::string& title) {
   const auto [x0, x1, y0, y1] = bounds_of(points);
-  const double w = std::max(x1 - x0, 1e-300);
-  const double h = std::max(y1 - y0, 1e-300);
+  // In long double: a span of doubles may overflow or be subnormal (see edges_svg).
+  const long double w = std::max<long double>(LD(x1) - x0, kTinyExtent);
+  const long double h = std::max<long double>(LD(y1) - y0, kTinyExtent);
   const double n = static_cast<double>(points.size());
   const double side = std::clamp(6 * std::sqrt(n), 800.0, 2400.0);
-  const double scale = std::min(side / w, side / h);
+  const long double scale = std::min(side / w, side / h);
   const double font = std::clamp(side / 57, 14.0, 28.0);  // the title, readable at any size
   const double margin = 24, top = font + 20;
-  const double width = w * scale + 2 * margin, height = h * scale + 2 * margin + top;
+  const double width = static_cast<double>(w * scale) + 2 * margin,
+               height = static_cast<double>(h * scale) + 2 * margin + top;
   const double spacing = side / std::sqrt(n);  // mean distance between points, in pixels
   const double stroke = std::clamp(spacing / 10, 0.4, 2.0);
   const double r = std::clamp(spacing / 6, 0.8, 3.5);
-  auto px = [&](int v) { return margin + (points[v].x - x0) * scale; };
-  auto py = [&](int v) { return top + margin + (y1 - points[v].y) * scale; };  // y up
+  auto px = [&](int v) { return margin + static_cast<double>((LD(points[v].x) - x0) * scale); };
+  auto py = [&](int v) {  // y up
+    return top + margin + static_cast<double>((LD(y1) - points[v].y) * scale);
+  };
   std::size_t largest = 0;
   for (std::size_t i = 1; i < regions.size(); ++i)
     if (regions[i].size > regions[largest].size ||

@@ -128,16 +128,20 @@ std::string edges_svg(const std::vector<Point2>& points,
                       const std::vector<std::array<int, 2>>& light,
                       const std::vector<std::array<int, 2>>& heavy, const std::string& title) {
   const auto [x0, x1, y0, y1] = bounds_of(points);
-  const double w = std::max(x1 - x0, 1e-300);
-  const double h = std::max(y1 - y0, 1e-300);
+  // Extents and pixel scale in long double: a span of doubles may overflow (-1e308..1e308) or be
+  // subnormal, and a picture of such points must still have finite coordinates.
+  const long double w = std::max<long double>(LD(x1) - x0, kTinyExtent);
+  const long double h = std::max<long double>(LD(y1) - y0, kTinyExtent);
   // Fit the drawing in 800 x 800 pixels (keeping the aspect ratio), 24 px margins, 36 px title.
-  const double scale = std::min(800.0 / w, 800.0 / h);
+  const long double scale = std::min(800.0L / w, 800.0L / h);
   const double margin = 24;
   const double top = 36;
-  const double width = w * scale + 2 * margin;
-  const double height = h * scale + 2 * margin + top;
-  auto px = [&](const Point2& p) { return margin + (p.x - x0) * scale; };
-  auto py = [&](const Point2& p) { return top + margin + (y1 - p.y) * scale; };  // y up
+  const double width = static_cast<double>(w * scale) + 2 * margin;
+  const double height = static_cast<double>(h * scale) + 2 * margin + top;
+  auto px = [&](const Point2& p) { return margin + static_cast<double>((LD(p.x) - x0) * scale); };
+  auto py = [&](const Point2& p) {  // y up
+    return top + margin + static_cast<double>((LD(y1) - p.y) * scale);
+  };
   const double r = std::clamp(240.0 / std::sqrt(static_cast<double>(points.size())), 1.5, 4.0);
 
   std::ostringstream s;

@@ -30,6 +30,12 @@ struct Bounds {
   double x0, x1, y0, y1;
 };
 Bounds bounds_of(const std::vector<Point2>& points);
+/// The pictures compute extents and pixel positions in long double (LD), whose range holds the
+/// difference of any two doubles; kTinyExtent stands for a zero extent.
+inline long double LD(double v) {
+  return static_cast<long double>(v);
+}
+inline constexpr long double kTinyExtent = 1e-4900L;
 
 std::string edges_svg(const std::vector<Point2>& points,
                       const std::vector<std::array<int, 2>>& light,

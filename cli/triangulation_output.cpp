@@ -224,18 +224,21 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
   const auto& pts = d.points();
   const std::size_t n = pts.size();
   const auto [x0, x1, y0, y1] = bounds_of(pts);
-  const double w = std::max(x1 - x0, 1e-300);
-  const double h = std::max(y1 - y0, 1e-300);
+  // In long double: a span of doubles may overflow or be subnormal (see edges_svg).
+  const long double w = std::max<long double>(LD(x1) - x0, kTinyExtent);
+  const long double h = std::max<long double>(LD(y1) - y0, kTinyExtent);
   // The drawing fits in 800 x 800 px (aspect kept); title band above, legend band below.
-  const double scale = std::min(800.0 / w, 800.0 / h);
+  const long double scale = std::min(800.0L / w, 800.0L / h);
   const double margin = 24;
   const double top = 58;
   const double legend_h = 64;
-  const double width = std::max(w * scale + 2 * margin, 560.0);
-  const double height = h * scale + 2 * margin + top + legend_h;
-  const double left = (width - w * scale) / 2;
-  auto px = [&](const Point2& p) { return left + (p.x - x0) * scale; };
-  auto py = [&](const Point2& p) { return top + margin + (y1 - p.y) * scale; };  // y up
+  const double width = std::max(static_cast<double>(w * scale) + 2 * margin, 560.0);
+  const double height = static_cast<double>(h * scale) + 2 * margin + top + legend_h;
+  const double left = (width - static_cast<double>(w * scale)) / 2;
+  auto px = [&](const Point2& p) { return left + static_cast<double>((LD(p.x) - x0) * scale); };
+  auto py = [&](const Point2& p) {  // y up
+    return top + margin + static_cast<double>((LD(y1) - p.y) * scale);
+  };
 
   // Density: typical edge length in pixels, for line widths, dots and labels.
   const double spacing = 800.0 / std::sqrt(static_cast<double>(std::max<std::size_t>(n, 1)));

@@ -256,6 +256,23 @@ TEST_F(Cli, ExtremeScalesGiveTheUnitScaleAnswers) {
   }
 }
 
+// Pictures of points at extreme scales have finite coordinates (the extent of cli-scale-max.xyz,
+// 2e308, overflows a double; that of cli-scale-tiny.xyz is 1e-160).
+TEST_F(Cli, PicturesAtExtremeScales) {
+  for (const char* name : {"cli-scale-max.xyz", "cli-scale-tiny.xyz", "cli-scale-huge.xyz"}) {
+    const std::string f = quote(data(name));
+    for (const std::string& args :
+         {"edges " + f + " --k 0 --fixed --format svg", "analyze " + f + " --k 0 --format svg",
+          "triangulate " + f + " --k 0 --measure max-min-angle --format svg"}) {
+      const CliRun r = run(args);
+      ASSERT_EQ(r.status, 0) << args << ": " << r.err;
+      EXPECT_TRUE(Contains(r.out, "<svg")) << args;
+      for (const char* bad : {"nan", "inf"})
+        EXPECT_FALSE(Contains(r.out, bad)) << args << ": " << bad;
+    }
+  }
+}
+
 TEST_F(Cli, EdgesOfTheKite) {
   const std::string kite = quote(data("cli-kite.xyz"));
   // k = 0: the Delaunay edges (edge 0-1 has the empty triangles (0,1,2) and (0,1,3)... of
