@@ -346,6 +346,12 @@ struct TriangulateCmd {
       throw NoTriangulationError("no order-" + karg.text() + " triangulation of " + common.input +
                                  " exists; the lowest order with one is " + lowest);
     }
+    // A value beyond the doubles (lengths or areas of points near 1e308) cannot be written.
+    if (!std::isfinite(r.value))
+      throw InputError(common.input + ": the " + m.name + " value of its triangulation, " +
+                       exact_number(r.value) +
+                       ", is beyond the range of doubles: the coordinates are too large for this "
+                       "measure");
     check_result(domain, r, m, karg);
 
     TriangulateInfo info{karg.json(), karg.text(), m.name, r.value,

@@ -273,6 +273,16 @@ TEST_F(Cli, PicturesAtExtremeScales) {
   }
 }
 
+// A value beyond the doubles (the total edge length of cli-scale-max.xyz is about 5e308) cannot
+// be written: exit 2 naming the file, nothing written (the angles of the same points are fine).
+TEST_F(Cli, ValueBeyondTheDoublesIsAnError) {
+  const std::string f = quote(data("cli-scale-max.xyz"));
+  expect_error(run("triangulate " + f + " --k 0 --measure min-weight -o " + quote(out_path())),
+               "hodt: error: " + data("cli-scale-max.xyz") + ": ", "beyond the range of doubles");
+  EXPECT_FALSE(fs::exists(out_path()));
+  EXPECT_EQ(run_json("triangulate " + f + " --k 0 --measure max-min-angle")["value"], 45.0);
+}
+
 TEST_F(Cli, EdgesOfTheKite) {
   const std::string kite = quote(data("cli-kite.xyz"));
   // k = 0: the Delaunay edges (edge 0-1 has the empty triangles (0,1,2) and (0,1,3)... of
