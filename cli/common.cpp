@@ -33,6 +33,18 @@ const char* const kFormatsHelp =
     "  .xyz .txt .csv  one point 'x y [z]' a line, white space or commas, '#' comments\n"
     "Vertex indices in the output are 0-based, in input order.\n";
 
+CLI::Validator non_negative_integer() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        const bool digits = !s.empty() && std::all_of(s.begin(), s.end(),
+                                                      [](char c) { return c >= '0' && c <= '9'; });
+        if (!digits) return "expected a non-negative integer, got '" + s + "'";
+        s.erase(0, std::min(s.find_first_not_of('0'), s.size() - 1));
+        return std::string();
+      },
+      "", "non-negative integer");
+}
+
 void add_input(CLI::App* sub, Common& c) {
   sub->add_option("INPUT", c.input, "Input file (.poly .node .xyz .txt .csv), '-' = stdin")
       ->required()

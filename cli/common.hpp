@@ -50,6 +50,12 @@ void add_io_options(CLI::App* sub, Common& c, bool pretty = true);
 /// Adds the required --k.
 void add_k(CLI::App* sub, std::string& k);
 
+/// The check of an integer option that CLI11 converts (--max-components, --threads): decimal
+/// digits only. Unchecked, CLI11 reads "-1" into a 64-bit unsigned option as its largest value
+/// (no limit, where an error is due) and "010" as 8 (octal); leading zeros are dropped here, so
+/// the digits are read in base 10.
+CLI::Validator non_negative_integer();
+
 /// Reads and validates the input domain of `c`. \throws UsageError, InputError
 Domain load(const Common& c);
 

@@ -155,11 +155,13 @@ struct TriangulateCmd {
     sub->add_option("--max-components", max_components,
                     "Point sets and polygons with points: refuse a region with more components "
                     "inside (default 6)")
-        ->type_name("N");
+        ->type_name("N")
+        ->check(non_negative_integer());
     sub->add_option("--threads", threads,
                     "Threads for the order-k structure and the regions (default 0: all cores; "
                     "the result does not depend on it)")
-        ->type_name("T");
+        ->type_name("T")
+        ->check(non_negative_integer());
     add_io_options(sub, common);
     std::string measures;
     for (const auto& [name, line] : std::vector<std::pair<std::string, std::string>>{

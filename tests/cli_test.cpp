@@ -213,6 +213,28 @@ TEST_F(Cli, UsageErrors) {
   }
 }
 
+TEST_F(Cli, IntegerOptionsAreNonNegativeDecimals) {
+  // CLI11 alone took "--max-components -1" as the largest count (no limit at all, so a hard
+  // input ran on and on) and read "0x10" and "010" as 16 and 8.
+  const std::string base = "triangulate " + quote(data("cli-kite.xyz")) +
+                           " --k 1 --measure min-weight -o " + quote(out_path());
+  for (const std::string& option : {"--max-components", "--threads"}) {
+    for (const std::string& value : {"-1", "-5", "1.5", "x", "0x10", "+2", "' 3'", "''"}) {
+      for (const std::string& args :
+           {base + " " + option + " " + value, base + " " + option + "=" + value}) {
+        expect_error(run(args), "hodt: error: " + option + ": ", args);
+        EXPECT_FALSE(fs::exists(out_path())) << args;
+      }
+    }
+  }
+  // Leading zeros are decimal, not octal.
+  const json j =
+      run_json("triangulate " + quote(data("cli-kite.xyz")) + " --k 1 --measure min-weight");
+  EXPECT_EQ(run_json("triangulate " + quote(data("cli-kite.xyz")) +
+                     " --k 1 --measure min-weight --max-components 010 --threads 01"),
+            j);
+}
+
 // ---- good input -------------------------------------------------------------------------------
 
 bool sorted_pairs(const json& edges) {
