@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -58,8 +59,126 @@ void pretty(const Json& j, std::string& out, int indent) {
   }
 }
 
-std::string errno_text() {
-  return std::strerror(errno);
+/// Standard output: "" and "-", and /dev/stdout, written to the descriptor it names, as a
+/// shell's redirections do: opened again, a file behind it would be written from its start,
+/// over what a shell's >> appended before.
+bool is_stdout(const std::string& path) {
+  return path.empty() || path == "-" || path == "/dev/stdout";
+}
+
+std::string errno_text(int err = errno) {
+  return std::strerror(err);
+}
+
+/// How a write to an output path is carried out.
+struct Target {
+  enum class Kind {
+    Create,   ///< nothing there yet: a new file at `path`, through a temporary file
+    Replace,  ///< a regular file at `path`: replaced through a temporary file with its mode
+    Direct,   ///< a device, FIFO or socket (or a link /proc makes up): written in place
+  };
+  Kind kind = Kind::Create;
+  /// The file to write: the end of the symbolic link chain for Create and Replace (the
+  /// temporary file goes beside it, so the rename replaces the target, not the link), the
+  /// path as given for Direct (open() follows every kind of link).
+  std::string path;
+  mode_t mode = 0;  ///< permission bits of the file replaced (Replace)
+};
+
+/// Where writing `out` ends up. \throws InputError naming `out` for a directory or a path
+/// that cannot be looked at.
+Target resolve(const std::string& out) {
+  struct stat final_st {};
+  bool exists = true;
+  if (::stat(out.c_str(), &final_st) != 0) {
+    if (errno != ENOENT) throw InputError("cannot write: " + errno_text(), out);
+    exists = false;  // nothing there, or a dangling symbolic link
+  }
+  if (exists && S_ISDIR(final_st.st_mode))
+    throw InputError("cannot write: " + errno_text(EISDIR), out);
+  // Devices, FIFOs and sockets cannot be replaced by a file (that would destroy a device
+  // node, or leave a reader of a FIFO waiting): they are written in place.
+  if (exists && !S_ISREG(final_st.st_mode)) return {Target::Kind::Direct, out, 0};
+  // Follow the link chain by hand to find the directory entry to replace. stat() above has
+  // caught loops already; the bound only guards against links changed meanwhile.
+  std::string p = out;
+  for (int hops = 0; hops < 64; ++hops) {
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0) {
+      if (errno == ENOENT && !exists) return {Target::Kind::Create, p, 0};
+      throw InputError("cannot write: " + errno_text(), out);
+    }
+    if (!S_ISLNK(st.st_mode)) {
+      if (exists && st.st_dev == final_st.st_dev && st.st_ino == final_st.st_ino)
+        return {Target::Kind::Replace, p, static_cast<mode_t>(st.st_mode & 07777)};
+      // The chain does not end at the file open() would reach: a link of /proc such as
+      // /dev/stdout names a file by descriptor, not by a path that can be replaced.
+      return {Target::Kind::Direct, out, 0};
+    }
+    std::error_code ec;
+    const std::filesystem::path link = std::filesystem::read_symlink(p, ec);
+    if (ec) throw InputError("cannot write: " + ec.message(), out);
+    p = link.is_absolute() ? link.string()
+                           : (std::filesystem::path(p).parent_path() / link).string();
+  }
+  throw InputError("cannot write: " + errno_text(ELOOP), out);
+}
+
+/// Writes all of `text` to `fd`; false (errno set) on failure.
+bool write_all(int fd, const std::string& text) {
+  const char* p = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t w = ::write(fd, p, left);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    p += w;
+    left -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+/// Writes `text` to a temporary file beside `t.path` and returns its name; the caller renames
+/// it over `t.path`. \throws InputError naming `out` (and leaves no temporary file).
+std::string write_temporary(const Target& t, const std::string& text, const std::string& out) {
+  std::string tmpl = t.path + ".tmp-XXXXXX";
+  const int fd = mkstemp(tmpl.data());
+  if (fd < 0) throw InputError("cannot create the output file: " + errno_text(), out);
+  // mkstemp creates the file with mode 0600: give it the mode of the file it replaces, or
+  // the mode a plain open() would give a new file.
+  mode_t mode = t.mode;
+  if (t.kind == Target::Kind::Create) {
+    const mode_t mask = umask(0);
+    umask(mask);
+    mode = 0666 & ~mask;
+  }
+  bool ok = ::fchmod(fd, mode) == 0 && write_all(fd, text);
+  int err = errno;
+  if (::close(fd) != 0 && ok) {
+    ok = false;
+    err = errno;
+  }
+  if (!ok) {
+    std::remove(tmpl.c_str());
+    throw InputError("cannot write the output file: " + errno_text(err), out);
+  }
+  return tmpl;
+}
+
+/// Writes `text` into the device, FIFO or socket `t.path` in place. \throws InputError
+/// naming `out` when opening, writing or closing fails (as on /dev/full).
+void write_direct(const Target& t, const std::string& text, const std::string& out) {
+  const int fd = ::open(t.path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) throw InputError("cannot open the output file: " + errno_text(), out);
+  bool ok = write_all(fd, text);
+  int err = errno;
+  if (::close(fd) != 0 && ok) {
+    ok = false;
+    err = errno;
+  }
+  if (!ok) throw InputError("cannot write the output file: " + errno_text(err), out);
 }
 
 }  // namespace
@@ -75,40 +194,20 @@ std::string json_text(const Json& j, bool pretty_print) {
 }
 
 void write_output(const std::string& text, const std::string& path) {
-  if (path.empty() || path == "-") {
+  if (is_stdout(path)) {
     std::cout << text << std::flush;
     if (!std::cout) throw InputError("cannot write to standard output", "-");
     return;
   }
-  std::string tmpl = path + ".tmp-XXXXXX";
-  const int fd = mkstemp(tmpl.data());
-  if (fd < 0) throw InputError("cannot create the output file: " + errno_text(), path);
-  // mkstemp creates the file with mode 0600; give it the mode a plain open would.
-  const mode_t mask = umask(0);
-  umask(mask);
-  fchmod(fd, 0666 & ~mask);
-  const char* p = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t w = ::write(fd, p, left);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = errno_text();
-      ::close(fd);
-      std::remove(tmpl.c_str());
-      throw InputError("cannot write the output file: " + why, path);
-    }
-    p += w;
-    left -= static_cast<std::size_t>(w);
+  const Target t = resolve(path);
+  if (t.kind == Target::Kind::Direct) {
+    write_direct(t, text, path);
+    return;
   }
-  if (::close(fd) != 0) {
+  const std::string tmp = write_temporary(t, text, path);
+  if (std::rename(tmp.c_str(), t.path.c_str()) != 0) {
     const std::string why = errno_text();
-    std::remove(tmpl.c_str());
-    throw InputError("cannot write the output file: " + why, path);
-  }
-  if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
-    const std::string why = errno_text();
-    std::remove(tmpl.c_str());
+    std::remove(tmp.c_str());
     throw InputError("cannot write the output file: " + why, path);
   }
 }

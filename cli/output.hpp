@@ -18,9 +18,13 @@ using Json = nlohmann::ordered_json;  ///< keeps keys in the order of the contra
 /// arrays indented by two, arrays of numbers on one line.
 std::string json_text(const Json& j, bool pretty);
 
-/// Writes `text` to stdout when `path` is empty or "-", else to `path` through a temporary
-/// file in the same directory renamed over it (the file is complete or untouched).
-/// \throws hodt::InputError when the file cannot be written.
+/// Writes `text` to stdout when `path` is empty, "-" or /dev/stdout, else to `path`. A new or
+/// regular file is written through a temporary file in its directory renamed over it (the file is
+/// complete or untouched), with the permission bits of the file it replaces; a symbolic link is
+/// followed (its target is replaced, the link stays). A device, FIFO or socket is written in
+/// place, since replacing it would destroy it.
+/// \throws hodt::InputError naming `path` when it cannot be written (a write, flush or close
+/// error included).
 void write_output(const std::string& text, const std::string& path);
 
 /// An SVG picture of a point set with two edge sets: `light` drawn thin and pale, `heavy`

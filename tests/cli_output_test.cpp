@@ -1,0 +1,99 @@
+// Tests of how the `hodt` command line writes its output files: through symbolic links, into
+// FIFOs and devices in place, keeping the permission bits of a file it replaces.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cli_fixture.hpp"
+
+using namespace hodt_cli_test;
+
+namespace {
+
+/// The edges of the kite: a small output (it must fit in a pipe's buffer for the FIFO test).
+const std::string kKiteEdges = "edges " + quote(data("cli-kite.xyz")) + " --k 1";
+
+// ---- what sits at OUT -----------------------------------------------------------------------
+
+TEST_F(Cli, OutputThroughASymbolicLinkWritesItsTarget) {
+  const std::string expected = run(kKiteEdges).out;
+  ASSERT_FALSE(expected.empty());
+  // A relative link into a subdirectory: the target is found beside the link, not in the
+  // working directory, and is replaced while the link stays.
+  fs::create_directory(dir_ / "sub");
+  { std::ofstream(dir_ / "sub" / "target.json") << "old\n"; }
+  fs::create_symlink("sub/target.json", dir_ / "link.json");
+  CliRun r = run(kKiteEdges + " -o " + quote(out_path("link.json")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.json"));
+  EXPECT_EQ(fs::read_symlink(dir_ / "link.json"), "sub/target.json");
+  EXPECT_EQ(slurp(dir_ / "sub" / "target.json"), expected);
+  EXPECT_EQ(scratch_files(), (std::vector<std::string>{"link.json", "sub"}));
+  // A chain of two links, and a dangling link, whose target is created.
+  fs::create_symlink("link.json", dir_ / "link2.json");
+  r = run(kKiteEdges + " --fixed -o " + quote(out_path("link2.json")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link2.json"));
+  EXPECT_EQ(slurp(dir_ / "sub" / "target.json"), run(kKiteEdges + " --fixed").out);
+  fs::create_symlink("sub/new.json", dir_ / "dangling.json");
+  r = run(kKiteEdges + " -o " + quote(out_path("dangling.json")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir_ / "dangling.json"));
+  EXPECT_EQ(slurp(dir_ / "sub" / "new.json"), expected);
+  std::vector<std::string> in_sub;
+  for (const auto& e : fs::directory_iterator(dir_ / "sub")) in_sub.push_back(e.path().filename());
+  std::sort(in_sub.begin(), in_sub.end());
+  EXPECT_EQ(in_sub, (std::vector<std::string>{"new.json", "target.json"}));
+}
+
+TEST_F(Cli, OutputIntoAFifoIsWrittenInPlace) {
+  const std::string expected = run(kKiteEdges).out;
+  const std::string fifo = out_path("fifo");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  // The read end is opened first, without blocking, so that hodt's open() for writing does
+  // not wait; the output is far smaller than a pipe's buffer, so its write does not either.
+  const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(fd, 0);
+  const CliRun r = run(kKiteEdges + " -o " + quote(fifo));
+  std::string got;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) got.append(buf, static_cast<size_t>(n));
+  ::close(fd);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(got, expected);
+  EXPECT_TRUE(fs::is_fifo(fifo)) << "the FIFO was replaced";
+  EXPECT_EQ(scratch_files(), std::vector<std::string>{"fifo"});
+}
+
+TEST_F(Cli, WriteErrorOnADeviceIsReported) {
+  // /dev/full accepts open() and fails every write with ENOSPC. It is only written to: the
+  // test creates and removes nothing in /dev, and checks that the device is still there.
+  if (!fs::is_character_file("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const std::string line =
+      expect_error(run(kKiteEdges + " -o /dev/full"), "hodt: error: /dev/full: ", "/dev/full");
+  EXPECT_TRUE(Contains(line, "No space left on device")) << line;
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  EXPECT_FALSE(fs::is_symlink("/dev/full"));
+}
+
+TEST_F(Cli, ReplacingAFileKeepsItsPermissionBits) {
+  const std::string out = out_path();
+  { std::ofstream(out) << "old\n"; }
+  fs::permissions(out, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  const CliRun r = run(kKiteEdges + " -o " + quote(out));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(out), run(kKiteEdges).out);
+  EXPECT_EQ(fs::status(out).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  EXPECT_EQ(scratch_files(), std::vector<std::string>{"out.json"});
+}
+
+}  // namespace
