@@ -362,6 +362,8 @@ struct ExperimentCmd {
     if (!threads.empty())
       t = static_cast<int>(parse_positive("--threads", threads, kMaxThreads));
     const int kmax = orders.back();
+    // Before the runs, which can take hours: a file that cannot be written is known now.
+    check_outputs({csv, svg});
 
     // One task per point set, the largest first (better balance at the end).
     struct Task {
@@ -433,7 +435,8 @@ struct ExperimentCmd {
                       m.max_size / d};
       }
 
-    // Write the files first: a file error then leaves stdout empty.
+    // Write the files first, both or neither: a file error then leaves stdout empty.
+    std::vector<OutputFile> files;
     if (!csv.empty()) {
       std::string text = "n,k,runs,avg_components,max_components,avg_size,max_size\n";
       for (std::size_t i = 0; i < sizes.size(); ++i)
@@ -444,9 +447,10 @@ struct ExperimentCmd {
                   shortest(f.max_components) + "," + shortest(f.avg_size) + "," +
                   shortest(f.max_size) + "\n";
         }
-      write_output(text, csv);
+      files.push_back({csv, std::move(text)});
     }
-    if (!svg.empty()) write_output(plot_svg(sizes, orders, mean, r), svg);
+    if (!svg.empty()) files.push_back({svg, plot_svg(sizes, orders, mean, r)});
+    write_outputs(files);
 
     std::string md;
     auto table = [&](const std::string& title, double Figures::*avg, double Figures::*max,

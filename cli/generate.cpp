@@ -99,6 +99,7 @@ struct GenerateCmd {
     if (count < 3) throw UsageError("--n: at least 3 points are needed, got " + n);
     if (count > kMaxN) throw UsageError("--n: " + n + " is too large (at most 10^8)");
     const std::uint64_t s = parse_count("--seed", seed);
+    check_outputs({output});
     const std::string header = "# hodt generate " + kind + " --n " + std::to_string(count) +
                                " --seed " + std::to_string(s) +
                                (shape == "partition" ? " --shape partition" : "") +

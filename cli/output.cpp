@@ -193,23 +193,112 @@ std::string json_text(const Json& j, bool pretty_print) {
   return out;
 }
 
-void write_output(const std::string& text, const std::string& path) {
-  if (is_stdout(path)) {
-    std::cout << text << std::flush;
+void check_outputs(const std::vector<std::string>& outputs,
+                   const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  // What identifies each output's file: its device and inode when it exists, else the
+  // absolute path it would be created at.
+  struct Seen {
+    std::string path;
+    bool exists;
+    dev_t dev;
+    ino_t ino;
+    fs::path created;
+  };
+  std::vector<Seen> seen;
+  for (const std::string& out : outputs) {
+    if (is_stdout(out)) continue;
+    const Target t = resolve(out);  // throws for a directory
+    if (t.kind != Target::Kind::Direct) {
+      // The temporary file is created beside the target: its directory must take a new file.
+      const std::string dir = fs::path(t.path).parent_path().empty()
+                                  ? std::string(".")
+                                  : fs::path(t.path).parent_path().string();
+      struct stat st {};
+      if (::stat(dir.c_str(), &st) != 0)
+        throw InputError("cannot create the output file: " + errno_text(), out);
+      if (!S_ISDIR(st.st_mode))
+        throw InputError("cannot create the output file: " + errno_text(ENOTDIR), out);
+      if (::access(dir.c_str(), W_OK | X_OK) != 0)
+        throw InputError("cannot create the output file: " + errno_text(), out);
+    } else if (::access(out.c_str(), W_OK) != 0) {
+      throw InputError("cannot open the output file: " + errno_text(), out);
+    }
+    Seen s{out, false, 0, 0, {}};
+    struct stat st {};
+    if (::stat(out.c_str(), &st) == 0) {
+      s.exists = true;
+      s.dev = st.st_dev;
+      s.ino = st.st_ino;
+      std::error_code ec;
+      for (const std::string& in : inputs)
+        if (in != "-" && fs::equivalent(in, out, ec) && !ec)
+          throw InputError("is the input file" + (in == out ? std::string() : " " + in) +
+                               "; writing it would overwrite it",
+                           out);
+    } else {
+      std::error_code ec;
+      s.created = fs::weakly_canonical(fs::absolute(t.path), ec);
+      if (ec) s.created = fs::absolute(t.path).lexically_normal();
+    }
+    for (const Seen& o : seen)
+      if (s.exists ? o.exists && o.dev == s.dev && o.ino == s.ino
+                   : !o.exists && o.created == s.created)
+        throw InputError("named for two outputs (" + o.path + " is the same file)", out);
+    seen.push_back(std::move(s));
+  }
+}
+
+void write_outputs(const std::vector<OutputFile>& files) {
+  std::vector<std::string> paths;
+  for (const OutputFile& f : files) paths.push_back(f.path);
+  check_outputs(paths, {});
+  struct Pending {
+    const OutputFile* file;
+    Target target;
+    std::string temp;  ///< the temporary file, once written
+  };
+  std::vector<Pending> replaced;  // new and regular files: temporary file, then rename
+  std::vector<Pending> direct;    // devices and FIFOs: written in place
+  std::vector<const OutputFile*> to_stdout;
+  for (const OutputFile& f : files) {
+    if (is_stdout(f.path)) {
+      to_stdout.push_back(&f);
+      continue;
+    }
+    Target t = resolve(f.path);
+    (t.kind == Target::Kind::Direct ? direct : replaced).push_back({&f, std::move(t), {}});
+  }
+  const auto remove_temporaries = [&](std::size_t from) {
+    for (std::size_t i = from; i < replaced.size(); ++i)
+      if (!replaced[i].temp.empty()) std::remove(replaced[i].temp.c_str());
+  };
+  // Every temporary file is written before anything is renamed, and the devices (whose
+  // writes can fail, as on a full disk or /dev/full) before the renames too: a failure up to
+  // there leaves every file as it was. Only a failed rename, after the others, cannot be
+  // undone.
+  try {
+    for (Pending& p : replaced) p.temp = write_temporary(p.target, p.file->text, p.file->path);
+    for (const Pending& p : direct) write_direct(p.target, p.file->text, p.file->path);
+  } catch (...) {
+    remove_temporaries(0);
+    throw;
+  }
+  for (std::size_t i = 0; i < replaced.size(); ++i) {
+    if (std::rename(replaced[i].temp.c_str(), replaced[i].target.path.c_str()) != 0) {
+      const std::string why = errno_text();
+      remove_temporaries(i);
+      throw InputError("cannot write the output file: " + why, replaced[i].file->path);
+    }
+  }
+  for (const OutputFile* f : to_stdout) {
+    std::cout << f->text << std::flush;
     if (!std::cout) throw InputError("cannot write to standard output", "-");
-    return;
   }
-  const Target t = resolve(path);
-  if (t.kind == Target::Kind::Direct) {
-    write_direct(t, text, path);
-    return;
-  }
-  const std::string tmp = write_temporary(t, text, path);
-  if (std::rename(tmp.c_str(), t.path.c_str()) != 0) {
-    const std::string why = errno_text();
-    std::remove(tmp.c_str());
-    throw InputError("cannot write the output file: " + why, path);
-  }
+}
+
+void write_output(const std::string& text, const std::string& path) {
+  write_outputs({{path, text}});
 }
 
 Bounds bounds_of(const std::vector<Point2>& points) {

@@ -27,6 +27,26 @@ std::string json_text(const Json& j, bool pretty);
 /// error included).
 void write_output(const std::string& text, const std::string& path);
 
+/// One output of a command: its path ("" or "-": standard output) and its text.
+struct OutputFile {
+  std::string path;
+  std::string text;
+};
+
+/// Refuses, before the work that produces them, outputs that cannot be written or would
+/// destroy a file: a directory, a file in a directory that does not exist or takes no new
+/// file, a file that is one of `inputs` (the files the command reads), two outputs that are
+/// the same file. Standard output (as for write_output) and standard input ("-") are skipped.
+/// \throws hodt::InputError naming the output.
+void check_outputs(const std::vector<std::string>& outputs,
+                   const std::vector<std::string>& inputs = {});
+
+/// Writes every file as write_output does, all of them or none: the temporary files of all
+/// are written, then the devices and FIFOs, then the temporary files renamed; a failure
+/// before the renames removes the temporary files and leaves every file as it was. Standard
+/// output is written last. \throws hodt::InputError naming the file that failed.
+void write_outputs(const std::vector<OutputFile>& files);
+
 /// An SVG picture of a point set with two edge sets: `light` drawn thin and pale, `heavy`
 /// drawn thick and dark on top, and the points; `title` is written at the top.
 /// Bounding box of a non-empty point list, for the pictures.

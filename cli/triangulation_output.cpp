@@ -455,8 +455,8 @@ void write_triangulation(const std::string& format, const Common& c, const Domai
   } else if (format == "svg") {
     write_output(triangulation_svg(d, t, info), c.output);
   } else {
-    write_output(domain_node(d, what), node_path_of(c.output));
-    write_output(triangulation_ele(t, what), c.output);
+    write_outputs(
+        {{node_path_of(c.output), domain_node(d, what)}, {c.output, triangulation_ele(t, what)}});
   }
 }
 

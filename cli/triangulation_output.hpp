@@ -68,7 +68,8 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t, const Tri
 void check_triangulation_format(const std::string& format, const std::string& output);
 
 /// Writes t in `format` to c.output (stdout when empty or "-"); ele also writes the .node
-/// beside it. `what` is the one-line comment of .ele/.node files. Each file whole or not at all.
+/// beside it. `what` is the one-line comment of .ele/.node files. Both files or neither, each
+/// whole.
 void write_triangulation(const std::string& format, const Common& c, const Domain& d,
                          const Triangulation& t, const TriangulateInfo& info,
                          const std::string& what);

@@ -1,5 +1,6 @@
 // Tests of how the `hodt` command line writes its output files: through symbolic links, into
-// FIFOs and devices in place, keeping the permission bits of a file it replaces.
+// FIFOs and devices in place, keeping the permission bits of a file it replaces, and all the
+// files of a command or none of them.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -94,6 +95,55 @@ TEST_F(Cli, ReplacingAFileKeepsItsPermissionBits) {
   EXPECT_EQ(fs::status(out).permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   EXPECT_EQ(scratch_files(), std::vector<std::string>{"out.json"});
+}
+
+// ---- all the files of a command or none -----------------------------------------------------
+
+TEST_F(Cli, EleWritesBothFilesOrNeither) {
+  const std::string file = kData + "/../../examples/data/polygon-60.poly";
+  const std::string tri = "triangulate " + quote(file) + " --k 2 --measure min-weight --format ele";
+  // OUT a directory: found before the work, and no OUT.node is left behind.
+  fs::create_directory(dir_ / "adir");
+  expect_error(run(tri + " -o " + quote(out_path("adir"))),
+               "hodt: error: " + out_path("adir") + ": ", "ele into a directory");
+  EXPECT_EQ(scratch_files(), std::vector<std::string>{"adir"});
+  EXPECT_TRUE(fs::is_empty(dir_ / "adir"));
+  // The .ele fails only when written (a link to /dev/full, which takes no bytes): the .node
+  // written before it is not kept either, and neither is a temporary file.
+  if (fs::is_character_file("/dev/full")) {
+    fs::create_symlink("/dev/full", dir_ / "full.ele");
+    const std::string line =
+        expect_error(run(tri + " -o " + quote(out_path("full.ele"))),
+                     "hodt: error: " + out_path("full.ele") + ": ", "ele into /dev/full");
+    EXPECT_TRUE(Contains(line, "No space left on device")) << line;
+    EXPECT_EQ(scratch_files(), (std::vector<std::string>{"adir", "full.ele"}));
+    EXPECT_TRUE(fs::is_symlink(dir_ / "full.ele"));
+    EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  }
+}
+
+TEST_F(Cli, ExperimentWritesBothFilesOrNeither) {
+  const std::string args = "experiment --n 20 --k 1 --runs 2";
+  fs::create_directory(dir_ / "adir");
+  expect_error(
+      run(args + " --svg " + quote(out_path("adir")) + " --csv " + quote(out_path("x.csv"))),
+      "hodt: error: " + out_path("adir") + ": ", "--svg a directory");
+  expect_error(
+      run(args + " --csv " + quote(out_path("adir")) + " --svg " + quote(out_path("x.svg"))),
+      "hodt: error: " + out_path("adir") + ": ", "--csv a directory");
+  expect_error(
+      run(args + " --csv " + quote(out_path("x.csv")) + " --svg " + quote(out_path("nodir/x.svg"))),
+      "hodt: error: " + out_path("nodir/x.svg") + ": ", "--svg in no directory");
+  EXPECT_EQ(scratch_files(), std::vector<std::string>{"adir"});
+  if (fs::is_character_file("/dev/full")) {
+    fs::create_symlink("/dev/full", dir_ / "full.svg");
+    const std::string line = expect_error(
+        run(args + " --csv " + quote(out_path("x.csv")) + " --svg " + quote(out_path("full.svg"))),
+        "hodt: error: " + out_path("full.svg") + ": ", "--svg into /dev/full");
+    EXPECT_TRUE(Contains(line, "No space left on device")) << line;
+    EXPECT_EQ(scratch_files(), (std::vector<std::string>{"adir", "full.svg"}));
+    EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  }
 }
 
 }  // namespace
