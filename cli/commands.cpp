@@ -160,7 +160,7 @@ struct OrderCmd {
   }
 
   void run() const {
-    const Domain domain = load(common);
+    const Domain domain = load(common, {common.output}, {triangulation});
     TriangulationFile file = read_triangulation_file(triangulation);
     orient_counter_clockwise(domain.points(), file.triangles);
     validate_triangulation(domain, file.triangles, file.source);

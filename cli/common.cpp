@@ -65,6 +65,11 @@ void add_k(CLI::App* sub, std::string& k) {
 }
 
 Domain load(const Common& c) {
+  return load(c, {c.output}, {});
+}
+
+Domain load(const Common& c, const std::vector<std::string>& outputs,
+            const std::vector<std::string>& other_inputs) {
   if (!c.input_format.empty()) {
     static const char* kNames[] = {"poly", "node", "xyz", "txt", "csv"};
     if (std::find(std::begin(kNames), std::end(kNames), c.input_format) == std::end(kNames))
@@ -75,7 +80,13 @@ Domain load(const Common& c) {
     throw UsageError(
         "INPUT: reading stdin ('-') needs --input-format NAME (poly, node, xyz, "
         "txt or csv)");
-  return read_domain(c.input, c.input_format);
+  std::vector<std::string> inputs;
+  Domain d = read_domain(c.input, c.input_format, inputs);
+  // Checked after reading, since only then is it known whether a .poly took its vertices
+  // from the .node beside it (which --format ele may be about to write).
+  inputs.insert(inputs.end(), other_inputs.begin(), other_inputs.end());
+  check_outputs(outputs, inputs);
+  return d;
 }
 
 std::string one_line(std::string s) {

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "hodt/domain.hpp"
 #include "output.hpp"
@@ -56,8 +57,15 @@ void add_k(CLI::App* sub, std::string& k);
 /// the digits are read in base 10.
 CLI::Validator non_negative_integer();
 
-/// Reads and validates the input domain of `c`. \throws UsageError, InputError
+/// Reads and validates the input domain of `c`, then refuses, before any work, the output
+/// c.output when it cannot be written or is one of the files read (check_outputs).
+/// \throws UsageError, InputError
 Domain load(const Common& c);
+
+/// Same, checking the files `outputs` instead of c.output against the files read and the
+/// `other_inputs` the command reads besides the domain.
+Domain load(const Common& c, const std::vector<std::string>& outputs,
+            const std::vector<std::string>& other_inputs);
 
 /// `s` on one line: trailing white space dropped, line breaks turned to spaces.
 std::string one_line(std::string s);

@@ -127,7 +127,7 @@ struct CompleteCmd {
     check_triangulation_format(format, common.output);
     if (diagonals == "-" && (common.input == "-"))
       throw UsageError("--diagonals: INPUT is already read from stdin");
-    const Domain domain = load(common);
+    const Domain domain = load(common, triangulation_outputs(format, common.output), {diagonals});
     if (!domain.is_simple_polygon())
       throw UsageError("complete: " + common.input +
                        " is not a simple polygon (a .poly whose segments form one cycle through "

@@ -250,7 +250,7 @@ struct TriangulateCmd {
     const ChosenMeasure m = find_measure(measure);
 
     Progress progress;
-    const Domain domain = load(common);
+    const Domain domain = load(common, triangulation_outputs(format, common.output), {});
     progress.read_done(domain.size());
     if (m.needs_z && !domain.has_z())
       throw UsageError("--measure: '" + m.name + "' needs elevations (z) and " + common.input +

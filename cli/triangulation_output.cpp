@@ -443,6 +443,12 @@ void check_triangulation_format(const std::string& format, const std::string& ou
                      "' would be overwritten by the .node file");
 }
 
+std::vector<std::string> triangulation_outputs(const std::string& format,
+                                               const std::string& output) {
+  if (format == "ele") return {node_path_of(output), output};
+  return {output};
+}
+
 void write_triangulation(const std::string& format, const Common& c, const Domain& d,
                          const Triangulation& t, const TriangulateInfo& info,
                          const std::string& what) {

@@ -67,6 +67,11 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t, const Tri
 /// files and needs -o OUT, whose .node sibling must be another file. \throws UsageError
 void check_triangulation_format(const std::string& format, const std::string& output);
 
+/// The files written for `format` and -o `output`: `output`, and for ele first the .node
+/// beside it.
+std::vector<std::string> triangulation_outputs(const std::string& format,
+                                               const std::string& output);
+
 /// Writes t in `format` to c.output (stdout when empty or "-"); ele also writes the .node
 /// beside it. `what` is the one-line comment of .ele/.node files. Both files or neither, each
 /// whole.

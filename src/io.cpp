@@ -461,7 +461,10 @@ std::string node_path_of(const std::string& poly) {
   return poly + ".node";
 }
 
-Domain parse_poly(std::string_view text, const std::string& name) {
+/// `vertex_file`, when not null, is set to the .node file the vertices were read from (left
+/// as is when they are in the .poly itself).
+Domain parse_poly(std::string_view text, const std::string& name,
+                  std::string* vertex_file = nullptr) {
   Lines in(text, name);
   Vertices v;
   SourceInfo src;
@@ -485,6 +488,7 @@ Domain parse_poly(std::string_view text, const std::string& name) {
     read_vertices(nin, v, false);
     expect_end(nin, "the last vertex (more vertices than the header announces?)");
     src.vertex_file = node;
+    if (vertex_file != nullptr) *vertex_file = node;
     src.end_line = nin.last_line();  // for errors about all the vertices
   }
   const std::size_t n = v.points.size();
@@ -605,10 +609,11 @@ Domain parse_poly(std::string_view text, const std::string& name) {
                                std::move(holes), src);
 }
 
-Domain parse(std::string_view text, InputFormat format, const std::string& name) {
+Domain parse(std::string_view text, InputFormat format, const std::string& name,
+             std::string* vertex_file = nullptr) {
   switch (format) {
     case InputFormat::Poly:
-      return parse_poly(text, name);
+      return parse_poly(text, name, vertex_file);
     case InputFormat::Node:
       return parse_node(text, name);
     case InputFormat::Xyz:
@@ -687,6 +692,13 @@ InputFormat input_format_of_path(const std::string& path) {
 }
 
 Domain read_domain(const std::string& path, const std::string& format_name) {
+  std::vector<std::string> files;
+  return read_domain(path, format_name, files);
+}
+
+Domain read_domain(const std::string& path, const std::string& format_name,
+                   std::vector<std::string>& files) {
+  files.assign(1, path);
   if (path == "-") {
     if (format_name.empty())
       throw InputError(std::string("standard input needs an input format (") + kValidNames + ")",
@@ -698,7 +710,10 @@ Domain read_domain(const std::string& path, const std::string& format_name) {
   }
   const InputFormat format =
       format_name.empty() ? input_format_of_path(path) : input_format_from_name(format_name);
-  return parse(read_file(path), format, path);
+  std::string vertex_file;
+  Domain d = parse(read_file(path), format, path, &vertex_file);
+  if (!vertex_file.empty()) files.push_back(vertex_file);
+  return d;
 }
 
 Domain read_domain(std::istream& in, InputFormat format, const std::string& name) {

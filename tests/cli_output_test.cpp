@@ -1,6 +1,6 @@
 // Tests of how the `hodt` command line writes its output files: through symbolic links, into
-// FIFOs and devices in place, keeping the permission bits of a file it replaces, and all the
-// files of a command or none of them.
+// FIFOs and devices in place, keeping the permission bits of a file it replaces, never over an
+// input, and all the files of a command or none of them.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -95,6 +95,105 @@ TEST_F(Cli, ReplacingAFileKeepsItsPermissionBits) {
   EXPECT_EQ(fs::status(out).permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   EXPECT_EQ(scratch_files(), std::vector<std::string>{"out.json"});
+}
+
+// ---- outputs that are inputs ----------------------------------------------------------------
+
+/// The kite's six points as Triangle's .node text.
+const std::string kKiteNode = "6 2 0 0\n0 0 0\n1 10 0\n2 5 1\n3 5 -1\n4 5 -4\n5 5 4\n";
+/// A square with a point inside (the vertices of the .poly below).
+const std::string kSquareNode = "5 2 0 0\n0 0 0\n1 4 0\n2 4 4\n3 0 4\n4 1 2\n";
+/// The square alone (a simple polygon, for `hodt complete`).
+const std::string kSquare4Node = "4 2 0 0\n0 0 0\n1 4 0\n2 4 4\n3 0 4\n";
+/// The square's boundary as a .poly announcing 0 vertices: they are in the .node of its name.
+const std::string kSquarePolyOfNode = "0 2 0 0\n4 0\n0 0 1\n1 1 2\n2 2 3\n3 3 0\n0\n";
+
+void write_file(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+TEST_F(Cli, EleOutputNeverOverwritesTheNodeFileItReads) {
+  const std::string tri = " --k 1 --measure min-weight --format ele -o ";
+  // A .node input: -o X.ele would write X.node, the input itself.
+  write_file(dir_ / "pts.node", kKiteNode);
+  std::string line = expect_error(
+      run("triangulate " + quote(out_path("pts.node")) + tri + quote(out_path("pts.ele"))),
+      "hodt: error: " + out_path("pts.node") + ": ", "node input");
+  EXPECT_TRUE(Contains(line, "input file")) << line;
+  EXPECT_EQ(slurp(dir_ / "pts.node"), kKiteNode);
+  EXPECT_EQ(scratch_files(), std::vector<std::string>{"pts.node"});
+  // A .poly announcing 0 vertices reads them from the .node of its name, which -o X.ele would
+  // overwrite: refused for triangulate and complete alike.
+  write_file(dir_ / "sq.node", kSquareNode);
+  write_file(dir_ / "sq.poly", kSquarePolyOfNode);
+  line = expect_error(
+      run("triangulate " + quote(out_path("sq.poly")) + tri + quote(out_path("sq.ele"))),
+      "hodt: error: " + out_path("sq.node") + ": ", ".node of a .poly");
+  EXPECT_TRUE(Contains(line, "input file")) << line;
+  EXPECT_EQ(slurp(dir_ / "sq.node"), kSquareNode);
+  write_file(dir_ / "poly.node", kSquare4Node);
+  write_file(dir_ / "poly.poly", kSquarePolyOfNode);
+  write_file(dir_ / "diag.txt", "0 2\n");
+  expect_error(run("complete " + quote(out_path("poly.poly")) + " --diagonals " +
+                   quote(out_path("diag.txt")) + " --format ele -o " + quote(out_path("poly.ele"))),
+               "hodt: error: " + out_path("poly.node") + ": ", "complete, .node of a .poly");
+  EXPECT_EQ(scratch_files(), (std::vector<std::string>{"diag.txt", "poly.node", "poly.poly",
+                                                       "pts.node", "sq.node", "sq.poly"}));
+  // The .node beside a .poly that holds its own vertices is not read: it is written.
+  write_file(dir_ / "own.poly",
+             kSquare4Node + kSquarePolyOfNode.substr(kSquarePolyOfNode.find('\n') + 1));
+  write_file(dir_ / "own.node", "old\n");
+  const CliRun r =
+      run("triangulate " + quote(out_path("own.poly")) + tri + quote(out_path("own.ele")));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(slurp(dir_ / "own.node"), "old\n");
+  EXPECT_TRUE(fs::exists(dir_ / "own.ele"));
+}
+
+TEST_F(Cli, OutputIsNeverAnInputFile) {
+  const std::string xyz = out_path("in.xyz");
+  const std::string kite = slurp(data("cli-kite.xyz"));
+  write_file(xyz, kite);
+  fs::create_symlink("in.xyz", dir_ / "alias.xyz");
+  // The same file spelled three ways, for every command that reads INPUT and takes -o.
+  for (const std::string& out : {xyz, (dir_ / "." / "in.xyz").string(), out_path("alias.xyz")}) {
+    for (const std::string& cmd :
+         {"edges " + quote(xyz) + " --k 1", "triangles " + quote(xyz) + " --k 1",
+          "analyze " + quote(xyz) + " --k 1",
+          "triangulate " + quote(xyz) + " --k 1 --measure min-weight",
+          "triangulate " + quote(xyz) + " --k 1 --measure min-weight --format svg"}) {
+      const std::string line =
+          expect_error(run(cmd + " -o " + quote(out)), "hodt: error: " + out + ": ", cmd);
+      EXPECT_TRUE(Contains(line, "is the input file")) << line;
+      EXPECT_EQ(slurp(xyz), kite) << cmd;
+    }
+  }
+  // The other files read: the triangulation of `order`, the diagonals of `complete`.
+  const std::string tri = out_path("tri.json");
+  write_file(tri, run("triangulate " + quote(xyz) + " --k 1 --measure min-weight").out);
+  const std::string tri_text = slurp(tri);
+  expect_error(run("order " + quote(xyz) + " --triangulation " + quote(tri) + " -o " + quote(tri)),
+               "hodt: error: " + tri + ": ", "order -o FILE");
+  EXPECT_EQ(slurp(tri), tri_text);
+  expect_error(run("order " + quote(xyz) + " --triangulation " + quote(tri) + " -o " + quote(xyz)),
+               "hodt: error: " + xyz + ": ", "order -o INPUT");
+  write_file(dir_ / "sq.node", kSquare4Node);
+  write_file(dir_ / "sq.poly", kSquarePolyOfNode);
+  const std::string diag = out_path("diag.txt");
+  write_file(diag, "0 2\n");
+  expect_error(run("complete " + quote(out_path("sq.poly")) + " --diagonals " + quote(diag) +
+                   " -o " + quote(diag)),
+               "hodt: error: " + diag + ": ", "complete -o FILE");
+  EXPECT_EQ(slurp(diag), "0 2\n");
+  EXPECT_EQ(scratch_files(), (std::vector<std::string>{"alias.xyz", "diag.txt", "in.xyz", "sq.node",
+                                                       "sq.poly", "tri.json"}));
+  // Two outputs that are the same file.
+  const std::string line =
+      expect_error(run("experiment --n 20 --k 1 --runs 1 --csv " + quote(out_path("e.out")) +
+                       " --svg " + quote((dir_ / "." / "e.out").string())),
+                   "hodt: error: ", "--csv and --svg the same file");
+  EXPECT_TRUE(Contains(line, "two outputs")) << line;
+  EXPECT_FALSE(fs::exists(out_path("e.out")));
 }
 
 // ---- all the files of a command or none -----------------------------------------------------

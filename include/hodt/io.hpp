@@ -7,6 +7,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "hodt/domain.hpp"
 
@@ -25,6 +26,12 @@ InputFormat input_format_of_path(const std::string& path);
 /// Reads and validates a domain. \param path a file, or "-" for stdin
 /// \param format_name "" to choose by extension. \throws InputError naming file and line.
 Domain read_domain(const std::string& path, const std::string& format_name = "");
+
+/// Same, and sets `files` to the files it read: `path` ("-" for stdin), then, for a .poly
+/// announcing 0 vertices, the .node file beside it that holds them. The command line uses it
+/// to refuse to write over an input.
+Domain read_domain(const std::string& path, const std::string& format_name,
+                   std::vector<std::string>& files);
 
 /// Reads and validates a domain from a stream; `name` is used in messages (and, for a .poly
 /// announcing 0 vertices, names the file beside which the .node file is looked for).
