@@ -104,22 +104,23 @@ Target resolve(const std::string& out) {
   std::string p = out;
   for (int hops = 0; hops < 64; ++hops) {
     struct stat st {};
-    if (::lstat(p.c_str(), &st) != 0) {
-      if (errno == ENOENT && !exists) return {Target::Kind::Create, p, 0};
-      throw InputError("cannot write: " + errno_text(), out);
+    const bool found = ::lstat(p.c_str(), &st) == 0;
+    if (!found && errno == ENOENT && !exists) return {Target::Kind::Create, p, 0};
+    if (found && S_ISLNK(st.st_mode)) {
+      std::error_code ec;
+      const std::filesystem::path link = std::filesystem::read_symlink(p, ec);
+      if (ec) throw InputError("cannot write: " + ec.message(), out);
+      p = link.is_absolute() ? link.string()
+                             : (std::filesystem::path(p).parent_path() / link).string();
+      continue;
     }
-    if (!S_ISLNK(st.st_mode)) {
-      if (exists && st.st_dev == final_st.st_dev && st.st_ino == final_st.st_ino)
-        return {Target::Kind::Replace, p, static_cast<mode_t>(st.st_mode & 07777)};
-      // The chain does not end at the file open() would reach: a link of /proc such as
-      // /dev/stdout names a file by descriptor, not by a path that can be replaced.
-      return {Target::Kind::Direct, out, 0};
-    }
-    std::error_code ec;
-    const std::filesystem::path link = std::filesystem::read_symlink(p, ec);
-    if (ec) throw InputError("cannot write: " + ec.message(), out);
-    p = link.is_absolute() ? link.string()
-                           : (std::filesystem::path(p).parent_path() / link).string();
+    if (found && exists && st.st_dev == final_st.st_dev && st.st_ino == final_st.st_ino)
+      return {Target::Kind::Replace, p, static_cast<mode_t>(st.st_mode & 07777)};
+    // The chain does not end at the file open() reaches: a link of /proc such as
+    // /proc/self/fd/3 names a file by descriptor (even a deleted one), not by a path whose
+    // entry could be replaced.
+    if (exists) return {Target::Kind::Direct, out, 0};
+    throw InputError("cannot write: " + errno_text(found ? ENOENT : errno), out);
   }
   throw InputError("cannot write: " + errno_text(ELOOP), out);
 }
@@ -167,12 +168,17 @@ std::string write_temporary(const Target& t, const std::string& text, const std:
   return tmpl;
 }
 
-/// Writes `text` into the device, FIFO or socket `t.path` in place. \throws InputError
+/// Writes `text` into the device, FIFO or socket `t.path` in place (or the file a link of
+/// /proc names). \throws InputError
 /// naming `out` when opening, writing or closing fails (as on /dev/full).
 void write_direct(const Target& t, const std::string& text, const std::string& out) {
   const int fd = ::open(t.path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) throw InputError("cannot open the output file: " + errno_text(), out);
-  bool ok = write_all(fd, text);
+  // A regular file reached through a link of /proc is emptied first, as a plain writer's
+  // O_TRUNC would; a device or FIFO has nothing to empty.
+  struct stat st {};
+  bool ok = ::fstat(fd, &st) == 0 && (!S_ISREG(st.st_mode) || ::ftruncate(fd, 0) == 0) &&
+            write_all(fd, text);
   int err = errno;
   if (::close(fd) != 0 && ok) {
     ok = false;
