@@ -247,6 +247,9 @@ void check_outputs(const std::vector<std::string>& outputs,
       s.created = fs::weakly_canonical(fs::absolute(t.path), ec);
       if (ec) s.created = fs::absolute(t.path).lexically_normal();
     }
+    // Two renames onto one file would keep only the second text; a device or FIFO (say
+    // /dev/null for both) simply takes both.
+    if (t.kind == Target::Kind::Direct) continue;
     for (const Seen& o : seen)
       if (s.exists ? o.exists && o.dev == s.dev && o.ino == s.ino
                    : !o.exists && o.created == s.created)
@@ -280,9 +283,9 @@ void write_outputs(const std::vector<OutputFile>& files) {
       if (!replaced[i].temp.empty()) std::remove(replaced[i].temp.c_str());
   };
   // Every temporary file is written before anything is renamed, and the devices (whose
-  // writes can fail, as on a full disk or /dev/full) before the renames too: a failure up to
-  // there leaves every file as it was. Only a failed rename, after the others, cannot be
-  // undone.
+  // writes can fail, as on /dev/full) before the renames too: a failure up to there leaves
+  // every regular file as it was (bytes a device took cannot be taken back). Only a failed
+  // rename, after the others, cannot be undone.
   try {
     for (Pending& p : replaced) p.temp = write_temporary(p.target, p.file->text, p.file->path);
     for (const Pending& p : direct) write_direct(p.target, p.file->text, p.file->path);

@@ -36,8 +36,8 @@ struct OutputFile {
 /// Refuses, before the work that produces them, outputs that cannot be written or would
 /// destroy a file: a directory, a file in a directory that does not exist or takes no new
 /// file, a file that is one of `inputs` (the files the command reads), two outputs that are
-/// the same file. Standard output (as for write_output) and standard input ("-") are skipped.
-/// \throws hodt::InputError naming the output.
+/// the same regular file. Standard output (as for write_output) and standard input ("-") are
+/// skipped. \throws hodt::InputError naming the output.
 void check_outputs(const std::vector<std::string>& outputs,
                    const std::vector<std::string>& inputs = {});
 

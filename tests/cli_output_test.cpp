@@ -194,6 +194,22 @@ TEST_F(Cli, OutputIsNeverAnInputFile) {
                    "hodt: error: ", "--csv and --svg the same file");
   EXPECT_TRUE(Contains(line, "two outputs")) << line;
   EXPECT_FALSE(fs::exists(out_path("e.out")));
+  // A FIFO (or a device) takes both, one after the other: the reader, opened first without
+  // blocking, gets the CSV and then the SVG (together far smaller than a pipe's buffer).
+  const std::string fifo = out_path("fifo");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(fd, 0);
+  const CliRun r =
+      run("experiment --n 20 --k 1 --runs 1 --csv " + quote(fifo) + " --svg " + quote(fifo));
+  std::string got;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) got.append(buf, static_cast<size_t>(n));
+  ::close(fd);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(got.rfind("n,k,runs,", 0), 0u) << got.substr(0, 80);
+  EXPECT_TRUE(Contains(got, "</svg>"));
+  EXPECT_TRUE(fs::is_fifo(fifo));
 }
 
 // ---- all the files of a command or none -----------------------------------------------------
