@@ -193,7 +193,7 @@ struct TriangulateCmd {
         "O(k^2 n) for the\ndecomposable measures and min-local-minima (Theorems 1, 3), "
         "O(k^3 n) for the measures\nof adjacent triangles (Theorem 4), O(k^2 n D log n) for "
         "min-max-degree (D the\ndegree found); K = inf takes O(n^3) (decomposable) or builds "
-        "the structure for\nk = n - 3 for the others (at most 400 vertices).\n\n"
+        "the structure for\nk = n - 3 for the others (seconds at 1000 vertices).\n\n"
         "Measures (min-/max- say which way is better):\n" +
         measures +
         "  Elevations (z) come from the first vertex attribute of a .poly; the SVG of a\n"
@@ -264,13 +264,9 @@ struct TriangulateCmd {
       finish(domain, r, m, karg, progress, bound);
       return;
     }
-    // No order limit for a non-decomposable measure builds the structure for k = n - 3 (every
-    // triangle of the polygon): about 1 s at 200 vertices, 30 s at 500.
-    constexpr int kMaxInfNd = 400;
-    if (karg.inf && !m.dec && n > kMaxInfNd)
-      throw UsageError("--k inf with '" + m.name + "' is limited to polygons of at most " +
-                       std::to_string(kMaxInfNd) + " vertices (" + common.input + " has " +
-                       std::to_string(n) + "); give a finite --k");
+    // No order limit for a non-decomposable measure builds the polygon's structure for
+    // k = n - 3 (every triangle of the polygon; its own pairs only, see polygon_order_k): about
+    // 0.3 s at 450 vertices, 1.7 s at 1000, 9 s at 2000 for min-max-degree (2026-12-17).
     if (karg.inf && m.dec) {
       progress.begin("DP (no order limit)");
       r = solve_polygon_unrestricted(domain, *m.dec);

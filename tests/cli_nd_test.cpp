@@ -210,14 +210,16 @@ TEST_F(CliNd, BadInputsExitTwo) {
     EXPECT_TRUE(line.find(c.part) != std::string::npos) << c.args << ": " << line;
     EXPECT_FALSE(fs::exists(out_path())) << c.args;
   }
-  // --k inf with a non-decomposable measure is limited to small polygons.
+  // --k inf with a non-decomposable measure is k = n - 3 at any size (it was refused above 400
+  // vertices): the same triangulation as --k 398 on 401 vertices, written with "k":"inf".
   const std::string big = out_path("big.poly");
   ASSERT_EQ(run("generate polygon --n 401 -o " + quote(big)).status, 0);
-  const std::string line = expect_error(
-      run("triangulate " + quote(big) + " --k inf --measure min-max-degree" + o),
-      "hodt: error: --k inf with 'min-max-degree' is limited to polygons of at most 400", "");
-  EXPECT_NE(line.find("has 401"), std::string::npos) << line;
-  EXPECT_FALSE(fs::exists(out_path()));
+  const std::string args = "triangulate " + quote(big) + " --measure min-max-degree";
+  json a = run_json(args + " --k inf"), b = run_json(args + " --k 398");
+  EXPECT_EQ(a["k"], "inf");
+  a.erase("k");
+  b.erase("k");
+  EXPECT_EQ(a.dump(), b.dump());
 }
 
 TEST_F(CliNd, HelpTeaches) {
