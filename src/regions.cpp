@@ -37,7 +37,8 @@ namespace {
 
 inline int next_in_triangle(int h) { return h - h % 3 + (h % 3 + 1) % 3; }
 
-// Lowest-leftmost order of points (exact: comparisons of the input doubles only).
+// Leftmost-then-lowest (lexicographic) order of points (exact: comparisons of the input doubles
+// only); "lowest-leftmost" below means first in this order.
 inline bool point_less(const Point2& p, const Point2& q) {
   return p.x < q.x || (p.x == q.x && p.y < q.y);
 }
