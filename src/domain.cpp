@@ -15,6 +15,10 @@
 
 #include "hodt/domain.hpp"
 
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
@@ -666,6 +670,119 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
   return out;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Holes
+
+/// Which faces the holes remove (Triangle's semantics): a constrained Delaunay triangulation
+/// of the points with the boundary and the segments as constraints, its triangles flooded
+/// across unconstrained edges from the infinite face (the outside) and from each hole point;
+/// what no flood reaches is kept. Exact: CGAL's exact predicates, no constructions (the
+/// segments do not cross, so the constraints are the segments themselves).
+/// Fills boundary_hole / segment_hole (see Domain). \throws InputError when the holes remove
+/// everything, or a vertex is left with no kept face and no outside around it.
+void remove_holes(const std::vector<Point2>& pts, const std::vector<int>& boundary,
+                  const std::vector<std::pair<int, int>>& interior,
+                  const std::vector<Point2>& holes, const SourceInfo& src,
+                  std::vector<int>& boundary_hole, std::vector<std::array<int, 2>>& segment_hole) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+  using Fbc = CGAL::Constrained_triangulation_face_base_2<K>;
+  using Fb = CGAL::Triangulation_face_base_with_info_2<int, K, Fbc>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+  constexpr int kUnset = -3, kOutside = -2, kKept = -1;  // else: removed by that hole
+  const std::size_t n = pts.size();
+  CDT cdt;
+  std::vector<std::pair<K::Point_2, int>> input;
+  input.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    input.emplace_back(K::Point_2(pts[i].x, pts[i].y), static_cast<int>(i));
+  cdt.insert(input.begin(), input.end());
+  std::vector<CDT::Vertex_handle> vh(n);
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    vh[static_cast<std::size_t>(v->info())] = v;
+  const auto at_vertex = [&](int v) { return vh[static_cast<std::size_t>(v)]; };
+  for (std::size_t i = 0; i < boundary.size(); ++i)
+    cdt.insert_constraint(at_vertex(boundary[i]), at_vertex(boundary[(i + 1) % boundary.size()]));
+  for (const auto& [a, b] : interior) cdt.insert_constraint(at_vertex(a), at_vertex(b));
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = kUnset;
+  const auto flood = [&](CDT::Face_handle start, int label) {
+    std::vector<CDT::Face_handle> stack{start};
+    start->info() = label;
+    while (!stack.empty()) {
+      const CDT::Face_handle f = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i) {
+        const CDT::Face_handle g = f->neighbor(i);
+        if (f->is_constrained(i) || g->info() != kUnset) continue;
+        g->info() = label;
+        stack.push_back(g);
+      }
+    }
+  };
+  flood(cdt.infinite_face(), kOutside);
+  for (std::size_t h = 0; h < holes.size(); ++h) {
+    // Strictly inside the boundary and on no segment or vertex (checked before): the located
+    // face is finite, and any face holding the point is in the same face of the segments.
+    const CDT::Face_handle f = cdt.locate(K::Point_2(holes[h].x, holes[h].y));
+    if (f->info() == kUnset) flood(f, static_cast<int>(h));
+  }
+  bool any_kept = false;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (f->info() == kUnset) f->info() = kKept, any_kept = true;
+  if (!any_kept) {
+    const std::string which = holes.size() == 1
+                                  ? "hole 0 " + pt(holes[0])
+                                  : "the " + std::to_string(holes.size()) + " holes (hole 0 " +
+                                        pt(holes[0]) + " and the others)";
+    hole_error(src, 0,
+               which +
+                   (holes.size() == 1
+                        ? " removes the whole domain: the region around it, bounded by segments, "
+                          "is everything inside the boundary"
+                        : " remove the whole domain: the regions around them, bounded by "
+                          "segments, cover everything inside the boundary") +
+                   ", so nothing is left to triangulate");
+  }
+  // A vertex with only removed faces around it would be in no triangle.
+  for (std::size_t v = 0; v < n; ++v) {
+    int hole = -1;
+    auto c = cdt.incident_faces(vh[v]), done = c;
+    do {
+      if (c->info() < 0) {
+        hole = -1;
+        break;
+      }
+      hole = c->info();
+    } while (++c != done);
+    if (hole >= 0)
+      vertex_error(src, static_cast<int>(v),
+                   "vertex " + std::to_string(v) + " " + pt(pts[v]) + " lies inside hole " +
+                       std::to_string(hole) + " " + pt(holes[static_cast<std::size_t>(hole)]) +
+                       ": the hole removes the region around it, but every input point must be a "
+                       "vertex of the triangulation");
+  }
+  // The label of the face on the left of a -> b, a constrained edge.
+  const auto left_of = [&](int a, int b) {
+    CDT::Face_handle f;
+    int i = 0;
+    const bool edge = cdt.is_edge(at_vertex(a), at_vertex(b), f, i);
+    HODT_ASSERT(edge);
+    (void)edge;
+    const int label = f->vertex(CDT::ccw(i)) == at_vertex(a) ? f->info() : f->neighbor(i)->info();
+    HODT_ASSERT(label != kUnset);
+    return label == kKept ? -1 : label;
+  };
+  boundary_hole.resize(boundary.size());
+  for (std::size_t i = 0; i < boundary.size(); ++i)
+    boundary_hole[i] = left_of(boundary[i], boundary[(i + 1) % boundary.size()]);
+  segment_hole.resize(interior.size());
+  for (std::size_t s = 0; s < interior.size(); ++s) {
+    const auto [a, b] = interior[s];
+    segment_hole[s] = {left_of(a, b), left_of(b, a)};
+  }
+}
+
 }  // namespace
 
 Domain Domain::point_set(std::vector<Point2> points, std::vector<double> z, const SourceInfo& src) {
@@ -698,6 +815,9 @@ Domain Domain::from_segments(std::vector<Point2> points, std::vector<double> z,
   d.boundary_ = std::move(g.boundary);
   d.segments_ = std::move(g.interior);
   d.holes_ = std::move(holes);
+  if (!d.holes_.empty())
+    remove_holes(d.points_, d.boundary_, d.segments_, d.holes_, src, d.boundary_hole_,
+                 d.segment_hole_);
   return d;
 }
 

@@ -76,6 +76,8 @@ const BadFile kBadFiles[] = {
     {"bad-two-cycles.poly", 16, "more than one boundary cycle"},
     {"bad-open-chain.poly", 3, "not closed"},
     {"bad-point-outside.poly", 7, "outside the boundary"},
+    {"bad-point-in-hole.poly", 11, "vertex 8 (2, 1.8) lies inside hole 0"},
+    {"bad-hole-removes-all.poly", 13, "removes the whole domain"},
     {"bad-segments-cross.poly", 17, "crosses"},
     {"bad-truncated.poly", 10, "ends after"},
     {"unknown.ext", 0, "unknown input extension"},

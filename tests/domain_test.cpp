@@ -268,6 +268,103 @@ TEST(DomainSegments, HoleInsideInnerCycle) {
   EXPECT_NO_THROW(Domain::from_segments(pts, {}, segs, {{1.2, 2}}));
 }
 
+/// tests/data/hole-island.poly: the square 0..10, the segment squares [2,8]^2 (vertices 4-7)
+/// and [4,6]^2 (vertices 8-11), counter-clockwise.
+std::vector<Point2> nested_squares() {
+  return {{0, 0}, {10, 0}, {10, 10}, {0, 10}, {2, 2}, {8, 2},
+          {8, 8}, {2, 8},  {4, 4},   {6, 4},  {6, 6}, {4, 6}};
+}
+Segs nested_square_segs() {
+  return {{0, 1}, {1, 2}, {2, 3}, {3, 0},  {4, 5},   {5, 6},
+          {6, 7}, {7, 4}, {8, 9}, {9, 10}, {10, 11}, {11, 8}};
+}
+
+TEST(DomainHoles, AHoleRemovesItsFaceOnlyAsInTriangle) {
+  // An island in a lake: the hole between the inner squares removes the annulus; the outer ring
+  // (outside [2,8]^2) and the island (inside [4,6]^2) stay.
+  const Domain lake = Domain::from_segments(nested_squares(), {}, nested_square_segs(), {{3, 3}});
+  ASSERT_EQ(lake.boundary(), (std::vector<int>{0, 1, 2, 3}));
+  ASSERT_EQ(lake.segments().size(), 8u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(lake.boundary_edge_hole(i), -1) << i;
+  for (std::size_t s = 0; s < 4; ++s) {  // [2,8]^2, counter-clockwise: the annulus on its left
+    EXPECT_EQ(lake.segment_side_hole(s, true), 0) << s;
+    EXPECT_EQ(lake.segment_side_hole(s, false), -1) << s;
+  }
+  for (std::size_t s = 4; s < 8; ++s) {  // [4,6]^2: the island on its left, the annulus right
+    EXPECT_EQ(lake.segment_side_hole(s, true), -1) << s;
+    EXPECT_EQ(lake.segment_side_hole(s, false), 0) << s;
+  }
+  // The hole in the outer ring removes the ring only: boundary edges have nothing inside.
+  const Domain ring = Domain::from_segments(nested_squares(), {}, nested_square_segs(), {{1, 1}});
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(ring.boundary_edge_hole(i), 0) << i;
+  for (std::size_t s = 0; s < 4; ++s) {
+    EXPECT_EQ(ring.segment_side_hole(s, true), -1) << s;
+    EXPECT_EQ(ring.segment_side_hole(s, false), 0) << s;
+  }
+  for (std::size_t s = 4; s < 8; ++s) {
+    EXPECT_EQ(ring.segment_side_hole(s, true), -1) << s;
+    EXPECT_EQ(ring.segment_side_hole(s, false), -1) << s;
+  }
+  // A hole on the island removes the island only; two holes are reported by the first in
+  // input order that reaches each face. Segments given clockwise: left and right swap.
+  Segs cw = nested_square_segs();
+  for (auto& [a, b] : cw) std::swap(a, b);
+  const Domain island = Domain::from_segments(nested_squares(), {}, cw, {{5, 5}, {9, 9}, {1, 1}});
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(island.boundary_edge_hole(i), 1) << i;
+  for (std::size_t s = 0; s < 4; ++s) {
+    EXPECT_EQ(island.segment_side_hole(s, true), 1) << s;
+    EXPECT_EQ(island.segment_side_hole(s, false), -1) << s;
+  }
+  for (std::size_t s = 4; s < 8; ++s) {
+    EXPECT_EQ(island.segment_side_hole(s, true), -1) << s;
+    EXPECT_EQ(island.segment_side_hole(s, false), 0) << s;
+  }
+  // Without holes every side is kept.
+  const Domain none = Domain::from_segments(nested_squares(), {}, nested_square_segs(), {});
+  EXPECT_EQ(none.boundary_edge_hole(0), -1);
+  EXPECT_EQ(none.segment_side_hole(0, true), -1);
+  EXPECT_EQ(none.segment_side_hole(0, false), -1);
+}
+
+TEST(DomainHoles, APointInsideAHoleIsAnError) {
+  // The interior point (5, 5) on the island is kept; at (3, 3) it is in the annulus.
+  std::vector<Point2> pts = nested_squares();
+  pts.push_back({5, 5});
+  EXPECT_NO_THROW(Domain::from_segments(pts, {}, nested_square_segs(), {{3, 3}}));
+  pts.back() = {3, 7};
+  EXPECT_INPUT_ERROR(
+      Domain::from_segments(pts, {}, nested_square_segs(), {{3, 3}}, lines_of(13, 12, 1)),
+      "in.poly", 22, "vertex 12 (3, 7) lies inside hole 0 (3, 3)",
+      "every input point must be a vertex");
+  // A chain of segments inside the hole: its vertices are lost too.
+  pts.push_back({3, 5});
+  Segs segs = nested_square_segs();
+  segs.push_back({12, 13});
+  EXPECT_INPUT_ERROR(Domain::from_segments(pts, {}, segs, {{3, 3}}, lines_of(14, 13, 1)), "in.poly",
+                     22, "vertex 12 (3, 7) lies inside hole 0 (3, 3)");
+  // The island's corners between two removed faces (the annulus and the island itself).
+  EXPECT_INPUT_ERROR(Domain::from_segments(nested_squares(), {}, nested_square_segs(),
+                                           {{3, 3}, {5, 5}}, lines_of(12, 12, 2)),
+                     "in.poly", 18, "vertex 8 (4, 4) lies inside hole");
+  // The corners of the outer boundary touch the outside: a hole in the ring removes the ring
+  // and leaves them in no triangle, as Triangle does.
+  EXPECT_NO_THROW(Domain::from_segments(nested_squares(), {}, nested_square_segs(), {{1, 1}}));
+}
+
+TEST(DomainHoles, HolesThatRemoveEverythingAreAnError) {
+  EXPECT_INPUT_ERROR(
+      Domain::from_segments(square4(), {}, square_segs(), {{1, 1}}, lines_of(4, 4, 1)), "in.poly",
+      200, "hole 0 (1, 1) removes the whole domain");
+  // Every face of the nested squares removed, by three hole points (one of them twice).
+  EXPECT_INPUT_ERROR(Domain::from_segments(nested_squares(), {}, nested_square_segs(),
+                                           {{1, 1}, {3, 3}, {5, 5}, {1, 2}}, lines_of(12, 12, 4)),
+                     "in.poly", 200,
+                     "the 4 holes (hole 0 (1, 1) and the others) remove the whole domain");
+  // Two of the three faces removed: fine.
+  EXPECT_NO_THROW(
+      Domain::from_segments(nested_squares(), {}, nested_square_segs(), {{1, 1}, {5, 5}}));
+}
+
 TEST(DomainSegments, NoSegmentsIsPointSet) {
   const Domain d = Domain::from_segments(square4(), {}, {}, {});
   EXPECT_TRUE(d.is_point_set());
@@ -616,7 +713,7 @@ TEST(DomainBruteForce, RandomGridPolygons) {
 
 TEST(DomainBruteForce, RandomGridSegmentDomains) {
   std::mt19937 rng(777);
-  int valid = 0, invalid = 0;
+  int valid = 0, invalid = 0, removed = 0;
   for (int run = 0; run < 20000; ++run) {
     const int g = 5;
     std::vector<Point2> cells;
@@ -668,6 +765,16 @@ TEST(DomainBruteForce, RandomGridSegmentDomains) {
       }
     } catch (const InputError& e) {
       got = false;
+      // Holes that remove every face, or the faces around a vertex, are beyond the brute
+      // force's contract (DomainHoles checks them): the same input without holes is valid.
+      const std::string what = e.description();
+      if (expect && (what.find("removes the whole domain") != std::string::npos ||
+                     what.find("remove the whole domain") != std::string::npos ||
+                     what.find(" lies inside hole ") != std::string::npos)) {
+        EXPECT_NO_THROW(Domain::from_segments(p, {}, segs, {})) << "run " << run;
+        ++removed;
+        continue;
+      }
       if (expect) ADD_FAILURE() << "run " << run << ": " << e.what();
     }
     ASSERT_EQ(got, expect) << "run " << run;
@@ -675,6 +782,7 @@ TEST(DomainBruteForce, RandomGridSegmentDomains) {
   }
   EXPECT_GT(valid, 1000);
   EXPECT_GT(invalid, 1000);
+  EXPECT_LT(removed, valid);
 }
 
 TEST(DomainBruteForce, AngularGridPolygons) {
@@ -771,8 +879,14 @@ TEST(DomainLarge, StarPolygon100k) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-0.07, 0.07);
   for (int i = 0; i < 100000; ++i) q.push_back({u(rng), u(rng)});
+  // A hole point in a small square of segments (a hole with no segments around it would
+  // remove the whole polygon).
+  q.insert(q.end(), {{0.075, -0.005}, {0.085, -0.005}, {0.085, 0.005}, {0.075, 0.005}});
+  for (int i = 0; i < 4; ++i) segs.push_back({200000 + i, 200000 + (i + 1) % 4});
   const Domain e = Domain::from_segments(q, {}, segs, {{0.08, 0.0}});
-  EXPECT_EQ(e.interior_vertices().size(), 100000u);
+  EXPECT_EQ(e.interior_vertices().size(), 100004u);
+  EXPECT_EQ(e.segment_side_hole(0, true), 0);
+  EXPECT_EQ(e.segment_side_hole(0, false), -1);
 }
 
 TEST(DomainLarge, StarPolygonWithOneCrossing) {

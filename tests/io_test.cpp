@@ -244,6 +244,12 @@ const BadFile kBadFiles[] = {
      "segment endpoint 4 is not a vertex (the vertices are numbered 0 to 3)"},
     {"bad-hole-outside.poly", 21, "hole 0 (5, 5) lies outside the boundary"},
     {"bad-hole-on-segment.poly", 21, "hole 0 (2, 1) lies on segment 4 (vertices 4-5)"},
+    {"bad-point-in-hole.poly", 11,
+     "vertex 8 (2, 1.8) lies inside hole 0 (2, 2): the hole removes the region around it, but "
+     "every input point must be a vertex of the triangulation"},
+    {"bad-hole-removes-all.poly", 13,
+     "hole 0 (1, 1) removes the whole domain: the region around it, bounded by segments, is "
+     "everything inside the boundary, so nothing is left to triangulate"},
     {"bad-segments-cross.poly", 17, "segment 4 (vertices 4-5) crosses segment 5 (vertices 6-7)"},
     {"bad-segment-crosses-boundary.poly", 14,
      "a segment crosses the boundary: segment 1 (vertices 1-2) crosses segment 4 (vertices 4-5)"},

@@ -35,7 +35,9 @@ struct SourceInfo {
 ///   with no vertex on its edges other than its own endpoints; interior segments lie strictly
 ///   inside it, do not cross each other or the boundary (they may share endpoints with each
 ///   other); every vertex not on the boundary lies strictly inside it; hole points lie strictly
-///   inside the boundary.
+///   inside the boundary;
+/// - the holes leave some face of the segments in the domain, and every vertex touches a face
+///   that is kept or the outside (no point is lost inside a removed face).
 class Domain {
  public:
   Domain() = default;
@@ -71,6 +73,21 @@ class Domain {
   const std::vector<std::pair<int, int>>& segments() const noexcept { return segments_; }
   /// Hole points: each marks the face (bounded by interior segments) left out of the domain.
   const std::vector<Point2>& holes() const noexcept { return holes_; }
+  /// Which regions the holes remove, as Triangle does: a hole point removes the face of the
+  /// segments around it (the connected part of the inside of the boundary, minus the segments,
+  /// that holds it); faces nested in it behind segments (islands) stay, and a hole in the ring
+  /// around an inner cycle removes the ring. Per side of a boundary edge or segment: -1 when the
+  /// face on that side is kept, else the index of a hole point that removes it.
+  /// Boundary edge i runs from boundary()[i] to boundary()[(i + 1) % size]; its inside is its
+  /// left.
+  int boundary_edge_hole(std::size_t i) const {
+    return boundary_hole_.empty() ? -1 : boundary_hole_[i];
+  }
+  /// Side `left` (else right) of interior segment s, directed from segments()[s].first to
+  /// .second: -1 when kept, else a hole point that removes the face there.
+  int segment_side_hole(std::size_t s, bool left) const {
+    return segment_hole_.empty() ? -1 : segment_hole_[s][left ? 0 : 1];
+  }
   /// Vertices not on the boundary (for a point set: none; every point is simply a vertex).
   std::vector<int> interior_vertices() const;
   /// True when the domain is a simple polygon with no vertex, segment or hole inside.
@@ -85,6 +102,8 @@ class Domain {
   std::vector<int> boundary_;
   std::vector<std::pair<int, int>> segments_;
   std::vector<Point2> holes_;
+  std::vector<int> boundary_hole_;                // empty without holes (every side kept)
+  std::vector<std::array<int, 2>> segment_hole_;  // left, right; empty without holes
 };
 
 }  // namespace hodt
