@@ -13,6 +13,11 @@
 // number of that cycle around it: 1 inside the domain, 0 outside. So the triangles cover the
 // domain exactly once; with every vertex used, no vertex can lie inside an edge or a triangle
 // (its triangles would cover that spot twice).
+//
+// With holes the triangles' boundary may also run along segments: they must cover a union of
+// faces of the segments, and a side of a boundary edge or segment has a triangle exactly when
+// the Domain keeps the face there (Domain::boundary_edge_hole / segment_side_hole: Triangle's
+// semantics, islands included), and no triangle covers a hole point.
 #include "hodt/triangulation.hpp"
 
 #include <algorithm>
@@ -67,22 +72,6 @@ void check_triangle_shape(const std::vector<Point2>& pts, const std::array<int, 
     rep.triangle(i, tri_name(i, t) + ": repeated vertex");
   if (orientation(pts[t[0]], pts[t[1]], pts[t[2]]) == Sign::Zero)
     rep.triangle(i, tri_name(i, t) + ": degenerate, its corners are collinear");
-}
-
-/// Winding number of a set of directed edges around p, which lies on none of them. Exact.
-int winding(const std::vector<Point2>& pts, const std::vector<std::pair<int, int>>& edges,
-            const Point2& p) {
-  int w = 0;
-  for (auto [a, b] : edges) {
-    const Point2& u = pts[a];
-    const Point2& v = pts[b];
-    if (u.y <= p.y) {
-      if (v.y > p.y && orientation(u, v, p) == Sign::Positive) ++w;
-    } else if (v.y <= p.y && orientation(u, v, p) == Sign::Negative) {
-      --w;
-    }
-  }
-  return w;
 }
 
 bool in_closed_triangle(const std::vector<Point2>& pts, const std::array<int, 3>& t,
@@ -243,10 +232,16 @@ void validate_triangulation(const Domain& domain, const std::vector<std::array<i
   const bool has_holes = !domain.holes().empty();
 
   std::size_t edge_count = 0;
-  std::size_t boundary_found = 0;
-  std::vector<std::pair<int, int>> unpaired;    // directed, triangle on the left
-  std::vector<std::pair<int, int>> hole_edges;  // unpaired edges that are not outer boundary
-  std::vector<std::pair<int, int>> paired;      // lo < hi, used on both sides
+  std::vector<std::pair<int, int>> unpaired;  // directed, triangle on the left
+  std::vector<std::pair<int, int>> paired;    // lo < hi, used on both sides
+  // The triangle on the left of a -> b, -1 when none (es is sorted by lo, hi, forward).
+  auto left_triangle = [&](int a, int b) {
+    const DirectedEdge key{std::min(a, b), std::max(a, b), a < b, -1};
+    const auto it = std::lower_bound(es.begin(), es.end(), key);
+    return it != es.end() && it->lo == key.lo && it->hi == key.hi && it->forward == key.forward
+               ? it->tri
+               : -1;
+  };
   for (std::size_t g = 0; g < es.size();) {
     std::size_t h = g;
     while (h < es.size() && es[h].lo == es[g].lo && es[h].hi == es[g].hi) ++h;
@@ -284,13 +279,13 @@ void validate_triangulation(const Domain& domain, const std::vector<std::array<i
       const int b = e.forward ? hi : lo;
       const std::size_t ti = static_cast<std::size_t>(e.tri);
       if (is_boundary(a, b)) {
-        ++boundary_found;
+        // (checked with the boundary below)
       } else if (is_boundary(b, a)) {
         rep.triangle(ti, tri_name(ti, tris[ti]) +
                              " lies outside the domain, across its boundary edge " +
                              edge_name(b, a));
       } else if (has_holes && is_segment(lo, hi)) {
-        hole_edges.emplace_back(a, b);
+        // next to a hole: the sides of the segments are checked below
       } else {
         rep.triangle(ti, "edge " + edge_name(a, b) + " of " + tri_name(ti, tris[ti]) +
                              " is in no other triangle but is not on the boundary of the "
@@ -300,12 +295,32 @@ void validate_triangulation(const Domain& domain, const std::vector<std::array<i
     }
     g = h;
   }
-  if (boundary_found != boundary.size()) {
-    std::vector<std::pair<int, int>> used = unpaired;
-    std::sort(used.begin(), used.end());
-    for (auto [a, b] : boundary)
-      if (!std::binary_search(used.begin(), used.end(), std::pair{a, b}))
-        rep.whole("boundary edge " + edge_name(a, b) + " of the domain is in no triangle");
+  // Every boundary edge has a triangle inside, unless a hole removes the face there. (A
+  // triangle inside a boundary edge has it unpaired: outside triangles are rejected above.)
+  for (std::size_t i = 0; i < boundary.size(); ++i) {
+    const auto [a, b] = boundary[i];
+    const int t = left_triangle(a, b);
+    const int hole = domain.is_point_set() ? -1 : domain.boundary_edge_hole(i);
+    if (hole < 0 && t < 0)
+      rep.whole("boundary edge " + edge_name(a, b) + " of the domain is in no triangle");
+    if (hole >= 0 && t >= 0)
+      rep.triangle(static_cast<std::size_t>(t),
+                   tri_name(static_cast<std::size_t>(t), tris[t]) +
+                       " lies in the region that hole point " + std::to_string(hole) +
+                       " removes, inside boundary edge " + edge_name(a, b));
+  }
+  // The vertices that touch a face of the domain that is kept: all but those on segments with
+  // removed faces on every side (the outer ring's corners when a hole removes that ring).
+  std::vector<char> touches_kept(n, 1);
+  if (has_holes) {
+    for (int v : cycle) touches_kept[v] = 0;
+    for (auto [a, b] : domain.segments()) touches_kept[a] = touches_kept[b] = 0;
+    for (std::size_t i = 0; i < boundary.size(); ++i)
+      if (domain.boundary_edge_hole(i) < 0)
+        touches_kept[boundary[i].first] = touches_kept[boundary[i].second] = 1;
+    for (std::size_t s = 0; s < domain.segments().size(); ++s)
+      if (domain.segment_side_hole(s, true) < 0 || domain.segment_side_hole(s, false) < 0)
+        touches_kept[domain.segments()[s].first] = touches_kept[domain.segments()[s].second] = 1;
   }
 
   // 3. Vertices: every vertex used; around a vertex off the triangulation's boundary the
@@ -322,13 +337,9 @@ void validate_triangulation(const Domain& domain, const std::vector<std::array<i
     }
   for (int v = 0; v < n; ++v) {
     if (!used[v]) {
-      if (has_holes) {
-        // A vertex inside a hole region is not part of the triangulated domain.
-        const bool covered = std::any_of(tris.begin(), tris.end(), [&](const auto& t) {
-          return in_closed_triangle(pts, t, pts[v]);
-        });
-        if (!covered && winding(pts, hole_edges, pts[v]) != 0) continue;
-      }
+      // Only a vertex with removed faces all around it is in no triangle (the Domain refuses
+      // points inside holes, so these are on segments).
+      if (!touches_kept[v]) continue;
       rep.whole("vertex " + std::to_string(v) + " is in no triangle");
     }
     if (!on_boundary[v] && wraps[v] != 1)
@@ -357,25 +368,31 @@ void validate_triangulation(const Domain& domain, const std::vector<std::array<i
         if (in_closed_triangle(pts, tris[i], p))
           rep.triangle(i, tri_name(i, tris[i]) + " covers hole point " + std::to_string(h));
     }
-    // Each connected piece of the hole boundaries must enclose a hole point.
-    std::vector<int> parent(n);
-    std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&](int v) {
-      while (parent[v] != v) v = parent[v] = parent[parent[v]];
-      return v;
-    };
-    for (auto [a, b] : hole_edges) parent[find(a)] = find(b);
-    std::vector<std::vector<std::pair<int, int>>> pieces(n);
-    for (auto e : hole_edges) pieces[find(e.first)].push_back(e);
-    for (const auto& piece : pieces) {
-      if (piece.empty()) continue;
-      const bool encloses =
-          std::any_of(domain.holes().begin(), domain.holes().end(),
-                      [&](const Point2& p) { return winding(pts, piece, p) != 0; });
-      if (!encloses)
-        rep.whole("the triangles leave a gap bounded by segment " +
-                  edge_name(piece.front().second, piece.front().first) +
+    // Each side of each segment: a triangle there exactly when the face on that side is kept
+    // (Triangle's semantics, Domain::segment_side_hole). With the checks above the triangles
+    // cover a union of faces of the segments; each face has a segment or a boundary edge on its
+    // side, so this covers exactly the kept faces.
+    for (std::size_t s = 0; s < domain.segments().size(); ++s) {
+      const auto [a, b] = domain.segments()[s];
+      const int left = left_triangle(a, b), right = left_triangle(b, a);
+      const int left_hole = domain.segment_side_hole(s, true);
+      const int right_hole = domain.segment_side_hole(s, false);
+      if (left_hole < 0 && right_hole < 0 && left < 0 && right < 0)
+        rep.whole("interior segment " + edge_name(std::min(a, b), std::max(a, b)) +
+                  " of the domain is not an edge of the triangulation");
+      if (left_hole < 0 && left < 0)
+        rep.whole("the triangles leave a gap bounded by segment " + edge_name(a, b) +
                   " that holds no hole point");
+      if (right_hole < 0 && right < 0)
+        rep.whole("the triangles leave a gap bounded by segment " + edge_name(b, a) +
+                  " that holds no hole point");
+      for (const auto& [t, hole, u, w] :
+           {std::array{left, left_hole, a, b}, std::array{right, right_hole, b, a}})
+        if (hole >= 0 && t >= 0)
+          rep.triangle(static_cast<std::size_t>(t),
+                       tri_name(static_cast<std::size_t>(t), tris[t]) +
+                           " lies in the region that hole point " + std::to_string(hole) +
+                           " removes, next to segment " + edge_name(u, w));
     }
   }
 }

@@ -199,6 +199,55 @@ TEST_F(CliDomain, HolesAreLeftOut) {
   EXPECT_NE(slurp(svg).find("class=\"domain-boundary\""), std::string::npos);
 }
 
+// Holes in nested cycles, as in Triangle: a hole point removes the face of the segments around
+// it only. tests/data/hole-island.poly (an island in a lake: the annulus between [2,8]^2 and
+// [4,6]^2 removed) and hole-ring.poly (the ring outside [2,8]^2 removed). The solver's result
+// passes its own check (the CLI self-check of the test build) and `hodt order`'s, and covers
+// exactly the kept faces.
+TEST_F(CliDomain, HolesInNestedCyclesRemoveTheirFaceOnly) {
+  struct Case {
+    const char* file;
+    double area;                // of the kept faces
+    std::set<int> unused;       // vertices in no triangle (the corners of a removed ring)
+    std::array<double, 4> out;  // a box no triangle may enter: x0, y0, x1, y1
+  };
+  const Case cases[] = {
+      {"hole-island.poly", 100 - 36 + 4, {}, {2, 2, 8, 4}},  // the annulus's lower side
+      {"hole-ring.poly", 36, {0, 1, 2, 3}, {0, 0, 10, 2}},   // the ring's lower side
+  };
+  for (const Case& c : cases) {
+    const std::string file = data(c.file);
+    const hodt::Domain d = hodt::read_domain(file);
+    for (const char* k : {"1", "2", "3"}) {
+      SCOPED_TRACE(std::string(c.file) + " k " + k);
+      const std::string out = out_path();
+      const CliRun r = run("triangulate " + quote(file) + " --k " + k +
+                           " --measure min-weight -o " + quote(out));
+      ASSERT_EQ(r.status, 0) << r.err;
+      EXPECT_EQ(r.err, "");
+      const json o = run_json("order " + quote(file) + " --triangulation " + quote(out));
+      ASSERT_TRUE(o.is_object());
+      const json j = json::parse(slurp(out));
+      const auto t = triangles_of(j);
+      EXPECT_EQ(o["triangles"], j["triangles"]);
+      EXPECT_NO_THROW(hodt::validate_triangulation(d, t));
+      double area = 0;
+      std::set<int> used;
+      for (const auto& x : t) {
+        const hodt::Point2 &a = d.point(x[0]), &b = d.point(x[1]), &e = d.point(x[2]);
+        area += ((b.x - a.x) * (e.y - a.y) - (b.y - a.y) * (e.x - a.x)) / 2;
+        used.insert(x.begin(), x.end());
+        const double cx = (a.x + b.x + e.x) / 3, cy = (a.y + b.y + e.y) / 3;
+        EXPECT_FALSE(cx > c.out[0] && cx < c.out[2] && cy > c.out[1] && cy < c.out[3])
+            << "a triangle in the hole: " << x[0] << " " << x[1] << " " << x[2];
+      }
+      EXPECT_EQ(area, c.area);
+      for (int v = 0; v < static_cast<int>(d.size()); ++v)
+        EXPECT_EQ(used.count(v) == 0, c.unused.count(v) == 1) << "vertex " << v;
+    }
+  }
+}
+
 TEST_F(CliDomain, NoOrderKTriangulationNamesTheLowestOrder) {
   const std::string file = data("cli-u-with-point.poly");
   for (int k : {0, 2, 4}) {

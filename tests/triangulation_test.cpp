@@ -293,6 +293,60 @@ TEST(ValidateTriangulation, PolygonWithHole) {
   EXPECT_NE(validation_error(d, gap), "");
 }
 
+// tests/data/hole-island.poly and hole-ring.poly: the square 0..10 with the segment squares
+// [2,8]^2 (vertices 4-7) and [4,6]^2 (vertices 8-11); a hole point in the annulus between the
+// inner squares (an island in a lake) or in the outer ring.
+const std::vector<Point2> kNestPts = {{0, 0}, {10, 0}, {10, 10}, {0, 10}, {2, 2}, {8, 2},
+                                      {8, 8}, {2, 8},  {4, 4},   {6, 4},  {6, 6}, {4, 6}};
+const Tris kOuterRing = {{0, 1, 5}, {0, 5, 4}, {1, 2, 6}, {1, 6, 5},
+                         {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+const Tris kMiddleRing = {{4, 5, 9},  {4, 9, 8},   {5, 6, 10}, {5, 10, 9},
+                          {6, 7, 11}, {6, 11, 10}, {7, 4, 8},  {7, 8, 11}};
+const Tris kIsland = {{8, 9, 10}, {8, 10, 11}};
+
+Domain nest_domain(Point2 hole) {
+  std::vector<std::pair<int, int>> segs = {{0, 1}, {1, 2}, {2, 3}, {3, 0},  {4, 5},   {5, 6},
+                                           {6, 7}, {7, 4}, {8, 9}, {9, 10}, {10, 11}, {11, 8}};
+  return Domain::from_segments(kNestPts, {}, segs, {hole});
+}
+
+Tris join(std::initializer_list<const Tris*> parts) {
+  Tris out;
+  for (const Tris* p : parts) out.insert(out.end(), p->begin(), p->end());
+  return out;
+}
+
+TEST(ValidateTriangulation, AnIslandInALake) {
+  // The hole removes the annulus between the inner squares only (Triangle's semantics).
+  const Domain d = nest_domain({3, 3});
+  EXPECT_EQ(validation_error(d, join({&kOuterRing, &kIsland})), "");
+  EXPECT_TRUE(Contains(validation_error(d, kOuterRing), "vertex 8 is in no triangle"));
+  EXPECT_TRUE(Contains(validation_error(d, kIsland),
+                       "boundary edge (0, 1) of the domain is in no "
+                       "triangle"));
+  EXPECT_TRUE(Contains(validation_error(d, join({&kOuterRing, &kMiddleRing, &kIsland})),
+                       "covers hole point 0"));
+  // Part of the annulus, away from the hole point.
+  Tris part = join({&kOuterRing, &kIsland});
+  part.push_back({6, 7, 11});
+  EXPECT_TRUE(Contains(validation_error(d, part), "is in no other triangle"));
+}
+
+TEST(ValidateTriangulation, AHoleInTheOuterRing) {
+  // The hole removes the ring between the boundary and [2,8]^2: the boundary edges and their
+  // corners are in no triangle; [4,6]^2 is a segment inside the kept face.
+  const Domain d = nest_domain({1, 1});
+  EXPECT_EQ(validation_error(d, join({&kMiddleRing, &kIsland})), "");
+  EXPECT_TRUE(Contains(validation_error(d, kIsland), "vertex 4 is in no triangle"));
+  EXPECT_TRUE(Contains(validation_error(d, kMiddleRing), "gap bounded by segment (8, 9)"));
+  Tris part = join({&kMiddleRing, &kIsland});
+  part.push_back({2, 3, 7});
+  EXPECT_TRUE(Contains(validation_error(d, part), "is in no other triangle"));
+  EXPECT_TRUE(Contains(validation_error(d, join({&kOuterRing, &kMiddleRing, &kIsland})),
+                       "triangle 0 (0, 1, 5) lies in the region that hole point 0 removes, inside "
+                       "boundary edge (0, 1)"));
+}
+
 TEST(ValidateTriangulation, SourceLinesInMessages) {
   const Domain d = Domain::point_set(kSquare);
   TriangulationSource src;
