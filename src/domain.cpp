@@ -744,23 +744,27 @@ void remove_holes(const std::vector<Point2>& pts, const std::vector<int>& bounda
                           "segments, cover everything inside the boundary") +
                    ", so nothing is left to triangulate");
   }
-  // A vertex with only removed faces around it would be in no triangle.
+  // A vertex with no kept face around it would be in no triangle: inside a removed face, or on
+  // the boundary or a segment with removed faces (and the outside) all round it, such as the
+  // corners of a removed ring between the boundary and an inner cycle.
   for (std::size_t v = 0; v < n; ++v) {
     int hole = -1;
+    bool kept = false, outside = false;
     auto c = cdt.incident_faces(vh[v]), done = c;
     do {
-      if (c->info() < 0) {
-        hole = -1;
-        break;
-      }
-      hole = c->info();
+      if (c->info() == kKept) kept = true;
+      if (c->info() == kOutside) outside = true;
+      if (c->info() >= 0 && hole < 0) hole = c->info();
     } while (++c != done);
-    if (hole >= 0)
-      vertex_error(src, static_cast<int>(v),
-                   "vertex " + std::to_string(v) + " " + pt(pts[v]) + " lies inside hole " +
-                       std::to_string(hole) + " " + pt(holes[static_cast<std::size_t>(hole)]) +
-                       ": the hole removes the region around it, but every input point must be a "
-                       "vertex of the triangulation");
+    if (kept || hole < 0) continue;
+    const std::string h =
+        "hole " + std::to_string(hole) + " " + pt(holes[static_cast<std::size_t>(hole)]);
+    vertex_error(
+        src, static_cast<int>(v),
+        "vertex " + std::to_string(v) + " " + pt(pts[v]) +
+            (outside ? " is on the boundary and " + h + " removes every region next to it inside"
+                     : " lies inside " + h + ": the hole removes the region around it") +
+            ", but every input point must be a vertex of the triangulation");
   }
   // The label of the face on the left of a -> b, a constrained edge.
   const auto left_of = [&](int a, int b) {

@@ -201,7 +201,8 @@ TEST_F(CliDomain, HolesAreLeftOut) {
 
 // Holes in nested cycles, as in Triangle: a hole point removes the face of the segments around
 // it only. tests/data/hole-island.poly (an island in a lake: the annulus between [2,8]^2 and
-// [4,6]^2 removed) and hole-ring.poly (the ring outside [2,8]^2 removed). The solver's result
+// [4,6]^2 removed; with the hole in the outer ring instead, its corners would be in no
+// triangle: bad-hole-ring.poly, a bad input). The solver's result
 // passes its own check (the CLI self-check of the test build) and `hodt order`'s, and covers
 // exactly the kept faces.
 TEST_F(CliDomain, HolesInNestedCyclesRemoveTheirFaceOnly) {
@@ -213,7 +214,6 @@ TEST_F(CliDomain, HolesInNestedCyclesRemoveTheirFaceOnly) {
   };
   const Case cases[] = {
       {"hole-island.poly", 100 - 36 + 4, {}, {2, 2, 8, 4}},  // the annulus's lower side
-      {"hole-ring.poly", 36, {0, 1, 2, 3}, {0, 0, 10, 2}},   // the ring's lower side
   };
   for (const Case& c : cases) {
     const std::string file = data(c.file);

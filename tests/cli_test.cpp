@@ -78,6 +78,7 @@ const BadFile kBadFiles[] = {
     {"bad-point-outside.poly", 7, "outside the boundary"},
     {"bad-point-in-hole.poly", 11, "vertex 8 (2, 1.8) lies inside hole 0"},
     {"bad-hole-removes-all.poly", 13, "removes the whole domain"},
+    {"bad-hole-ring.poly", 5, "vertex 0 (0, 0) is on the boundary and hole 0 (1, 1) removes"},
     {"bad-segments-cross.poly", 17, "crosses"},
     {"bad-truncated.poly", 10, "ends after"},
     {"unknown.ext", 0, "unknown input extension"},

@@ -294,25 +294,22 @@ TEST(DomainHoles, AHoleRemovesItsFaceOnlyAsInTriangle) {
     EXPECT_EQ(lake.segment_side_hole(s, true), -1) << s;
     EXPECT_EQ(lake.segment_side_hole(s, false), 0) << s;
   }
-  // The hole in the outer ring removes the ring only: boundary edges have nothing inside.
-  const Domain ring = Domain::from_segments(nested_squares(), {}, nested_square_segs(), {{1, 1}});
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(ring.boundary_edge_hole(i), 0) << i;
-  for (std::size_t s = 0; s < 4; ++s) {
-    EXPECT_EQ(ring.segment_side_hole(s, true), -1) << s;
-    EXPECT_EQ(ring.segment_side_hole(s, false), 0) << s;
-  }
-  for (std::size_t s = 4; s < 8; ++s) {
-    EXPECT_EQ(ring.segment_side_hole(s, true), -1) << s;
-    EXPECT_EQ(ring.segment_side_hole(s, false), -1) << s;
-  }
-  // A hole on the island removes the island only; two holes are reported by the first in
-  // input order that reaches each face. Segments given clockwise: left and right swap.
+  // A hole in the outer ring would remove the ring, leaving the boundary's corners in no
+  // triangle: bad input naming vertex 0.
+  const hodt::InputError e = hodt::test::input_error([] {
+    (void)Domain::from_segments(nested_squares(), {}, nested_square_segs(), {{1, 1}});
+  });
+  EXPECT_NE(std::string(e.what()).find("vertex 0 (0, 0) is on the boundary and hole 0 (1, 1)"),
+            std::string::npos)
+      << e.what();
+  // A hole on the island removes the island only; two holes in one face are reported by the
+  // first in input order. Segments given clockwise: left and right swap.
   Segs cw = nested_square_segs();
   for (auto& [a, b] : cw) std::swap(a, b);
-  const Domain island = Domain::from_segments(nested_squares(), {}, cw, {{5, 5}, {9, 9}, {1, 1}});
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(island.boundary_edge_hole(i), 1) << i;
+  const Domain island = Domain::from_segments(nested_squares(), {}, cw, {{5.5, 5.5}, {5, 5}});
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(island.boundary_edge_hole(i), -1) << i;
   for (std::size_t s = 0; s < 4; ++s) {
-    EXPECT_EQ(island.segment_side_hole(s, true), 1) << s;
+    EXPECT_EQ(island.segment_side_hole(s, true), -1) << s;
     EXPECT_EQ(island.segment_side_hole(s, false), -1) << s;
   }
   for (std::size_t s = 4; s < 8; ++s) {
@@ -346,9 +343,12 @@ TEST(DomainHoles, APointInsideAHoleIsAnError) {
   EXPECT_INPUT_ERROR(Domain::from_segments(nested_squares(), {}, nested_square_segs(),
                                            {{3, 3}, {5, 5}}, lines_of(12, 12, 2)),
                      "in.poly", 18, "vertex 8 (4, 4) lies inside hole");
-  // The corners of the outer boundary touch the outside: a hole in the ring removes the ring
-  // and leaves them in no triangle, as Triangle does.
-  EXPECT_NO_THROW(Domain::from_segments(nested_squares(), {}, nested_square_segs(), {{1, 1}}));
+  // A hole in the ring removes the ring (as in Triangle) and would leave the outer boundary's
+  // corners in no triangle: an error too.
+  EXPECT_INPUT_ERROR(Domain::from_segments(nested_squares(), {}, nested_square_segs(), {{1, 1}},
+                                           lines_of(12, 12, 1)),
+                     "in.poly", 10, "vertex 0 (0, 0) is on the boundary and hole 0 (1, 1)",
+                     "every input point must be a vertex");
 }
 
 TEST(DomainHoles, HolesThatRemoveEverythingAreAnError) {
@@ -360,9 +360,10 @@ TEST(DomainHoles, HolesThatRemoveEverythingAreAnError) {
                                            {{1, 1}, {3, 3}, {5, 5}, {1, 2}}, lines_of(12, 12, 4)),
                      "in.poly", 200,
                      "the 4 holes (hole 0 (1, 1) and the others) remove the whole domain");
-  // Two of the three faces removed: fine.
+  // One face removed by two hole points: fine (two faces removed would leave the corners
+  // between them in no triangle, an error of its own, see APointInsideAHoleIsAnError).
   EXPECT_NO_THROW(
-      Domain::from_segments(nested_squares(), {}, nested_square_segs(), {{1, 1}, {5, 5}}));
+      Domain::from_segments(nested_squares(), {}, nested_square_segs(), {{3, 3}, {7, 7}}));
 }
 
 TEST(DomainSegments, NoSegmentsIsPointSet) {

@@ -247,6 +247,9 @@ const BadFile kBadFiles[] = {
     {"bad-point-in-hole.poly", 11,
      "vertex 8 (2, 1.8) lies inside hole 0 (2, 2): the hole removes the region around it, but "
      "every input point must be a vertex of the triangulation"},
+    {"bad-hole-ring.poly", 5,
+     "vertex 0 (0, 0) is on the boundary and hole 0 (1, 1) removes every region next to it "
+     "inside, but every input point must be a vertex of the triangulation"},
     {"bad-hole-removes-all.poly", 13,
      "hole 0 (1, 1) removes the whole domain: the region around it, bounded by segments, is "
      "everything inside the boundary, so nothing is left to triangulate"},

@@ -11,6 +11,7 @@
 #include "hodt/delaunay.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/error.hpp"
+#include "test_util.hpp"
 
 namespace hodt {
 namespace {
@@ -293,7 +294,7 @@ TEST(ValidateTriangulation, PolygonWithHole) {
   EXPECT_NE(validation_error(d, gap), "");
 }
 
-// tests/data/hole-island.poly and hole-ring.poly: the square 0..10 with the segment squares
+// tests/data/hole-island.poly and bad-hole-ring.poly: the square 0..10 with the segment squares
 // [2,8]^2 (vertices 4-7) and [4,6]^2 (vertices 8-11); a hole point in the annulus between the
 // inner squares (an island in a lake) or in the outer ring.
 const std::vector<Point2> kNestPts = {{0, 0}, {10, 0}, {10, 10}, {0, 10}, {2, 2}, {8, 2},
@@ -333,18 +334,11 @@ TEST(ValidateTriangulation, AnIslandInALake) {
 }
 
 TEST(ValidateTriangulation, AHoleInTheOuterRing) {
-  // The hole removes the ring between the boundary and [2,8]^2: the boundary edges and their
-  // corners are in no triangle; [4,6]^2 is a segment inside the kept face.
-  const Domain d = nest_domain({1, 1});
-  EXPECT_EQ(validation_error(d, join({&kMiddleRing, &kIsland})), "");
-  EXPECT_TRUE(Contains(validation_error(d, kIsland), "vertex 4 is in no triangle"));
-  EXPECT_TRUE(Contains(validation_error(d, kMiddleRing), "gap bounded by segment (8, 9)"));
-  Tris part = join({&kMiddleRing, &kIsland});
-  part.push_back({2, 3, 7});
-  EXPECT_TRUE(Contains(validation_error(d, part), "is in no other triangle"));
-  EXPECT_TRUE(Contains(validation_error(d, join({&kOuterRing, &kMiddleRing, &kIsland})),
-                       "triangle 0 (0, 1, 5) lies in the region that hole point 0 removes, inside "
-                       "boundary edge (0, 1)"));
+  // The hole would remove the ring between the boundary and [2,8]^2, leaving the boundary's
+  // corners in no triangle: the domain itself is bad input (every input point is a vertex).
+  const hodt::InputError e = hodt::test::input_error([] { (void)nest_domain({1, 1}); });
+  EXPECT_TRUE(Contains(e.what(), "vertex 0 (0, 0) is on the boundary and hole 0 (1, 1) removes"))
+      << e.what();
 }
 
 TEST(ValidateTriangulation, SourceLinesInMessages) {
