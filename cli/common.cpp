@@ -40,6 +40,8 @@ CLI::Validator non_negative_integer() {
                                                       [](char c) { return c >= '0' && c <= '9'; });
         if (!digits) return "expected a non-negative integer, got '" + s + "'";
         s.erase(0, std::min(s.find_first_not_of('0'), s.size() - 1));
+        // (Beyond 9 digits a count would saturate or wrap on conversion: no limit at all.)
+        if (s.size() > 9) return "expected a non-negative integer below 10^9, got '" + s + "'";
         return std::string();
       },
       "", "non-negative integer");

@@ -59,12 +59,29 @@ void pretty(const Json& j, std::string& out, int indent) {
   }
 }
 
-/// Standard output: "" and "-", and /dev/stdout, written to the descriptor it names, as a
-/// shell's redirections do: opened again, a file behind it would be written from its start,
-/// over what a shell's >> appended before.
-bool is_stdout(const std::string& path) {
-  return path.empty() || path == "-" || path == "/dev/stdout";
+}  // namespace
+
+int named_descriptor(const std::string& path) {
+  if (path == "/dev/stdout") return 1;
+  if (path == "/dev/stderr") return 2;
+  if (path == "/dev/stdin") return 0;
+  for (const char* prefix : {"/dev/fd/", "/proc/self/fd/"}) {
+    const std::string pre(prefix);
+    if (path.size() <= pre.size() || path.compare(0, pre.size(), pre) != 0) continue;
+    const std::string digits = path.substr(pre.size());
+    if (digits.size() > 9 ||
+        !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      return -1;
+    return std::stoi(digits);
+  }
+  return -1;
 }
+
+bool is_stdout(const std::string& path) {
+  return path.empty() || path == "-" || named_descriptor(path) == 1;
+}
+
+namespace {
 
 std::string errno_text(int err = errno) {
   return std::strerror(err);
@@ -73,9 +90,10 @@ std::string errno_text(int err = errno) {
 /// How a write to an output path is carried out.
 struct Target {
   enum class Kind {
-    Create,   ///< nothing there yet: a new file at `path`, through a temporary file
-    Replace,  ///< a regular file at `path`: replaced through a temporary file with its mode
-    Direct,   ///< a device, FIFO or socket (or a link /proc makes up): written in place
+    Create,      ///< nothing there yet: a new file at `path`, through a temporary file
+    Replace,     ///< a regular file at `path`: replaced through a temporary file with its mode
+    Direct,      ///< a device, FIFO or socket (or a link /proc makes up): written in place
+    Descriptor,  ///< /dev/stderr, /dev/fd/N, /proc/self/fd/N: written to descriptor `fd`
   };
   Kind kind = Kind::Create;
   /// The file to write: the end of the symbolic link chain for Create and Replace (the
@@ -83,11 +101,22 @@ struct Target {
   /// path as given for Direct (open() follows every kind of link).
   std::string path;
   mode_t mode = 0;  ///< permission bits of the file replaced (Replace)
+  int fd = -1;      ///< Descriptor
 };
 
 /// Where writing `out` ends up. \throws InputError naming `out` for a directory or a path
 /// that cannot be looked at.
 Target resolve(const std::string& out) {
+  // A descriptor this process already holds (a shell's 2>> or 3> redirection): written through
+  // it, as the shell opened it (appending or not); opened again by name, a regular file behind
+  // it would be replaced or written from its start.
+  if (const int fd = named_descriptor(out); fd >= 0) {
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) throw InputError("cannot write: " + errno_text(), out);
+    Target t{Target::Kind::Descriptor, out, 0};
+    t.fd = fd;
+    return t;
+  }
   struct stat final_st {};
   bool exists = true;
   if (::stat(out.c_str(), &final_st) != 0) {
@@ -115,7 +144,9 @@ Target resolve(const std::string& out) {
       continue;
     }
     if (found && exists && st.st_dev == final_st.st_dev && st.st_ino == final_st.st_ino)
-      return {Target::Kind::Replace, p, static_cast<mode_t>(st.st_mode & 07777)};
+      // The permission bits only: a set-user-ID or set-group-ID bit is not given to the new
+      // file (it would be owned by whoever runs hodt).
+      return {Target::Kind::Replace, p, static_cast<mode_t>(st.st_mode & 0777)};
     // The chain does not end at the file open() reaches: a link of /proc such as
     // /proc/self/fd/3 names a file by descriptor (even a deleted one), not by a path whose
     // entry could be replaced.
@@ -172,6 +203,11 @@ std::string write_temporary(const Target& t, const std::string& text, const std:
 /// /proc names). \throws InputError
 /// naming `out` when opening, writing or closing fails (as on /dev/full).
 void write_direct(const Target& t, const std::string& text, const std::string& out) {
+  if (t.kind == Target::Kind::Descriptor) {
+    if (!write_all(t.fd, text))
+      throw InputError("cannot write the output file: " + errno_text(), out);
+    return;
+  }
   const int fd = ::open(t.path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) throw InputError("cannot open the output file: " + errno_text(), out);
   // A regular file reached through a link of /proc is emptied first, as a plain writer's
@@ -188,6 +224,12 @@ void write_direct(const Target& t, const std::string& text, const std::string& o
 }
 
 }  // namespace
+
+bool writes_regular_file(const std::string& path) {
+  if (is_stdout(path)) return false;
+  const Target t = resolve(path);
+  return t.kind == Target::Kind::Create || t.kind == Target::Kind::Replace;
+}
 
 std::string json_text(const Json& j, bool pretty_print) {
   std::string out;
@@ -215,6 +257,7 @@ void check_outputs(const std::vector<std::string>& outputs,
   for (const std::string& out : outputs) {
     if (is_stdout(out)) continue;
     const Target t = resolve(out);  // throws for a directory
+    if (t.kind == Target::Kind::Descriptor) continue;
     if (t.kind != Target::Kind::Direct) {
       // The temporary file is created beside the target: its directory must take a new file.
       const std::string dir = fs::path(t.path).parent_path().empty()
@@ -237,11 +280,19 @@ void check_outputs(const std::vector<std::string>& outputs,
       s.dev = st.st_dev;
       s.ino = st.st_ino;
       std::error_code ec;
-      for (const std::string& in : inputs)
-        if (in != "-" && fs::equivalent(in, out, ec) && !ec)
-          throw InputError("is the input file" + (in == out ? std::string() : " " + in) +
-                               "; writing it would overwrite it",
-                           out);
+      for (const std::string& in : inputs) {
+        // An input read from standard input: the file behind descriptor 0, if any.
+        struct stat in_st {};
+        if (in == "-" ? ::fstat(0, &in_st) == 0 && S_ISREG(in_st.st_mode) &&
+                            in_st.st_dev == st.st_dev && in_st.st_ino == st.st_ino
+                      : fs::equivalent(in, out, ec) && !ec)
+          throw InputError(
+              "is the input file" +
+                  (in == out ? std::string()
+                             : " " + (in == "-" ? std::string("(standard input)") : in)) +
+                  "; writing it would overwrite it",
+              out);
+      }
     } else {
       std::error_code ec;
       s.created = fs::weakly_canonical(fs::absolute(t.path), ec);
@@ -276,7 +327,8 @@ void write_outputs(const std::vector<OutputFile>& files) {
       continue;
     }
     Target t = resolve(f.path);
-    (t.kind == Target::Kind::Direct ? direct : replaced).push_back({&f, std::move(t), {}});
+    const bool in_place = t.kind == Target::Kind::Direct || t.kind == Target::Kind::Descriptor;
+    (in_place ? direct : replaced).push_back({&f, std::move(t), {}});
   }
   const auto remove_temporaries = [&](std::size_t from) {
     for (std::size_t i = from; i < replaced.size(); ++i)

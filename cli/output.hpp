@@ -18,11 +18,23 @@ using Json = nlohmann::ordered_json;  ///< keeps keys in the order of the contra
 /// arrays indented by two, arrays of numbers on one line.
 std::string json_text(const Json& j, bool pretty);
 
+/// The descriptor a path names: 0, 1, 2 for /dev/stdin, /dev/stdout, /dev/stderr, N for
+/// /dev/fd/N and /proc/self/fd/N; -1 for any other path.
+int named_descriptor(const std::string& path);
+/// Standard output: "", "-", and the paths of descriptor 1.
+bool is_stdout(const std::string& path);
+/// True when writing `path` creates or replaces a regular file (through a temporary file):
+/// not standard output or a descriptor, not a device, FIFO or socket.
+bool writes_regular_file(const std::string& path);
+
 /// Writes `text` to stdout when `path` is empty, "-" or /dev/stdout, else to `path`. A new or
 /// regular file is written through a temporary file in its directory renamed over it (the file is
 /// complete or untouched), with the permission bits of the file it replaces; a symbolic link is
 /// followed (its target is replaced, the link stays). A device, FIFO or socket is written in
-/// place, since replacing it would destroy it.
+/// place, since replacing it would destroy it; /dev/stderr, /dev/fd/N and /proc/self/fd/N are
+/// written to that descriptor, as the shell opened it (a 2>> redirection keeps appending).
+/// A failure before the renames leaves no temporary file; only a rename that fails after
+/// others succeeded cannot be undone (two outputs are then not both or neither).
 /// \throws hodt::InputError naming `path` when it cannot be written (a write, flush or close
 /// error included).
 void write_output(const std::string& text, const std::string& path);

@@ -438,6 +438,12 @@ void check_triangulation_format(const std::string& format, const std::string& ou
   if (format != "ele") return;
   if (output.empty() || output == "-")
     throw UsageError("--format ele writes two files (.ele and .node): it needs -o OUT");
+  // Beside a device, FIFO or descriptor (say /dev/null) the .node would be a new file there.
+  if (!writes_regular_file(output))
+    throw UsageError(
+        "-o: with --format ele OUT must be a regular file (the .node is written "
+        "beside it); '" +
+        output + "' is not");
   if (node_path_of(output) == output)
     throw UsageError("-o: with --format ele OUT is the .ele file; '" + output +
                      "' would be overwritten by the .node file");

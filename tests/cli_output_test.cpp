@@ -223,14 +223,13 @@ TEST_F(Cli, EleWritesBothFilesOrNeither) {
                "hodt: error: " + out_path("adir") + ": ", "ele into a directory");
   EXPECT_EQ(scratch_files(), std::vector<std::string>{"adir"});
   EXPECT_TRUE(fs::is_empty(dir_ / "adir"));
-  // The .ele fails only when written (a link to /dev/full, which takes no bytes): the .node
-  // written before it is not kept either, and neither is a temporary file.
+  // OUT a device (a link to /dev/full): refused before the work, since the .node would be a
+  // new file beside it (beside /dev/null, say); nothing is written.
   if (fs::is_character_file("/dev/full")) {
     fs::create_symlink("/dev/full", dir_ / "full.ele");
-    const std::string line =
-        expect_error(run(tri + " -o " + quote(out_path("full.ele"))),
-                     "hodt: error: " + out_path("full.ele") + ": ", "ele into /dev/full");
-    EXPECT_TRUE(Contains(line, "No space left on device")) << line;
+    const std::string line = expect_error(run(tri + " -o " + quote(out_path("full.ele"))),
+                                          "hodt: error: -o: ", "ele into /dev/full");
+    EXPECT_TRUE(Contains(line, "must be a regular file")) << line;
     EXPECT_EQ(scratch_files(), (std::vector<std::string>{"adir", "full.ele"}));
     EXPECT_TRUE(fs::is_symlink(dir_ / "full.ele"));
     EXPECT_TRUE(fs::is_character_file("/dev/full"));
@@ -262,3 +261,49 @@ TEST_F(Cli, ExperimentWritesBothFilesOrNeither) {
 }
 
 }  // namespace
+
+// An input read from standard input is an input too: the file behind descriptor 0.
+TEST_F(Cli, StandardInputsFileIsNeverAnOutput) {
+  const std::string xyz = out_path("in.xyz");
+  const std::string kite = slurp(data("cli-kite.xyz"));
+  write_file(xyz, kite);
+  const std::string line =
+      expect_error(run("edges - --input-format xyz --k 1 -o " + quote(xyz), xyz),
+                   "hodt: error: " + xyz + ": ", "stdin's file as OUT");
+  EXPECT_TRUE(Contains(line, "is the input file (standard input)")) << line;
+  EXPECT_EQ(slurp(xyz), kite);
+  // Another file is fine.
+  const CliRun ok = run("edges - --input-format xyz --k 1 -o " + quote(out_path()), xyz);
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_EQ(slurp(out_path()), run(kKiteEdges).out);
+}
+
+// /dev/fd/N, /proc/self/fd/N and /dev/stderr are written through the descriptor the shell
+// opened: a file behind a >> redirection keeps what it had (it was replaced, and opened again
+// by name it would be written from its start); --format ele refuses them (its .node would be
+// a new file beside them).
+TEST_F(Cli, DescriptorPathsWriteThroughTheShellsDescriptor) {
+  const std::string log = out_path("log.txt");
+  const std::string edges = run(kKiteEdges).out;
+  for (const std::string& out : {std::string("/dev/fd/3"), std::string("/proc/self/fd/3")}) {
+    SCOPED_TRACE(out);
+    write_file(log, "previous\n");
+    const CliRun r = run(kKiteEdges + " -o " + out + " 3>>" + quote(log));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(slurp(log), "previous\n" + edges);
+  }
+  // /dev/stderr: the fixture sends descriptor 2 to its own file (written from the start).
+  const CliRun e = run(kKiteEdges + " -o /dev/stderr");
+  EXPECT_EQ(e.status, 0);
+  EXPECT_EQ(e.err, edges);
+  EXPECT_EQ(e.out, "");
+  const std::string file = kData + "/../../examples/data/polygon-60.poly";
+  const std::string line = expect_error(run("triangulate " + quote(file) +
+                                            " --k 2 --measure min-weight --format ele -o /dev/fd/3 "
+                                            "3>>" +
+                                            quote(log)),
+                                        "hodt: error: -o: ", "ele into a descriptor");
+  EXPECT_TRUE(Contains(line, "must be a regular file")) << line;
+  EXPECT_EQ(slurp(log), "previous\n" + edges);
+  EXPECT_FALSE(fs::exists("/dev/fd/3.node"));
+}

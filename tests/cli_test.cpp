@@ -222,7 +222,8 @@ TEST_F(Cli, IntegerOptionsAreNonNegativeDecimals) {
   const std::string base = "triangulate " + quote(data("cli-kite.xyz")) +
                            " --k 1 --measure min-weight -o " + quote(out_path());
   for (const std::string& option : {"--max-components", "--threads"}) {
-    for (const std::string& value : {"-1", "-5", "1.5", "x", "0x10", "+2", "' 3'", "''"}) {
+    for (const std::string& value : {"-1", "-5", "1.5", "x", "0x10", "+2", "' 3'", "''",
+                                     "4294967296", "99999999999999999999999"}) {
       for (const std::string& args :
            {base + " " + option + " " + value, base + " " + option + "=" + value}) {
         expect_error(run(args), "hodt: error: " + option + ": ", args);
