@@ -47,24 +47,22 @@ double angle_deg(const TriangleView& t, int i) {
   return std::atan2(cross, dot) * (180.0 / std::numbers::pi);
 }
 
-// The circumradius l0 l1 l2 / (2 * doubled area), computed at unit scale (see unit_exponent),
-// times 2^-e; the radius over the shortest edge is scale-free.
-double circumradius_at_unit(const TriangleView& t, int& e) {
-  const auto l = edge_lengths(t);
-  e = unit_exponent({l[0], l[1], l[2]});
+// The circumradius l0 l1 l2 / (2 * doubled area) times 2^e, for the triangle's edge lengths l
+// and e = unit_exponent(l): computed at unit scale (see unit_exponent).
+double circumradius_scaled(const TriangleView& t, const std::array<double, 3>& l, int e) {
   const double a = std::abs(twice_signed_area(t.p(0), t.p(1), t.p(2), e));
   return std::ldexp(l[0], e) * std::ldexp(l[1], e) * std::ldexp(l[2], e) / (2.0 * a);
 }
 double circumradius(const TriangleView& t) {
-  int e = 0;
-  const double r = circumradius_at_unit(t, e);
-  return std::ldexp(r, -e);
-}
-double radius_edge(const TriangleView& t) {
-  int e = 0;
-  const double r = circumradius_at_unit(t, e);
   const auto l = edge_lengths(t);
-  return r / std::ldexp(std::min({l[0], l[1], l[2]}), e);
+  const int e = unit_exponent({l[0], l[1], l[2]});
+  return std::ldexp(circumradius_scaled(t, l, e), -e);
+}
+// The circumradius over the shortest edge: scale-free, so both at unit scale.
+double radius_edge(const TriangleView& t) {
+  const auto l = edge_lengths(t);
+  const int e = unit_exponent({l[0], l[1], l[2]});
+  return circumradius_scaled(t, l, e) / std::ldexp(std::min({l[0], l[1], l[2]}), e);
 }
 
 double min_angle(const TriangleView& t) {
