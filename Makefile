@@ -4,7 +4,11 @@ SHELL := /bin/bash
 JOBS ?= $(shell nproc)
 BUILD ?= build
 DEPS := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-dev libcli11-dev \
-        nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
+        nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev \
+        coinor-libcbc-dev libgdal-dev gdal-bin python3-gdal python3-numpy python3-dev pybind11-dev \
+        python3-pytest python-matplotlib-data clang clang-format
+# ccache, when present, only speeds up rebuilds (CI's fresh machine builds without it).
+LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
 .PHONY: deps build release install demo test test-asan bench clean
 
@@ -17,14 +21,14 @@ deps:
 	fi
 
 build: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	cmake -S . -B $(BUILD) $(LAUNCHER) -DCMAKE_BUILD_TYPE=Release >/dev/null
 	cmake --build $(BUILD) -j $(JOBS)
 
 # The product configuration: the library, `hodt` and the benchmarks without the test suite, so
 # without the internal invariant checks (HODT_ASSERT) and the CLI's self-check of its results,
 # which are on in every tree that builds the tests (`make build`). Benchmarks measure this.
 release: deps
-	cmake -S . -B $(BUILD)-release -DCMAKE_BUILD_TYPE=Release -DHODT_BUILD_TESTS=OFF -DHODT_BUILD_EXAMPLES=OFF >/dev/null
+	cmake -S . -B $(BUILD)-release $(LAUNCHER) -DCMAKE_BUILD_TYPE=Release -DHODT_BUILD_TESTS=OFF -DHODT_BUILD_EXAMPLES=OFF >/dev/null
 	cmake --build $(BUILD)-release -j $(JOBS)
 
 # Installs the release build: bin/hodt, include/hodt, lib/libhodt.a and lib/cmake/hodt (for
@@ -40,7 +44,7 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 test-asan: deps
-	cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHODT_SANITIZE=ON -DHODT_BUILD_BENCH=OFF >/dev/null
+	cmake -S . -B $(BUILD)-asan $(LAUNCHER) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHODT_SANITIZE=ON -DHODT_BUILD_BENCH=OFF >/dev/null
 	cmake --build $(BUILD)-asan -j $(JOBS)
 	cd $(BUILD)-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 
