@@ -1,6 +1,6 @@
 #pragma once
 /// \file commands.hpp
-/// The `hodt` command line (see /work/shared/CONTRACT.md, the command-line contract): option
+/// The `hodt` command line (see docs/cli.md, the command-line contract): option
 /// parsing, the subcommands, and the mapping of errors to exit codes. Thin: the work is done
 /// by the library.
 

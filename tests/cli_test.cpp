@@ -1,4 +1,4 @@
-// Tests of the `hodt` command line against the contract (/work/shared/CONTRACT.md): runs the
+// Tests of the `hodt` command line against the contract (docs/cli.md): runs the
 // built binary (HODT_CLI_PATH) on files of tests/data (HODT_TEST_DATA_DIR) and checks exit
 // codes, the one-line error messages, that -o files appear whole or not at all, and the JSON.
 #include <gtest/gtest.h>
