@@ -37,6 +37,10 @@ add_library(hodt
   src/io.cpp
   src/triangulation.cpp
   src/measure.cpp
+  src/measure_registry.cpp
+  src/triangulate.cpp
+  src/io/triangulation_file.cpp
+  src/io/triangulation_writers.cpp
   src/solve/chord_graph.cpp
   src/solve/polygon_dp.cpp
   src/solve/polygon_order_k.cpp
@@ -50,16 +54,19 @@ add_library(hodt::hodt ALIAS hodt)
 include(GNUInstallDirs)
 target_include_directories(hodt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(hodt PRIVATE CGAL::CGAL TBB::tbb)
+target_link_libraries(hodt PRIVATE CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_json)
 target_compile_options(hodt PRIVATE -Wall -Wextra)
-# Internal invariants (HODT_ASSERT) are on in test builds and debug builds.
-if(HODT_BUILD_TESTS)
+# Internal invariants (HODT_ASSERT, and the entry point's check of every result) are on in
+# debug builds and wherever HODT_ASSERTS is set (`make build` and `make test` set it, `make
+# release` does not), whether or not the tests are built.
+option(HODT_ASSERTS "Check internal invariants and every result (slower)" OFF)
+if(HODT_ASSERTS)
   target_compile_definitions(hodt PUBLIC HODT_ENABLE_ASSERTS=1)
 endif()
 
 add_executable(hodt_cli cli/main.cpp cli/commands.cpp cli/common.cpp cli/output.cpp
-  cli/triangulation_file.cpp cli/triangulate.cpp cli/generate.cpp cli/triangulation_output.cpp cli/complete.cpp
-  cli/experiment.cpp)
+  cli/triangulate.cpp cli/generate.cpp cli/triangulation_output.cpp cli/complete.cpp
+  cli/experiment.cpp cli/progress.cpp)
 set_target_properties(hodt_cli PROPERTIES OUTPUT_NAME hodt)
 target_link_libraries(hodt_cli PRIVATE hodt::hodt CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(hodt_cli PRIVATE HODT_VERSION="${PROJECT_VERSION}")

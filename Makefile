@@ -21,14 +21,14 @@ deps:
 	fi
 
 build: deps
-	cmake -S . -B $(BUILD) $(LAUNCHER) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	cmake -S . -B $(BUILD) $(LAUNCHER) -DCMAKE_BUILD_TYPE=Release -DHODT_ASSERTS=ON >/dev/null
 	cmake --build $(BUILD) -j $(JOBS)
 
 # The product configuration: the library, `hodt` and the benchmarks without the test suite, so
 # without the internal invariant checks (HODT_ASSERT) and the CLI's self-check of its results,
 # which are on in every tree that builds the tests (`make build`). Benchmarks measure this.
 release: deps
-	cmake -S . -B $(BUILD)-release $(LAUNCHER) -DCMAKE_BUILD_TYPE=Release -DHODT_BUILD_TESTS=OFF -DHODT_BUILD_EXAMPLES=OFF >/dev/null
+	cmake -S . -B $(BUILD)-release $(LAUNCHER) -DCMAKE_BUILD_TYPE=Release -DHODT_BUILD_TESTS=OFF -DHODT_BUILD_EXAMPLES=OFF -DHODT_ASSERTS=OFF >/dev/null
 	cmake --build $(BUILD)-release -j $(JOBS)
 
 # Installs the release build: bin/hodt, include/hodt, lib/libhodt.a and lib/cmake/hodt (for
@@ -44,7 +44,7 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 test-asan: deps
-	cmake -S . -B $(BUILD)-asan $(LAUNCHER) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHODT_SANITIZE=ON -DHODT_BUILD_BENCH=OFF >/dev/null
+	cmake -S . -B $(BUILD)-asan $(LAUNCHER) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHODT_SANITIZE=ON -DHODT_ASSERTS=ON -DHODT_BUILD_BENCH=OFF >/dev/null
 	cmake --build $(BUILD)-asan -j $(JOBS)
 	cd $(BUILD)-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 

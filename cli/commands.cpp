@@ -22,7 +22,7 @@
 #include "hodt/triangulation.hpp"
 #include "output.hpp"
 #include "subcommands.hpp"
-#include "triangulation_file.hpp"
+#include "hodt/triangulation_io.hpp"
 
 namespace hodt::cli {
 

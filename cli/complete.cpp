@@ -12,6 +12,7 @@
 #include "hodt/error.hpp"
 #include "hodt/nondecomposable.hpp"
 #include "hodt/triangulation.hpp"
+#include "hodt/triangulation_io.hpp"
 #include "output.hpp"
 #include "subcommands.hpp"
 #include "triangulation_output.hpp"
@@ -19,76 +20,6 @@
 namespace hodt::cli {
 
 namespace {
-
-/// The diagonals of a file: one pair "a b" of 0-based input indices a line (white space or a
-/// comma between them); '#' starts a comment; blank lines are skipped.
-struct DiagonalsFile {
-  std::vector<std::array<int, 2>> pairs;
-  std::vector<long> line;  ///< 1-based line of each pair
-};
-
-bool parse_int(const std::string& tok, long& v) {
-  const char* b = tok.data();
-  const char* e = b + tok.size();
-  if (b != e && *b == '+') ++b;
-  const auto [p, ec] = std::from_chars(b, e, v);
-  return ec == std::errc() && p == e && b != e;
-}
-
-DiagonalsFile read_diagonals(const std::string& path, const Domain& d) {
-  std::ifstream file;
-  std::istream* in = &std::cin;
-  if (path != "-") {
-    file.open(path);
-    if (!file) throw InputError("cannot open the diagonals file", path, 0);
-    in = &file;
-  }
-  const long n = static_cast<long>(d.size());
-  // Polygon edges, both ways.
-  std::vector<int> pos(d.size());
-  const auto& bnd = d.boundary();
-  for (std::size_t i = 0; i < bnd.size(); ++i) pos[static_cast<std::size_t>(bnd[i])] = static_cast<int>(i);
-  DiagonalsFile out;
-  std::map<std::pair<long, long>, long> seen;
-  std::string text;
-  for (long ln = 1; std::getline(*in, text); ++ln) {
-    if (const auto h = text.find('#'); h != std::string::npos) text.erase(h);
-    for (char& c : text)
-      if (c == ',' || c == '\t' || c == '\r') c = ' ';
-    std::istringstream ss(text);
-    std::vector<std::string> tok;
-    for (std::string t; ss >> t;) tok.push_back(t);
-    if (tok.empty()) continue;
-    long a = 0, b = 0;
-    if (tok.size() != 2 || !parse_int(tok[0], a) || !parse_int(tok[1], b))
-      throw InputError("expected two vertex indices 'a b', got '" + one_line(text) + "'", path, ln);
-    for (long v : {a, b})
-      if (v < 0 || v >= n)
-        throw InputError("vertex index " + std::to_string(v) + " out of range 0.." +
-                             std::to_string(n - 1),
-                         path, ln);
-    if (a == b)
-      throw InputError("(" + std::to_string(a) + ", " + std::to_string(b) +
-                           ") joins a vertex to itself",
-                       path, ln);
-    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-    if (const auto it = seen.find(key); it != seen.end())
-      throw InputError("(" + std::to_string(a) + ", " + std::to_string(b) +
-                           ") repeats the diagonal of line " + std::to_string(it->second),
-                       path, ln);
-    seen.emplace(key, ln);
-    const long pa = pos[static_cast<std::size_t>(a)], pb = pos[static_cast<std::size_t>(b)];
-    const long gap = pa > pb ? pa - pb : pb - pa;
-    if (gap == 1 || gap == n - 1)
-      throw InputError("(" + std::to_string(a) + ", " + std::to_string(b) +
-                           ") is a polygon edge, not a diagonal",
-                       path, ln);
-    out.pairs.push_back({static_cast<int>(a), static_cast<int>(b)});
-    out.line.push_back(ln);
-  }
-  if (in->bad()) throw InputError("read error", path, 0);
-  return out;
-}
 
 struct CompleteCmd {
   Common common;
@@ -132,7 +63,7 @@ struct CompleteCmd {
       throw UsageError("complete: " + common.input +
                        " is not a simple polygon (a .poly whose segments form one cycle through "
                        "all its vertices)");
-    const DiagonalsFile df = read_diagonals(diagonals, domain);
+    const DiagonalsFile df = read_diagonals_file(diagonals, domain);
     const CompletionResult r = complete_polygon(domain, df.pairs);
     const auto pair_text = [&](int i) {
       const auto& p = df.pairs[static_cast<std::size_t>(i)];

@@ -1,5 +1,6 @@
 #include "triangulation_output.hpp"
 #include "output.hpp"
+#include "hodt/measure.hpp"
 
 #include <tbb/parallel_for.h>
 
@@ -14,161 +15,6 @@
 #include <vector>
 
 namespace hodt::cli {
-
-std::string exact_number(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
-  return std::string(buf, r.ptr);
-}
-
-Json triangulation_json(const Domain& d, const Triangulation& t, const TriangulateInfo& info) {
-  Json verts = Json::array();
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const Point2& p = d.points()[i];
-    if (d.has_z())
-      verts.push_back({p.x, p.y, d.z()[i]});
-    else
-      verts.push_back({p.x, p.y});
-  }
-  Json tris = Json::array();
-  for (const auto& tri : t.triangles) tris.push_back({tri[0], tri[1], tri[2]});
-  Json j;
-  j["k"] = info.k;
-  j["measure"] = info.measure;
-  // Counts (vertices, edges, degrees, orders) are written as integers.
-  const bool count = info.measure == "min-local-minima" || info.measure == "min-max-degree" ||
-                     info.measure == "max-convex-edges" || info.measure == "min-max-order";
-  if (count && std::fabs(info.value) < 9e15)
-    j["value"] = static_cast<long long>(info.value);
-  else
-    j["value"] = info.value;
-  j["vertices"] = std::move(verts);
-  j["triangles"] = std::move(tris);
-  j["orders"] = t.orders;
-  j["max_order"] = t.max_order;
-  if (info.lower_bound) {
-    j["optimal"] = false;
-    const char* key = info.bound_is_upper ? "upper_bound" : "lower_bound";
-    if (count && std::fabs(*info.lower_bound) < 9e15)
-      j[key] = static_cast<long long>(*info.lower_bound);
-    else
-      j[key] = *info.lower_bound;
-  }
-  return j;
-}
-
-namespace {
-
-/// A double as JSON: the shortest text that reads back the same, with ".0" when it would
-/// read as an integer (as nlohmann::json writes it).
-void append_number(std::string& out, double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-  if (std::find_if(buf, r.ptr, [](char ch) { return ch == '.' || ch == 'e' || ch == 'n' || ch == 'i'; }) == r.ptr)
-    out += ".0";
-}
-
-void append_int(std::string& out, long long v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-}
-
-}  // namespace
-
-std::string compact_triangulation_json(const Domain& d, const Triangulation& t,
-                                       const TriangulateInfo& info) {
-  // The small fields through the DOM (the same text as triangulation_json), the large arrays
-  // written directly: at 10^6 points the DOM of the arrays takes seconds.
-  Json head = triangulation_json(Domain::point_set({{0, 0}, {1, 0}, {0, 1}}), Triangulation{}, info);
-  // The arrays are formatted in blocks in parallel, then joined in order.
-  constexpr std::size_t kBlock = std::size_t{1} << 15;
-  const auto blocks = [&](std::size_t count, std::string& out, auto&& append) {
-    std::vector<std::string> text((count + kBlock - 1) / kBlock);
-    tbb::parallel_for(std::size_t{0}, text.size(), [&](std::size_t b) {
-      const std::size_t last = std::min(count, (b + 1) * kBlock);
-      text[b].reserve(48 * (last - b * kBlock));
-      for (std::size_t i = b * kBlock; i < last; ++i) append(text[b], i);
-    });
-    for (const std::string& s : text) out += s;
-  };
-  std::string out;
-  out.reserve(48 * d.size() + 40 * t.triangles.size() + 256);
-  out += "{\"k\":" + head["k"].dump() + ",\"measure\":" + head["measure"].dump() +
-         ",\"value\":" + head["value"].dump() + ",\"vertices\":[";
-  blocks(d.size(), out, [&](std::string& s, std::size_t i) {
-    const Point2& p = d.points()[i];
-    s += i ? ",[" : "[";
-    append_number(s, p.x);
-    s += ',';
-    append_number(s, p.y);
-    if (d.has_z()) {
-      s += ',';
-      append_number(s, d.z()[i]);
-    }
-    s += ']';
-  });
-  out += "],\"triangles\":[";
-  blocks(t.triangles.size(), out, [&](std::string& s, std::size_t i) {
-    s += i ? ",[" : "[";
-    for (int c = 0; c < 3; ++c) {
-      if (c) s += ',';
-      append_int(s, t.triangles[i][static_cast<std::size_t>(c)]);
-    }
-    s += ']';
-  });
-  out += "],\"orders\":[";
-  blocks(t.orders.size(), out, [&](std::string& s, std::size_t i) {
-    if (i) s += ',';
-    append_int(s, t.orders[i]);
-  });
-  out += "],\"max_order\":";
-  append_int(out, t.max_order);
-  if (head.contains("optimal")) {
-    const char* key = head.contains("upper_bound") ? "upper_bound" : "lower_bound";
-    out += std::string(",\"optimal\":false,\"") + key + "\":" + head[key].dump();
-  }
-  out += "}\n";
-  return out;
-}
-
-std::string triangulation_off(const Domain& d, const Triangulation& t) {
-  std::string s = "OFF\n";
-  s += std::to_string(d.size()) + " " + std::to_string(t.triangles.size()) + " 0\n";
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const Point2& p = d.points()[i];
-    s += exact_number(p.x) + " " + exact_number(p.y) + " " +
-         exact_number(d.has_z() ? d.z()[i] : 0.0) + "\n";
-  }
-  for (const auto& tri : t.triangles)
-    s += "3 " + std::to_string(tri[0]) + " " + std::to_string(tri[1]) + " " +
-         std::to_string(tri[2]) + "\n";
-  return s;
-}
-
-std::string triangulation_ele(const Triangulation& t, const std::string& comment) {
-  std::string s = "# " + comment + "\n";
-  s += std::to_string(t.triangles.size()) + " 3 0\n";
-  for (std::size_t i = 0; i < t.triangles.size(); ++i) {
-    const auto& tri = t.triangles[i];
-    s += std::to_string(i) + " " + std::to_string(tri[0]) + " " + std::to_string(tri[1]) + " " +
-         std::to_string(tri[2]) + "\n";
-  }
-  return s;
-}
-
-std::string domain_node(const Domain& d, const std::string& comment) {
-  std::string s = "# " + comment + "\n";
-  s += std::to_string(d.size()) + " 2 " + (d.has_z() ? "1" : "0") + " 0\n";
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const Point2& p = d.points()[i];
-    s += std::to_string(i) + " " + exact_number(p.x) + " " + exact_number(p.y);
-    if (d.has_z()) s += " " + exact_number(d.z()[i]);
-    s += "\n";
-  }
-  return s;
-}
 
 namespace {
 
@@ -459,9 +305,16 @@ void write_triangulation(const std::string& format, const Common& c, const Domai
                          const Triangulation& t, const TriangulateInfo& info,
                          const std::string& what) {
   if (format == "json") {
-    write_output(c.pretty ? json_text(triangulation_json(d, t, info), true)
-                          : compact_triangulation_json(d, t, info),
-                 c.output);
+    ResultHeader h;
+    if (info.k_text != "inf") h.k = std::stoi(info.k_text);
+    h.measure = info.measure;
+    h.value = info.value;
+    const MeasureInfo* measure = find_measure(info.measure);
+    h.integral = measure && measure->integral;
+    h.bound = info.lower_bound;
+    h.bound_is_upper = info.bound_is_upper;
+    const std::string text = triangulation_json(d, t, h);
+    write_output(c.pretty ? json_text(Json::parse(text), true) : text, c.output);
   } else if (format == "off") {
     write_output(triangulation_off(d, t), c.output);
   } else if (format == "svg") {

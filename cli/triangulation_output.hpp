@@ -1,7 +1,8 @@
 #pragma once
 /// \file triangulation_output.hpp
-/// Writers for the result of `hodt triangulate`: JSON (the contract's object), OFF, Triangle's
-/// .ele/.node pair, and an SVG picture with the triangles shaded by order.
+/// The result of `hodt triangulate` and `hodt complete` written to -o: JSON (the contract's
+/// object), OFF and Triangle's .ele/.node pair through the library's writers
+/// (hodt/triangulation_io.hpp), and an SVG picture with the triangles shaded by order.
 
 #include <array>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "common.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/triangulation.hpp"
+#include "hodt/triangulation_io.hpp"
 #include "output.hpp"
 
 namespace hodt::cli {
@@ -32,30 +34,6 @@ struct TriangulateInfo {
   /// The bound is from above (a maximised measure: max-convex-edges).
   bool bound_is_upper = false;
 };
-
-/// A number written so that reading it back gives the same double (shortest such text).
-std::string exact_number(double v);
-
-/// The contract's JSON object: k, measure, value, vertices (with z exactly when the domain has
-/// it), triangles, orders, max_order.
-Json triangulation_json(const Domain& d, const Triangulation& t, const TriangulateInfo& info);
-
-/// The same object as one line of text (json_text of triangulation_json, without --pretty),
-/// written without building the DOM of the large arrays.
-std::string compact_triangulation_json(const Domain& d, const Triangulation& t,
-                                       const TriangulateInfo& info);
-
-/// An OFF file: "OFF", "<#vertices> <#faces> 0", the vertices "x y z" (z = 0 without
-/// elevations), the faces "3 a b c" (0-based, counter-clockwise).
-std::string triangulation_off(const Domain& d, const Triangulation& t);
-
-/// Triangle's .ele: "<#triangles> 3 0", then "<i> <a> <b> <c>", numbered from 0 like the
-/// matching .node. `comment` (one line) is written first, after '#'.
-std::string triangulation_ele(const Triangulation& t, const std::string& comment);
-
-/// Triangle's .node: "<#vertices> 2 <#attributes> 0", then "<i> <x> <y> [<z>]", numbered from 0
-/// (the elevation, when the domain has one, is the single attribute).
-std::string domain_node(const Domain& d, const std::string& comment);
 
 /// An SVG picture: the triangles shaded by order (order 0 white, higher orders darker greys),
 /// the triangle edges thin, the domain boundary heavy, vertex dots and index labels when there

@@ -2,10 +2,11 @@
 /// \file measure.hpp
 /// What to optimise. A decomposable measure is a triangle cost, a combine operator (sum, max,
 /// min) and a sense (minimise or maximise); the built-ins carry the names of the command-line
-/// contract (`../shared/CONTRACT.md`, "Measures"), and users define their own in a few lines.
+/// contract (`docs/cli.md`, "Measures"), and users define their own in a few lines.
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hodt/domain.hpp"
@@ -59,6 +60,54 @@ bool better(const Measure& m, double a, double b);
 
 /// Combines two partial values under m (a + b, max or min).
 double combine(const Measure& m, double a, double b);
+
+/// The identity of a combine operator: 0 for Sum, -inf for Max, +inf for Min.
+double identity(Combine c);
+/// a + b, max(a, b) or min(a, b).
+double combine(Combine c, double a, double b);
+/// True when a is strictly better than b under the sense (NaN never is).
+bool better(Sense s, double a, double b);
+
+struct PairMeasure;  // nondecomposable.hpp
+
+/// Which solver family a measure of the registry belongs to.
+enum class MeasureKind {
+  Decomposable,  ///< a triangle cost combined over the triangles (Theorem 1): `decomposable`
+  MaxDegree,     ///< min-max-degree (Theorem 2)
+  LocalMinima,   ///< min-local-minima (Theorem 3)
+  Pair,          ///< a function of edge-adjacent triangles (Theorem 4): `pair`
+};
+
+/// One measure of the contract, as the solvers, the command line and the writers see it.
+struct MeasureInfo {
+  std::string name;         ///< the contract's name (`--measure`)
+  MeasureKind kind;
+  Sense sense;              ///< which way is better
+  bool needs_z;             ///< elevations required
+  bool integral;            ///< every value is a whole number (counts, orders, degrees)
+  std::string description;  ///< one line, as `hodt triangulate --help` lists it
+  const Measure* decomposable = nullptr;  ///< kind == Decomposable: the measure
+  const PairMeasure* pair = nullptr;      ///< kind == Pair: the measure
+};
+
+/// Every measure of the contract, in its order (the 11 decomposable ones, then min-max-degree,
+/// min-local-minima, min-max-area-ratio, max-convex-edges). The one table every part of hodt
+/// reads a measure's properties from.
+const std::vector<MeasureInfo>& measures();
+
+/// The registry's entry named `name`, or nullptr.
+const MeasureInfo* find_measure(std::string_view name);
+
+/// The registry's entry named `name`. \throws InputError for an unknown name, listing the
+/// valid ones.
+const MeasureInfo& measure_info(std::string_view name);
+
+/// The value of the measure m (any kind) on a triangulation of `domain`, recomputed from its
+/// triangles (counts as doubles). \throws InputError as measure_value and local_minima.
+double measure_value(const MeasureInfo& m, const Domain& domain, const Triangulation& t);
+
+/// The names of measures(), comma-separated (for messages and help texts).
+std::string measure_names_joined();
 
 /// The value of measure m on a triangulation of `domain`, recomputed from its triangles:
 /// combine over the triangles of cost(triangle). A triangle edge is a boundary edge when it

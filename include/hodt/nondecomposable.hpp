@@ -47,6 +47,8 @@ struct PairMeasure {
   Sense sense = Sense::Minimize;
   bool needs_z = false;
   double no_edge_value = 0;
+  bool integral = false;  ///< every cost and no_edge_value is a whole number (a count): bounds
+                          ///< on the value may then be rounded to whole numbers
   std::function<double(const QuadView&)> cost;
 };
 

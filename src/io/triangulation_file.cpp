@@ -1,4 +1,6 @@
-#include "triangulation_file.hpp"
+// Readers of triangulation files (JSON, Triangle's .ele) and of diagonals files; see
+// triangulation_io.hpp for the formats.
+#include "hodt/triangulation_io.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -6,12 +8,14 @@
 #include <climits>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "hodt/error.hpp"
 
-namespace hodt::cli {
+namespace hodt {
 
 namespace {
 
@@ -238,4 +242,77 @@ TriangulationFile read_triangulation_file(const std::string& path) {
   return parse_triangulation(ss.str(), path);
 }
 
-}  // namespace hodt::cli
+namespace {
+
+/// `s` without trailing white space.
+std::string trimmed(std::string s) {
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\r')) s.pop_back();
+  return s;
+}
+
+bool parse_int(const std::string& tok, long& v) {
+  const char* b = tok.data();
+  const char* e = b + tok.size();
+  if (b != e && *b == '+') ++b;
+  const auto [p, ec] = std::from_chars(b, e, v);
+  return ec == std::errc() && p == e && b != e;
+}
+
+}  // namespace
+
+DiagonalsFile read_diagonals_file(const std::string& path, const Domain& d) {
+  std::ifstream file;
+  std::istream* in = &std::cin;
+  if (path != "-") {
+    file.open(path);
+    if (!file) throw InputError("cannot open the diagonals file", path, 0);
+    in = &file;
+  }
+  const long n = static_cast<long>(d.size());
+  // Polygon edges, both ways.
+  std::vector<int> pos(d.size());
+  const auto& bnd = d.boundary();
+  for (std::size_t i = 0; i < bnd.size(); ++i) pos[static_cast<std::size_t>(bnd[i])] = static_cast<int>(i);
+  DiagonalsFile out;
+  std::map<std::pair<long, long>, long> seen;
+  std::string text;
+  for (long ln = 1; std::getline(*in, text); ++ln) {
+    if (const auto h = text.find('#'); h != std::string::npos) text.erase(h);
+    for (char& c : text)
+      if (c == ',' || c == '\t' || c == '\r') c = ' ';
+    std::istringstream ss(text);
+    std::vector<std::string> tok;
+    for (std::string t; ss >> t;) tok.push_back(t);
+    if (tok.empty()) continue;
+    long a = 0, b = 0;
+    if (tok.size() != 2 || !parse_int(tok[0], a) || !parse_int(tok[1], b))
+      throw InputError("expected two vertex indices 'a b', got '" + trimmed(text) + "'", path, ln);
+    for (long v : {a, b})
+      if (v < 0 || v >= n)
+        throw InputError("vertex index " + std::to_string(v) + " out of range 0.." +
+                             std::to_string(n - 1),
+                         path, ln);
+    if (a == b)
+      throw InputError("(" + std::to_string(a) + ", " + std::to_string(b) +
+                           ") joins a vertex to itself",
+                       path, ln);
+    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+    if (const auto it = seen.find(key); it != seen.end())
+      throw InputError("(" + std::to_string(a) + ", " + std::to_string(b) +
+                           ") repeats the diagonal of line " + std::to_string(it->second),
+                       path, ln);
+    seen.emplace(key, ln);
+    const long pa = pos[static_cast<std::size_t>(a)], pb = pos[static_cast<std::size_t>(b)];
+    const long gap = pa > pb ? pa - pb : pb - pa;
+    if (gap == 1 || gap == n - 1)
+      throw InputError("(" + std::to_string(a) + ", " + std::to_string(b) +
+                           ") is a polygon edge, not a diagonal",
+                       path, ln);
+    out.pairs.push_back({static_cast<int>(a), static_cast<int>(b)});
+    out.line.push_back(ln);
+  }
+  if (in->bad()) throw InputError("read error", path, 0);
+  return out;
+}
+
+}  // namespace hodt

@@ -1947,7 +1947,7 @@ DomainSolveResult solve_domain_pairs(const Domain& domain, const OrderK& ok, int
     cx.lambda = nullptr;
     // The built-in max-convex-edges counts: its optimum is an integer (and the sums above are
     // exact: 0/1 costs, multipliers on the grid).
-    if (&m == &pair_measure("max-convex-edges")) bound = std::floor(bound);
+    if (m.integral) bound = std::floor(bound);
   }
   // One triangle: no interior edge in any triangulation, the value is m.no_edge_value.
   res.lower_bound = res.result.triangulation.triangles.size() == 1 ? res.result.value : bound;

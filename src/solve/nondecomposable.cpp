@@ -59,13 +59,14 @@ double twice_area(const Point2& a, const Point2& b, const Point2& c) {
 }
 
 PairMeasure make_pair(const char* name, Combine c, Sense s, bool needs_z, double none,
-                      std::function<double(const QuadView&)> f) {
+                      bool integral, std::function<double(const QuadView&)> f) {
   PairMeasure m;
   m.name = name;
   m.combine = c;
   m.sense = s;
   m.needs_z = needs_z;
   m.no_edge_value = none;
+  m.integral = integral;
   m.cost = std::move(f);
   return m;
 }
@@ -73,13 +74,13 @@ PairMeasure make_pair(const char* name, Combine c, Sense s, bool needs_z, double
 const std::vector<PairMeasure>& pair_builtins() {
   static const std::vector<PairMeasure> all = [] {
     std::vector<PairMeasure> v;
-    v.push_back(make_pair("min-max-area-ratio", Combine::Max, Sense::Minimize, false, 1.0,
+    v.push_back(make_pair("min-max-area-ratio", Combine::Max, Sense::Minimize, false, 1.0, false,
                           [](const QuadView& q) {
                             const double s = twice_area(q.p(q.a), q.p(q.b), q.p(q.c));
                             const double t = twice_area(q.p(q.b), q.p(q.a), q.p(q.d));
                             return std::max(s, t) / std::min(s, t);
                           }));
-    v.push_back(make_pair("max-convex-edges", Combine::Sum, Sense::Maximize, true, 0.0,
+    v.push_back(make_pair("max-convex-edges", Combine::Sum, Sense::Maximize, true, 0.0, true,
                           [](const QuadView& q) {
                             // (a, b, c) is counter-clockwise in the plane, so the positive side
                             // of the lifted plane through a, b, c is above it.
@@ -96,24 +97,6 @@ const std::vector<PairMeasure>& pair_builtins() {
   return all;
 }
 
-double identity(Combine c) {
-  switch (c) {
-    case Combine::Sum: return 0.0;
-    case Combine::Max: return -std::numeric_limits<double>::infinity();
-    case Combine::Min: return std::numeric_limits<double>::infinity();
-  }
-  return 0.0;
-}
-double combine2(Combine c, double a, double b) {
-  switch (c) {
-    case Combine::Sum: return a + b;
-    case Combine::Max: return std::max(a, b);
-    case Combine::Min: return std::min(a, b);
-  }
-  return a;
-}
-bool better2(Sense s, double a, double b) { return s == Sense::Minimize ? a < b : a > b; }
-
 std::vector<std::array<int, 2>> unique_edges(const Triangulation& t) {
   std::vector<std::array<int, 2>> e;
   e.reserve(3 * t.triangles.size());
@@ -129,19 +112,6 @@ std::vector<std::array<int, 2>> unique_edges(const Triangulation& t) {
 
 void need_triangles(const Triangulation& t) {
   if (t.triangles.empty()) throw InputError("the triangulation has no triangle");
-}
-
-const std::vector<std::string>& nd_names() {
-  static const std::vector<std::string> v{"min-max-degree", "min-local-minima",
-                                          "min-max-area-ratio", "max-convex-edges"};
-  return v;
-}
-
-std::string all_measure_names() {
-  std::string s;
-  for (const auto& n : decomposable_measure_names()) s += (s.empty() ? "" : ", ") + n;
-  for (const auto& n : nd_names()) s += ", " + n;
-  return s;
 }
 
 SolveResult with_lowest(SolveResult r, const Domain& polygon, const OrderK& ok, bool find) {
@@ -181,15 +151,16 @@ std::vector<std::string> pair_measure_names() {
   return v;
 }
 
-std::vector<std::string> nondecomposable_measure_names() { return nd_names(); }
-
-bool nondecomposable_needs_z(const std::string& name) {
-  return name == "min-local-minima" || name == "max-convex-edges";
+std::vector<std::string> nondecomposable_measure_names() {
+  std::vector<std::string> v;
+  for (const auto& m : measures())
+    if (m.kind != MeasureKind::Decomposable) v.push_back(m.name);
+  return v;
 }
 
-Sense nondecomposable_sense(const std::string& name) {
-  return name == "max-convex-edges" ? Sense::Maximize : Sense::Minimize;
-}
+bool nondecomposable_needs_z(const std::string& name) { return measure_info(name).needs_z; }
+
+Sense nondecomposable_sense(const std::string& name) { return measure_info(name).sense; }
 
 std::vector<int> local_minima(const Domain& domain, const Triangulation& t) {
   if (!domain.has_z())
@@ -237,7 +208,7 @@ double pair_measure_value(const PairMeasure& m, const Domain& domain, const Tria
     if (a > b) continue;
     const auto it = std::lower_bound(dir.begin(), dir.end(), std::make_pair(std::make_pair(b, a), INT_MIN));
     if (it == dir.end() || it->first != std::make_pair(b, a)) continue;
-    v = combine2(m.combine, v, m.cost(QuadView{&domain.points(), &domain.z(), a, b, c, it->second}));
+    v = combine(m.combine, v, m.cost(QuadView{&domain.points(), &domain.z(), a, b, c, it->second}));
     any = true;
   }
   return any ? v : m.no_edge_value;
@@ -245,9 +216,7 @@ double pair_measure_value(const PairMeasure& m, const Domain& domain, const Tria
 
 double nondecomposable_value(const std::string& name, const Domain& domain,
                              const Triangulation& t) {
-  if (name == "min-local-minima") return static_cast<double>(local_minima(domain, t).size());
-  if (name == "min-max-degree") return max_vertex_degree(domain, t);
-  return pair_measure_value(pair_measure(name), domain, t);
+  return measure_value(measure_info(name), domain, t);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -535,8 +504,8 @@ WalkPairResult pairs_on_walk(const std::vector<Point2>& pts, const std::vector<d
     double best = 0;
     for (std::uint32_t j = ch.split_begin; j < ch.split_end; ++j) {
       const double v =
-          combine2(m.combine, H[j], m.cost(QuadView{&pts, &z, a, b, c, V(g.splits[j].q)}));
-      if (!have || better2(m.sense, v, best)) {
+          combine(m.combine, H[j], m.cost(QuadView{&pts, &z, a, b, c, V(g.splits[j].q)}));
+      if (!have || better(m.sense, v, best)) {
         have = true;
         best = v;
         arg = static_cast<std::int32_t>(j);
@@ -555,7 +524,7 @@ WalkPairResult pairs_on_walk(const std::vector<Point2>& pts, const std::vector<d
                                      : S(ch.s, V(ch.t));
       const double rv = sp.right >= 0 ? best_child(sp.right, V(sp.q), V(ch.t), V(ch.s), br[i])
                                       : S(sp.q, V(ch.s));
-      H[i] = combine2(m.combine, lv, rv);
+      H[i] = combine(m.combine, lv, rv);
     }
   }
   // The root chord (0, L - 1) is the walk edge L - 1 -> 0; its triangle's apex is p_q.
@@ -563,8 +532,8 @@ WalkPairResult pairs_on_walk(const std::vector<Point2>& pts, const std::vector<d
   std::uint32_t best = rc.split_begin;
   double best_v = 0;
   for (std::uint32_t i = rc.split_begin; i < rc.split_end; ++i) {
-    const double v = combine2(m.combine, H[i], S(g.n - 1, V(g.splits[i].q)));
-    if (i == rc.split_begin || better2(m.sense, v, best_v)) best = i, best_v = v;
+    const double v = combine(m.combine, H[i], S(g.n - 1, V(g.splits[i].q)));
+    if (i == rc.split_begin || better(m.sense, v, best_v)) best = i, best_v = v;
   }
   res.triangulation = reconstruct(walk, g, static_cast<int>(best), [&](int, int s) {
     const auto u = static_cast<std::size_t>(s);
@@ -594,15 +563,16 @@ SolveResult solve_polygon_pairs(const Domain& polygon, const OrderK& ok, int k,
 
 SolveResult solve_polygon_by_name(const Domain& polygon, const OrderK& ok, int k,
                                   const std::string& measure, bool find_lowest_order) {
-  if (measure == "min-local-minima")
-    return solve_polygon_local_minima(polygon, ok, k, find_lowest_order);
-  if (measure == "min-max-degree") return solve_polygon_max_degree(polygon, ok, k, find_lowest_order);
-  for (const auto& m : pair_builtins())
-    if (m.name == measure) return solve_polygon_pairs(polygon, ok, k, m, find_lowest_order);
-  for (const auto& n : decomposable_measure_names())
-    if (n == measure)
-      return solve_polygon(polygon, ok, k, decomposable_measure(measure), find_lowest_order);
-  throw InputError("unknown measure '" + measure + "' (valid: " + all_measure_names() + ")");
+  const MeasureInfo& m = measure_info(measure);
+  switch (m.kind) {
+    case MeasureKind::Decomposable:
+      return solve_polygon(polygon, ok, k, *m.decomposable, find_lowest_order);
+    case MeasureKind::MaxDegree: return solve_polygon_max_degree(polygon, ok, k, find_lowest_order);
+    case MeasureKind::LocalMinima:
+      return solve_polygon_local_minima(polygon, ok, k, find_lowest_order);
+    case MeasureKind::Pair: return solve_polygon_pairs(polygon, ok, k, *m.pair, find_lowest_order);
+  }
+  throw InternalError("solve_polygon_by_name: unknown measure kind");
 }
 
 // ---------------------------------------------------------------------------------------------

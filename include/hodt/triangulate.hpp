@@ -1,0 +1,102 @@
+#pragma once
+/// \file triangulate.hpp
+/// The library's one entry point: an optimal order-k triangulation of any domain (a simple
+/// polygon, a polygon with points, segments and holes inside, a point set) for any measure of
+/// the contract, or for your own. It makes every choice the command line makes: which solver
+/// (Theorem 1 on a polygon, Klincsek's DP for a polygon without order limit, Theorems 2-4, the
+/// regions of Sections 5-6 on the others), which order-k structure (the polygon's own pairs or
+/// the full OrderK), the lowest order when no order-k triangulation exists, and the direction of
+/// a bound that is not proven optimal.
+///
+///     hodt::Domain d = hodt::read_domain("terrain.xyz");
+///     hodt::TriangulateResult r = hodt::triangulate(d, 3, "min-weight");
+///     if (r.status == hodt::TriangulateStatus::Found) use(r.triangulation, r.value);
+
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "hodt/domain.hpp"
+#include "hodt/measure.hpp"
+#include "hodt/triangulation.hpp"
+
+namespace hodt {
+
+struct PairMeasure;  // nondecomposable.hpp
+
+/// k = kNoLimit: no limit on the order (every triangulation of the domain; `--k inf`).
+inline constexpr int kNoLimit = std::numeric_limits<int>::max();
+
+/// Called at the start of each stage with (stage, 0, 0) and during a stage that counts its work
+/// with (stage, done, total); returning false cancels the run (TriangulateStatus::Cancelled).
+/// Stages: "OrderK (k = K)", "DP", "DP (no order limit)", "regions". Called on the thread that
+/// called triangulate() except for "regions", whose counts may come from worker threads (one at
+/// a time).
+using ProgressCallback =
+    std::function<bool(std::string_view stage, std::size_t done, std::size_t total)>;
+
+/// How triangulate() works; none of it changes the answer.
+struct TriangulateOptions {
+  /// Worker threads for the order-k structure and the regions (0: all cores).
+  unsigned threads = 0;
+  /// Point sets and polygons with points inside: a region with more components inside is
+  /// refused (TriangulateStatus::TooManyComponents): the enumeration of Lemma 4 is exponential
+  /// in them.
+  std::size_t max_components = 6;
+  /// When no order-k triangulation exists, find the lowest order that has one (may cost much
+  /// more than the solve itself).
+  bool find_lowest_order = true;
+  /// May be empty. See ProgressCallback.
+  ProgressCallback progress;
+};
+
+/// Outcome of triangulate().
+enum class TriangulateStatus {
+  Found,              ///< `triangulation` is an order-k triangulation of the domain
+  NoTriangulation,    ///< no order-k triangulation exists; `lowest_order` when known
+  TooManyComponents,  ///< a region has more than options.max_components components inside
+  Cancelled,          ///< the progress callback returned false
+};
+
+struct TriangulateResult {
+  TriangulateStatus status = TriangulateStatus::Found;
+  std::string measure;          ///< the measure's name
+  int k = 0;                    ///< the order limit used (kNoLimit as given: n - 3 or Klincsek)
+  Triangulation triangulation;  ///< Found: counter-clockwise triangles, their orders, max_order
+  double value = 0;             ///< Found: the measure's value, recomputed from the triangles
+  /// Found: the value is optimal over every order-k triangulation of the domain. When false,
+  /// `bound` bounds the optimum: from below for a minimised measure (the optimum lies in
+  /// [bound, value]), from above for a maximised one (`bound_is_upper`).
+  bool optimal = true;
+  std::optional<double> bound;
+  bool bound_is_upper = false;
+  std::optional<int> lowest_order;  ///< NoTriangulation: the lowest order that has one
+  /// TooManyComponents: the culprit region's outer boundary walk (input indices) and its count.
+  std::vector<int> culprit_boundary;
+  std::size_t culprit_components = 0;
+};
+
+/// An optimal order-k triangulation of `domain` for the contract's measure named `measure`
+/// (measures() lists them).
+/// \param k the order limit, >= 0, or kNoLimit
+/// \pre domain is a validated Domain (read_domain or the Domain constructors)
+/// \returns status Found with the triangulation, or why there is none
+/// \throws InputError for an unknown measure (listing the valid ones), a measure that needs z
+///         on a domain without, or k < 0
+/// Complexity: the order-k structure (about K^1.5 n for a point set) plus the solver's (O(k^2 n)
+/// for a polygon and a decomposable measure; see solve_polygon.hpp and solve_domain.hpp).
+TriangulateResult triangulate(const Domain& domain, int k, std::string_view measure,
+                              const TriangulateOptions& options = {});
+
+/// The same for your own decomposable measure.
+TriangulateResult triangulate(const Domain& domain, int k, const Measure& measure,
+                              const TriangulateOptions& options = {});
+
+/// The same for your own function of edge-adjacent triangles (Theorem 4).
+TriangulateResult triangulate(const Domain& domain, int k, const PairMeasure& measure,
+                              const TriangulateOptions& options = {});
+
+}  // namespace hodt

@@ -1,0 +1,237 @@
+// hodt::triangulate: the choices between the solvers, made once for every caller (the command
+// line, the Python module, your program).
+//  - A simple polygon: with no order limit and a decomposable measure, Klincsek's O(n^3) DP
+//    (no order-k structure is needed); otherwise the polygon's own order-k structure
+//    (polygon_order_k: its root edge and the diagonals reached from it), then Theorem 1 (or
+//    2-4 for the other measures). No order limit for the others builds it for k = n - 3 (every
+//    triangle has order <= n - 3). No triangulation: the lowest order that has one, from the
+//    structure for k = n.
+//  - Anything else: the full OrderK for k (n - 3 without limit) and the regions of Sections
+//    5-6 (solve_domain and its non-decomposable and pair variants); a value that the regions'
+//    coupling leaves unproven comes back with its bound, whose direction is the measure's sense.
+// Cancellation: the progress callback's false becomes an exception private to this file, thrown
+// between stages or from the regions' progress (oneTBB carries it out of the parallel loop).
+#include "hodt/triangulate.hpp"
+
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "hodt/error.hpp"
+#include "hodt/nondecomposable.hpp"
+#include "hodt/order_k.hpp"
+#include "hodt/solve.hpp"
+#include "hodt/solve_domain.hpp"
+
+namespace hodt {
+
+namespace {
+
+struct Cancelled {};
+
+/// What to optimise: a registry entry, or the caller's own measure (exactly one is set).
+struct Target {
+  std::string name;
+  MeasureKind kind;
+  Sense sense;
+  bool needs_z;
+  const Measure* decomposable = nullptr;
+  const PairMeasure* pair = nullptr;
+};
+
+class Run {
+ public:
+  Run(const Domain& d, int k, const Target& m, const TriangulateOptions& o)
+      : d_(d), k_(k), m_(m), o_(o) {}
+
+  TriangulateResult operator()() {
+    TriangulateResult r;
+    r.measure = m_.name;
+    r.k = k_;
+    try {
+      if (k_ < 0) throw InputError("k must be >= 0 (or no limit), not " + std::to_string(k_));
+      if (m_.needs_z && !d_.has_z())
+        throw InputError("measure '" + m_.name + "' needs elevations (z) and the input has none");
+      if (d_.is_simple_polygon())
+        polygon(r);
+      else
+        general(r);
+      if (r.status == TriangulateStatus::Found) check(r);
+    } catch (const Cancelled&) {
+      r = {};
+      r.measure = m_.name;
+      r.k = k_;
+      r.status = TriangulateStatus::Cancelled;
+    }
+    return r;
+  }
+
+ private:
+  void stage(const std::string& name) {
+    if (o_.progress && !o_.progress(name, 0, 0)) throw Cancelled{};
+  }
+
+  /// Builds with HODT_ASSERTS: the result must triangulate the domain, keep to order k and
+  /// have the value reported.
+  void check(const TriangulateResult& r) const {
+#if defined(HODT_ENABLE_ASSERTS) || !defined(NDEBUG)
+    try {
+      validate_triangulation(d_, r.triangulation.triangles);
+    } catch (const InputError& e) {
+      throw InternalError(std::string("the solver's triangulation is invalid: ") + e.what());
+    }
+    if (k_ != kNoLimit && r.triangulation.max_order > k_)
+      throw InternalError("the solver's triangulation has order " +
+                          std::to_string(r.triangulation.max_order) + " > k = " +
+                          std::to_string(k_));
+    double v = 0;
+    switch (m_.kind) {
+      case MeasureKind::Decomposable: v = measure_value(*m_.decomposable, d_, r.triangulation); break;
+      case MeasureKind::Pair: v = pair_measure_value(*m_.pair, d_, r.triangulation); break;
+      default: v = measure_value(measure_info(m_.name), d_, r.triangulation);
+    }
+    // Sums are added in another order by the solver: equal up to rounding.
+    const bool sum = m_.kind == MeasureKind::Decomposable && m_.decomposable->combine == Combine::Sum;
+    const double tol = sum ? 1e-9 * std::max(1.0, std::fabs(v)) : 0.0;
+    const bool both_nan = std::isnan(v) && std::isnan(r.value);  // beyond the doubles: the
+                                                                  // caller reports it
+    if (!(v == r.value || both_nan || std::fabs(v - r.value) <= tol))
+      throw InternalError("the solver reports the value " + std::to_string(r.value) +
+                          " but its triangulation has " + std::to_string(v));
+#else
+    (void)r;
+#endif
+  }
+
+  int n() const { return static_cast<int>(d_.size()); }
+  /// The order the structure is built for: k, or n - 3 without limit.
+  int build_k() const { return k_ == kNoLimit ? std::max(0, n() - 3) : k_; }
+
+  static void take(TriangulateResult& r, SolveResult&& s) {
+    r.status = s.found ? TriangulateStatus::Found : TriangulateStatus::NoTriangulation;
+    r.triangulation = std::move(s.triangulation);
+    r.value = s.value;
+    r.lowest_order = s.lowest_order;
+  }
+
+  SolveResult solve_polygon_with(const OrderK& ok, int kk) const {
+    switch (m_.kind) {
+      case MeasureKind::Decomposable:
+        return solve_polygon(d_, ok, kk, *m_.decomposable, o_.find_lowest_order);
+      case MeasureKind::MaxDegree:
+        return solve_polygon_max_degree(d_, ok, kk, o_.find_lowest_order);
+      case MeasureKind::LocalMinima:
+        return solve_polygon_local_minima(d_, ok, kk, o_.find_lowest_order);
+      case MeasureKind::Pair: return solve_polygon_pairs(d_, ok, kk, *m_.pair, o_.find_lowest_order);
+    }
+    throw InternalError("triangulate: unknown measure kind");
+  }
+
+  void polygon(TriangulateResult& r) {
+    SolveResult s;
+    if (k_ == kNoLimit && m_.kind == MeasureKind::Decomposable) {
+      stage("DP (no order limit)");
+      s = solve_polygon_unrestricted(d_, *m_.decomposable);
+    } else {
+      const int kk = build_k();
+      stage("OrderK (k = " + std::to_string(kk) + ")");
+      const OrderK ok = polygon_order_k(d_, kk, o_.threads);
+      stage("DP");
+      s = solve_polygon_with(ok, kk);
+      if (!s.found && !s.lowest_order && o_.find_lowest_order) {
+        const OrderK all = polygon_order_k(d_, n(), o_.threads);
+        s.lowest_order = lowest_order(d_, all);
+      }
+    }
+    take(r, std::move(s));
+  }
+
+  void general(TriangulateResult& r) {
+    const int kk = build_k();
+    stage("OrderK (k = " + std::to_string(kk) + ")");
+    const OrderK ok(d_.points(), kk, o_.threads);
+    DomainSolveOptions opt;
+    opt.max_components = o_.max_components;
+    opt.threads = o_.threads;
+    opt.find_lowest_order = o_.find_lowest_order;
+    stage("regions");
+    if (o_.progress)
+      opt.progress = [this](std::size_t done, std::size_t all) {
+        if (!o_.progress("regions", done, all)) throw Cancelled{};
+      };
+    DomainSolveResult ds;
+    switch (m_.kind) {
+      case MeasureKind::Decomposable: ds = solve_domain(d_, ok, kk, *m_.decomposable, opt); break;
+      case MeasureKind::Pair: ds = solve_domain_pairs(d_, ok, kk, *m_.pair, opt); break;
+      case MeasureKind::MaxDegree:
+      case MeasureKind::LocalMinima:
+        ds = solve_domain_nondecomposable(d_, ok, kk, m_.name, opt);
+        break;
+    }
+    if (ds.status == DomainSolveResult::Status::TooManyComponents) {
+      r.status = TriangulateStatus::TooManyComponents;
+      r.culprit_boundary = std::move(ds.culprit_boundary);
+      r.culprit_components = ds.culprit_components;
+      return;
+    }
+    take(r, std::move(ds.result));
+    if (r.status == TriangulateStatus::Found && !ds.proven_optimal) {
+      r.optimal = false;
+      r.bound = ds.lower_bound;
+      r.bound_is_upper = m_.sense == Sense::Maximize;
+    }
+  }
+
+  const Domain& d_;
+  int k_;
+  const Target& m_;
+  const TriangulateOptions& o_;
+};
+
+/// Runs f on options.threads threads (0: all cores; never more than the process may use,
+/// which would only make oneTBB warn).
+TriangulateResult on_threads(unsigned threads, Run& run) {
+  if (threads == 0) return run();
+  const std::size_t limit =
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  tbb::task_arena arena(
+      static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(limit, 1))));
+  TriangulateResult r;
+  arena.execute([&] { r = run(); });
+  return r;
+}
+
+TriangulateResult solve(const Domain& d, int k, const Target& m, const TriangulateOptions& o) {
+  Run run(d, k, m, o);
+  return on_threads(o.threads, run);
+}
+
+}  // namespace
+
+TriangulateResult triangulate(const Domain& domain, int k, std::string_view measure,
+                              const TriangulateOptions& options) {
+  const MeasureInfo& m = measure_info(measure);
+  return solve(domain, k, {m.name, m.kind, m.sense, m.needs_z, m.decomposable, m.pair}, options);
+}
+
+TriangulateResult triangulate(const Domain& domain, int k, const Measure& measure,
+                              const TriangulateOptions& options) {
+  if (!measure.cost) throw InputError("measure '" + measure.name + "' has no cost function");
+  return solve(domain, k,
+               {measure.name, MeasureKind::Decomposable, measure.sense, measure.needs_z, &measure,
+                nullptr},
+               options);
+}
+
+TriangulateResult triangulate(const Domain& domain, int k, const PairMeasure& measure,
+                              const TriangulateOptions& options) {
+  if (!measure.cost) throw InputError("measure '" + measure.name + "' has no cost function");
+  return solve(domain, k,
+               {measure.name, MeasureKind::Pair, measure.sense, measure.needs_z, nullptr, &measure},
+               options);
+}
+
+}  // namespace hodt
