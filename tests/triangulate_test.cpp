@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -166,8 +167,10 @@ TEST(Triangulate, ProgressReportsStagesAndCancelStops) {
   opt.progress = [&](std::string_view stage, std::size_t done, std::size_t total) {
     if (done == 0 && total == 0)
       stages.emplace_back(stage);
-    else
-      ++counts, EXPECT_LE(done, total);
+    else {
+      ++counts;
+      EXPECT_LE(done, total);
+    }
     return true;
   };
   ASSERT_EQ(hodt::triangulate(d, 2, "min-weight", opt).status, TriangulateStatus::Found);
