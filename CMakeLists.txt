@@ -45,7 +45,13 @@ add_library(hodt
   src/solve/polygon_dp.cpp
   src/solve/polygon_order_k.cpp
   src/solve/nondecomposable.cpp
-  src/solve/domain_solver.cpp
+  src/solve/region_walk.cpp
+  src/solve/domain_regions.cpp
+  src/solve/small_walk_dp.cpp
+  src/solve/domain_degree.cpp
+  src/solve/domain_minima.cpp
+  src/solve/domain_pairs.cpp
+  src/solve/solve_domain.cpp
   src/solve/klincsek.cpp
   src/generate.cpp
   src/regions.cpp

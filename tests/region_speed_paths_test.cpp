@@ -1,4 +1,4 @@
-// Tests of the fast paths of the region phase (domain_solver.cpp, regions.cpp) against the
+// Tests of the fast paths of the region phase (small_walk_dp.cpp, regions.cpp) against the
 // general code they shortcut:
 // - the direct small-walk DP (solve_small_walk) against the walk-graph DP (build_walk_graph +
 //   optimum_on_graph + reconstruct): same status, bitwise the same value, the same triangles in
@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "../src/solve/chord_graph.hpp"
+#include "../src/solve/domain_regions.hpp"
 #include "../src/solve/orient_filter.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/generate.hpp"
@@ -28,23 +28,15 @@ namespace {
 
 using hodt::Point2;
 
-/// Restores detail::force_walk_graph() on scope exit.
-struct ForceWalkGraph {
-  explicit ForceWalkGraph(bool on) : saved(hodt::detail::force_walk_graph()) {
-    hodt::detail::force_walk_graph() = on;
-  }
-  ~ForceWalkGraph() { hodt::detail::force_walk_graph() = saved; }
-  bool saved;
-};
-
 hodt::DomainSolveResult solve(const hodt::Domain& d, const hodt::OrderK& ok, int k,
                               const std::string& measure, bool graph) {
-  const ForceWalkGraph force(graph);
   hodt::DomainSolveOptions opt;
   opt.threads = 1;
   opt.max_components = 6;
   opt.find_lowest_order = false;
-  return hodt::solve_domain(d, ok, k, hodt::decomposable_measure(measure), opt);
+  hodt::detail::InternalOptions internal;
+  internal.force_walk_graph = graph;
+  return hodt::detail::solve_domain(d, ok, k, hodt::decomposable_measure(measure), opt, internal);
 }
 
 /// Both solvers on one domain, every k up to max_k, a few measures.

@@ -588,11 +588,6 @@ GraphOptimum optimum_on_polygon(const std::vector<Point2>& pts, const std::vecto
                       [n](int s, int t) { return t == s + 1 || (s == 0 && t == n - 1); });
 }
 
-bool& force_walk_graph() {
-  static bool force = false;
-  return force;
-}
-
 ChordGraph build_walk_graph(const OrderK& ok, int k, const std::vector<int>& walk,
                             const std::function<bool(int s, int t)>& is_chord) {
   const int L = static_cast<int>(walk.size());

@@ -138,11 +138,6 @@ GraphOptimum optimum_on_polygon(const std::vector<Point2>& pts, const std::vecto
 ChordGraph build_walk_graph(const OrderK& ok, int k, const std::vector<int>& walk,
                             const std::function<bool(int s, int t)>& is_chord);
 
-/// Testing aid: while true, the point-set and domain solvers send every walk through
-/// build_walk_graph instead of their direct small-walk DP (domain_solver.cpp), so that tests can
-/// compare the two. Set it only while no solve runs.
-bool& force_walk_graph();
-
 /// The decomposable DP (Equation (1)) over a built graph; not found when infeasible.
 SolveResult solve_on_graph(const Domain& polygon, const ChordGraph& g, const Measure& m);
 

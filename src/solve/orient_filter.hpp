@@ -1,6 +1,6 @@
 #pragma once
 // Internal: the orientation predicate with an inline floating-point filter, for the hot loops
-// of the region solvers (domain_solver.cpp). Exact: it returns hodt::orientation's sign.
+// of the region solvers (src/solve/region_walk.hpp). Exact: it returns hodt::orientation's sign.
 //
 // det = l - r with l = (b.x - a.x)(c.y - a.y), r = (b.y - a.y)(c.x - a.x), in doubles. Without
 // underflow or overflow, |det - det_exact| <= (3 + 16 eps) eps (|l| + |r|), eps = 2^-53

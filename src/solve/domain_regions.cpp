@@ -1,0 +1,405 @@
+// The region phase of solve_domain (domain_regions.hpp): Silveira & van Kreveld, Section 5,
+// Theorem 5, for a region with components, and Section 6 for the regions of a point set.
+//
+// A region is turned into a weakly simple polygon by one connection edge per component, from
+// its highest vertex u to a higher vertex z (an OrderK edge, inside the region, crossing
+// nothing). Components are processed from the highest u down, so z is on the outer boundary or
+// on a component already connected, and the connections form a forest hanging from the outer
+// boundary. The boundary walk of the cut region is the face traversal of its planar graph
+// (outer walk, component edges, connections; angles compared exactly), and the DP of Equation
+// (1) runs over walk positions (chord_graph.hpp: build_walk_graph). A chord (s, t) is usable
+// when the segment leaves walk[s] inside the interior angle of occurrence s, arrives at walk[t]
+// inside that of occurrence t, crosses no edge of the walk and passes through no vertex: then it
+// lies inside the cut region, and every triangulation of the region that contains the
+// connections is a triangulation of the walk (and conversely). The best over all combinations
+// of connections is optimal: every order-k triangulation has, for each component, an edge from
+// u to a higher vertex (u is surrounded by its neighbours), which is one of the candidates.
+// The combinations are enumerated as the paper describes (connections.hpp): consecutive ones
+// differ in one edge (a mixed-radix Gray order), and the crossing counters of the candidate
+// edges are updated incrementally, so a combination's connections are known to be pairwise
+// non-crossing in O(1) instead of O(h^2) segment tests.
+//
+// Polygons with points, segments and holes: every face of the constraint graph (a
+// constrained Delaunay triangulation labels them) is a region; faces with a hole point are left
+// out. Point sets: fixed edges are in every order-k triangulation, so an order-k triangulation is
+// the union of order-k triangulations of the regions, which are independent; orders count
+// every input point (the OrderK's), triangle sides on the convex hull are the domain boundary.
+#include "domain_regions.hpp"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <numeric>
+
+#include "connections.hpp"
+#include "hodt/error.hpp"
+
+namespace hodt::detail {
+
+namespace {
+
+int highest(const std::vector<Point2>& pts, const RegionComponent& c) {
+  int u = c.vertices.front();
+  for (const int v : c.vertices)
+    if (higher(pts[static_cast<std::size_t>(v)], pts[static_cast<std::size_t>(u)])) u = v;
+  return u;
+}
+
+/// The faces of a polygon domain's constraint graph (the boundary and the interior segments):
+/// every face inside the boundary that holds no hole point becomes a region, with its outer
+/// walk and its components (segment pieces and points strictly inside it). A constrained
+/// Delaunay triangulation of all points labels its triangles by face (a flood across the
+/// unconstrained edges); `domain_boundary` gets the edges with the domain on one side only.
+std::vector<Region> constraint_faces(const Domain& d, std::vector<Edge>& domain_boundary) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+  using Fbc = CGAL::Constrained_triangulation_face_base_2<K>;
+  using Fb = CGAL::Triangulation_face_base_with_info_2<int, K, Fbc>;  // face label, -1 outside
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+  const auto& pts = d.points();
+  CDT cdt;
+  std::vector<std::pair<K::Point_2, int>> input;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    input.emplace_back(K::Point_2(pts[i].x, pts[i].y), static_cast<int>(i));
+  cdt.insert(input.begin(), input.end());
+  std::vector<CDT::Vertex_handle> vh(pts.size());
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    vh[static_cast<std::size_t>(v->info())] = v;
+  std::vector<Edge> cons;
+  const auto& b = d.boundary();
+  for (std::size_t i = 0; i < b.size(); ++i) cons.push_back(sorted_edge(b[i], b[(i + 1) % b.size()]));
+  for (const auto& [u, v] : d.segments()) cons.push_back(sorted_edge(u, v));
+  for (const auto& [u, v] : cons) cdt.insert_constraint(vh[static_cast<std::size_t>(u)], vh[static_cast<std::size_t>(v)]);
+  HODT_ASSERT(cdt.number_of_vertices() == pts.size());
+  // Label faces: flood fills across unconstrained edges; the outside first (label -1).
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -2;
+  const auto flood = [&](CDT::Face_handle start, int label) {
+    std::vector<CDT::Face_handle> stack{start};
+    start->info() = label;
+    while (!stack.empty()) {
+      const CDT::Face_handle f = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i) {
+        if (f->is_constrained(i)) continue;
+        const CDT::Face_handle g = f->neighbor(i);
+        if (g->info() != -2) continue;
+        g->info() = label;
+        stack.push_back(g);
+      }
+    }
+  };
+  flood(cdt.infinite_face(), -1);
+  for (const Point2& h : d.holes()) {
+    const CDT::Face_handle f = cdt.locate(K::Point_2(h.x, h.y));
+    if (f->info() == -2) flood(f, -1);  // a hole point on a segment is rejected by Domain
+  }
+  int faces = 0;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (f->info() == -2) flood(f, faces++);
+  // Per face: its constrained edges (with the face on the left, for the walk), its vertices.
+  std::vector<std::vector<std::pair<int, int>>> sides(static_cast<std::size_t>(faces));
+  std::vector<std::vector<int>> verts(static_cast<std::size_t>(faces));
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    const int label = f->info();
+    if (label < 0) continue;
+    for (int i = 0; i < 3; ++i) {
+      verts[static_cast<std::size_t>(label)].push_back(f->vertex(i)->info());
+      if (!f->is_constrained(i)) continue;
+      const int a = f->vertex(CDT::ccw(i))->info(), c = f->vertex(CDT::cw(i))->info();
+      sides[static_cast<std::size_t>(label)].emplace_back(a, c);  // a -> c has f on its left
+      if (f->neighbor(i)->info() < 0) domain_boundary.push_back(sorted_edge(a, c));
+    }
+  }
+  std::vector<Region> out;
+  for (int label = 0; label < faces; ++label) {
+    auto& vs = verts[static_cast<std::size_t>(label)];
+    std::sort(vs.begin(), vs.end());
+    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    const auto& sd = sides[static_cast<std::size_t>(label)];
+    std::vector<Edge> edges;
+    for (const auto& [a, c] : sd) edges.push_back(sorted_edge(a, c));
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    // The lowest-leftmost vertex is on the outer walk; start there, the face on the left.
+    const auto lower = [&](int x, int y) {
+      const Point2 &p = pts[static_cast<std::size_t>(x)], &q = pts[static_cast<std::size_t>(y)];
+      return p.x < q.x || (p.x == q.x && p.y < q.y);
+    };
+    const int v0 = *std::min_element(vs.begin(), vs.end(), lower);
+    const auto st = std::find_if(sd.begin(), sd.end(), [&](const auto& e) { return e.first == v0; });
+    HODT_ASSERT(st != sd.end());
+    Region r;
+    r.boundary = face_walk(pts, edges, st->first, st->second);
+    // Components: the other pieces of the face's constrained edges, and its free vertices.
+    std::vector<int> parent(vs.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto id = [&](int v) {
+      return static_cast<int>(std::lower_bound(vs.begin(), vs.end(), v) - vs.begin());
+    };
+    const auto find = [&](int x) {
+      while (parent[static_cast<std::size_t>(x)] != x)
+        x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+      return x;
+    };
+    for (const auto& e : edges) parent[static_cast<std::size_t>(find(id(e[0])))] = find(id(e[1]));
+    const int outer = find(id(v0));
+    std::vector<int> slot(vs.size(), -1);
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      const int root = find(static_cast<int>(i));
+      if (root == outer) continue;
+      if (slot[static_cast<std::size_t>(root)] < 0) {
+        slot[static_cast<std::size_t>(root)] = static_cast<int>(r.components.size());
+        r.components.emplace_back();
+      }
+      r.components[static_cast<std::size_t>(slot[static_cast<std::size_t>(root)])].vertices.push_back(vs[i]);
+    }
+    for (const auto& e : edges) {
+      const int root = find(id(e[0]));
+      if (root != outer) r.components[static_cast<std::size_t>(slot[static_cast<std::size_t>(root)])].edges.push_back(e);
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+/// The OrderK neighbours of the vertices `need`: edges of order-<=k triangles; for a point set
+/// only the useful order-k edges (a region's triangulation is part of an order-k triangulation
+/// of the whole set, so its edges are useful), which are fewer. Each block of edges is scanned
+/// in parallel and the blocks are appended in edge order, so each list is in edge order.
+void fill_neighbours(Context& cx, std::vector<int> need, bool useful_only,
+                     const DomainSolveOptions& options) {
+  if (need.empty()) {  // no component anywhere: no list (the loop below would scan every edge)
+    cx.nb_vertex.clear();
+    cx.nb_begin.assign(1, 0);
+    cx.nb.clear();
+    return;
+  }
+  std::sort(need.begin(), need.end());
+  need.erase(std::unique(need.begin(), need.end()), need.end());
+  cx.nb_vertex = need;
+  std::vector<int> slot(cx.pts.size(), -1);  // per vertex: its index in need, -1 if not needed
+  for (std::size_t i = 0; i < need.size(); ++i) slot[static_cast<std::size_t>(need[i])] = static_cast<int>(i);
+  constexpr std::size_t kBlock = std::size_t{1} << 16;
+  const std::size_t blocks = (cx.ok.edge_count() + kBlock - 1) / kBlock;
+  std::vector<std::vector<std::array<int, 2>>> found(blocks);  // (slot, neighbour)
+  with_threads(options, [&] {
+    tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t blk) {
+      const std::size_t last = std::min(cx.ok.edge_count(), (blk + 1) * kBlock);
+      for (std::size_t e = blk * kBlock; e < last; ++e) {
+        if (useful_only && cx.ok.useful_order(e) > cx.k) continue;
+        const auto [a, b] = cx.ok.edge(e);
+        if (const int i = slot[static_cast<std::size_t>(a)]; i >= 0) found[blk].push_back({i, b});
+        if (const int i = slot[static_cast<std::size_t>(b)]; i >= 0) found[blk].push_back({i, a});
+      }
+    });
+  });
+  cx.nb_begin.assign(need.size() + 1, 0);
+  for (const auto& f : found)
+    for (const auto& [i, v] : f) ++cx.nb_begin[static_cast<std::size_t>(i) + 1];
+  for (std::size_t i = 0; i < need.size(); ++i) cx.nb_begin[i + 1] += cx.nb_begin[i];
+  cx.nb.resize(static_cast<std::size_t>(cx.nb_begin.back()));
+  std::vector<int> pos(cx.nb_begin.begin(), cx.nb_begin.end() - 1);
+  for (const auto& f : found)
+    for (const auto& [i, v] : f) cx.nb[static_cast<std::size_t>(pos[static_cast<std::size_t>(i)]++)] = v;
+}
+
+}  // namespace
+
+/// Best triangulation of a region with components: every combination of connections.
+RegionOut solve_region(const WalkSolver& solver, const RegionIn& r) {
+  const Context& cx = solver.cx;
+  const std::vector<int>& bnd = *r.boundary;
+  if (r.components->empty()) return solver.solve_boundary(bnd, r.id);
+  // Components from the highest top vertex down; candidates: OrderK edges to higher vertices
+  // that are free segments of the region (outer walk and component edges as constraints).
+  std::vector<std::pair<int, const RegionComponent*>> comps;
+  for (const auto& c : *r.components) comps.emplace_back(highest(cx.pts, c), &c);
+  std::sort(comps.begin(), comps.end(), [&](const auto& a, const auto& b) {
+    return higher(cx.pts[static_cast<std::size_t>(a.first)], cx.pts[static_cast<std::size_t>(b.first)]);
+  });
+  std::vector<Edge> base;
+  for (std::size_t i = 0; i < bnd.size(); ++i) base.push_back(sorted_edge(bnd[i], bnd[(i + 1) % bnd.size()]));
+  std::vector<int> verts = bnd;
+  for (const auto& [u, c] : comps) {
+    base.insert(base.end(), c->edges.begin(), c->edges.end());
+    verts.insert(verts.end(), c->vertices.begin(), c->vertices.end());
+  }
+  std::sort(base.begin(), base.end());
+  base.erase(std::unique(base.begin(), base.end()), base.end());
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  const detail::DiagonalOracle free_seg(cx.pts, verts, base);
+  std::vector<std::vector<Edge>> cand(comps.size());
+  for (std::size_t i = 0; i < comps.size(); ++i) {
+    const int u = comps[i].first;
+    for (const int zv : cx.neighbours(u)) {
+      if (!higher(cx.pts[static_cast<std::size_t>(zv)], cx.pts[static_cast<std::size_t>(u)])) continue;
+      if (!std::binary_search(verts.begin(), verts.end(), zv)) continue;
+      if (std::binary_search(base.begin(), base.end(), sorted_edge(u, zv))) continue;
+      if (free_seg.is_diagonal(u, zv)) cand[i].push_back({u, zv});
+    }
+    if (cand[i].empty()) return {};  // u cannot be joined by an order-k edge
+  }
+  // The combinations in Gray order with incremental crossing counters (connections.hpp).
+  std::vector<std::size_t> radix(comps.size());
+  for (std::size_t i = 0; i < comps.size(); ++i) radix[i] = cand[i].size();
+  detail::ConnectionCombos combos(std::move(radix), [&](std::size_t i, std::size_t a, std::size_t j, std::size_t b) {
+    return segments_cross(cx.pts, cand[i][a], cand[j][b]);
+  });
+  const std::vector<std::size_t>& pick = combos.pick();
+  RegionOut best;
+  std::vector<Edge> edges;
+  for (;;) {
+    if (combos.valid()) {
+      edges = base;
+      for (std::size_t i = 0; i < comps.size(); ++i) edges.push_back(sorted_edge(cand[i][pick[i]][0], cand[i][pick[i]][1]));
+      const std::vector<int> walk = face_walk(cx.pts, edges, bnd[0], bnd[1]);
+      RegionOut o = solver.solve(walk, r.id);
+      if (o.found) solver.merge(best, std::move(o));
+    }
+    if (!combos.next()) break;
+  }
+  return best;
+}
+
+bool prepare_regions(const Domain& domain, Context& cx, std::vector<Region>& regions,
+                     std::vector<RegionIn>& in, DomainSolveResult& res,
+                     const DomainSolveOptions& options) {
+  if (domain.is_point_set()) {
+    // The Delaunay triangulation's hull: every point on the convex hull, collinear ones
+    // included, counter-clockwise (as convex_hull_with_collinear gives it, without a sort).
+    const std::vector<int>& hull = cx.ok.delaunay().hull;
+    for (std::size_t i = 0; i < hull.size(); ++i)
+      cx.domain_boundary.push_back(sorted_edge(hull[i], hull[(i + 1) % hull.size()]));
+    with_threads(options, [&] { regions = FixedEdgePartition(cx.ok).regions(cx.k); });
+  } else {
+    regions = constraint_faces(domain, cx.domain_boundary);
+  }
+  for (const auto& r : regions)
+    in.push_back({&r.boundary, &r.components, static_cast<int>(in.size())});
+  std::sort(cx.domain_boundary.begin(), cx.domain_boundary.end());
+  cx.domain_boundary.erase(std::unique(cx.domain_boundary.begin(), cx.domain_boundary.end()),
+                           cx.domain_boundary.end());
+  cx.boundary_vertex.assign(cx.pts.size(), 0);
+  for (const Edge& e : cx.domain_boundary)
+    cx.boundary_vertex[static_cast<std::size_t>(e[0])] = cx.boundary_vertex[static_cast<std::size_t>(e[1])] = 1;
+  res.regions = in.size();
+  std::vector<int> need;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const auto& comps = *in[i].components;
+    res.max_components = std::max(res.max_components, comps.size());
+    if (comps.size() > options.max_components && res.culprit_boundary.empty()) {
+      res.status = DomainSolveResult::Status::TooManyComponents;
+      res.culprit_boundary = *in[i].boundary;
+      res.culprit_components = comps.size();
+    }
+    for (const auto& c : comps) need.push_back(highest(cx.pts, c));
+  }
+  if (res.status == DomainSolveResult::Status::TooManyComponents) return false;
+  fill_neighbours(cx, std::move(need), domain.is_point_set(), options);
+  return true;
+}
+
+// Largest first: they take longest.
+std::vector<RegionOut> solve_regions(const WalkSolver& solver, const std::vector<RegionIn>& in,
+                                     const DomainSolveOptions& options) {
+  // Decreasing size, ties in region order: a stable counting sort (sizes are at most n).
+  std::vector<std::size_t> size(in.size());
+  std::size_t largest = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    size[i] = in[i].boundary->size() + in[i].components->size();
+    largest = std::max(largest, size[i]);
+  }
+  std::vector<std::size_t> first(largest + 2, 0);  // first[largest - s]: first slot of size s
+  for (const std::size_t s : size) ++first[largest - s + 1];
+  for (std::size_t s = 1; s < first.size(); ++s) first[s] += first[s - 1];
+  std::vector<std::size_t> order(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) order[first[largest - size[i]]++] = i;
+  std::vector<RegionOut> out(in.size());
+  std::atomic<std::size_t> done{0};
+  std::mutex progress_mutex;
+  const auto work = [&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 64), [&](const auto& range) {
+      for (std::size_t j = range.begin(); j != range.end(); ++j)
+        out[order[j]] = solve_region(solver, in[order[j]]);
+      const std::size_t d = done += range.size();
+      if (options.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        options.progress(d, order.size());
+      }
+    });
+  };
+  with_threads(options, work);
+  return out;
+}
+
+// Each region copied into its own range in parallel.
+bool join_regions(const std::vector<RegionOut>& out, Triangulation& t,
+                  const DomainSolveOptions& options) {
+  t = {};
+  std::vector<std::size_t> tri_at(out.size() + 1, 0), order_at(out.size() + 1, 0);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (!out[i].found) return false;
+    tri_at[i + 1] = tri_at[i] + out[i].triangles.size();
+    order_at[i + 1] = order_at[i] + out[i].orders.size();
+  }
+  t.triangles.resize(tri_at.back());
+  t.orders.resize(order_at.back());
+  with_threads(options, [&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 1 << 10), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        std::copy(out[i].triangles.begin(), out[i].triangles.end(),
+                  t.triangles.begin() + static_cast<std::ptrdiff_t>(tri_at[i]));
+        std::copy(out[i].orders.begin(), out[i].orders.end(),
+                  t.orders.begin() + static_cast<std::ptrdiff_t>(order_at[i]));
+      }
+    });
+  });
+  for (const int o : t.orders) t.max_order = std::max(t.max_order, o);
+  return true;
+}
+
+/// measure_value(m, domain, t) of the joined triangulation, bitwise equal: the same costs
+/// (computed in parallel) folded in the same triangle order. For a point set the edges on
+/// exactly one triangle of a triangulation of its convex hull are the hull's sides between
+/// consecutive hull points, `cx.domain_boundary`, so the boundary flags need no edge sort;
+/// other domains go through measure_value.
+double joined_value(const Context& cx, const Measure& m, const Domain& domain,
+                    const Triangulation& t, const DomainSolveOptions& options) {
+  if (!domain.is_point_set() || t.triangles.empty() || t.orders.size() != t.triangles.size() ||
+      &cx.pts != &domain.points() || &cx.z != &domain.z())
+    return measure_value(m, domain, t);
+  // The costs of one block of triangles at a time, in parallel, then folded.
+  const std::size_t T = t.triangles.size();
+  std::vector<double> cost(std::min<std::size_t>(T, std::size_t{1} << 16));
+  double value = 0;
+  with_threads(options, [&] {
+    for (std::size_t b = 0; b < T; b += cost.size()) {
+      const std::size_t count = std::min(cost.size(), T - b);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1 << 10), [&](const auto& r) {
+        for (std::size_t j = r.begin(); j != r.end(); ++j) {
+          const auto& tr = t.triangles[b + j];
+          TriangleView v{&cx.pts, &cx.z, tr[0], tr[1], tr[2], t.orders[b + j], {}};
+          for (int e = 0; e < 3; ++e) {
+            const int a = tr[static_cast<std::size_t>(e)], c = tr[static_cast<std::size_t>((e + 1) % 3)];
+            v.boundary_edge[e] = cx.on_boundary(a, c);
+          }
+          cost[j] = m.cost(v);
+        }
+      });
+      for (std::size_t j = 0; j < count; ++j)
+        value = b + j == 0 ? cost[0] : combine(m, value, cost[j]);
+    }
+  });
+  return value;
+}
+
+}  // namespace hodt::detail

@@ -1,0 +1,194 @@
+// The entry points of solve_domain.hpp: the checks, a simple polygon's exact solvers, and the
+// region phase (domain_regions.hpp) with the measure family's walk solver and bound loop. When
+// no order-k triangulation exists, the lowest order that has one is found on OrderKs of
+// doubling order (min-max-order).
+#include <algorithm>
+#include <string>
+
+#include "domain_regions.hpp"
+#include "hodt/error.hpp"
+#include "hodt/nondecomposable.hpp"
+#include "hodt/solve.hpp"
+#include "hodt/solve_domain.hpp"
+
+namespace hodt {
+
+namespace {
+
+using detail::Context;
+using detail::Edge;
+using detail::RegionIn;
+using detail::RegionOut;
+using detail::sorted_edge;
+
+/// The checks of both entry points; returns k clamped to n - 3.
+int check_domain_input(const Domain& domain, const OrderK& ok, int k) {
+  if (k < 0) throw InputError("solve_domain: k must be non-negative, got " + std::to_string(k));
+  const int n = static_cast<int>(domain.size());
+  if (ok.size() != domain.size())
+    throw InputError("solve_domain: the OrderK was built on " + std::to_string(ok.size()) +
+                     " points, the domain has " + std::to_string(n));
+  if (ok.restricted() && !domain.is_simple_polygon())
+    throw InputError("solve_domain: the OrderK was built for a simple polygon "
+                     "(OrderK::for_polygon); a point set or a polygon with points needs the full "
+                     "build");
+  k = std::min(k, std::max(0, n - 3));
+  if (ok.max_k() < k)
+    throw InputError("solve_domain: k = " + std::to_string(k) + " exceeds the OrderK's max_k " +
+                     std::to_string(ok.max_k()));
+  return k;
+}
+
+/// A simple polygon's exact answer as a domain result (one region, bound = value).
+DomainSolveResult polygon_result(SolveResult r) {
+  DomainSolveResult res;
+  res.regions = 1;
+  res.status = r.found ? DomainSolveResult::Status::Found : DomainSolveResult::Status::NoTriangulation;
+  res.lower_bound = r.value;
+  res.result = std::move(r);
+  return res;
+}
+
+/// The lowest order with a triangulation of a domain that has none of order k: the
+/// min-max-order optimum over OrderKs of doubling order (K = n - 3 has every triangle).
+int lowest_domain_order(const Domain& domain, int k, const DomainSolveOptions& options) {
+  const Measure& mo = decomposable_measure("min-max-order");
+  const int top = std::max(0, static_cast<int>(domain.size()) - 3);
+  DomainSolveOptions o = options;
+  o.progress = nullptr;
+  o.find_lowest_order = false;
+  o.max_components = std::max<std::size_t>(options.max_components, 64);
+  for (int K = std::min(top, std::max(1, 2 * k));; K = std::min(top, 2 * K)) {
+    const OrderK big(domain.points(), K);
+    const DomainSolveResult r = solve_domain(domain, big, K, mo, o);
+    if (r.result.found) return r.result.triangulation.max_order;
+    if (K >= top) throw InternalError("solve_domain: no triangulation at k = n - 3");
+  }
+}
+
+/// `res` (whose regions were prepared) as the answer "no order-k triangulation", with the
+/// lowest order that has one when the options ask for it.
+DomainSolveResult no_triangulation(DomainSolveResult res, const Domain& domain, int k,
+                                   const DomainSolveOptions& options) {
+  res.status = DomainSolveResult::Status::NoTriangulation;
+  res.result = {};
+  if (options.find_lowest_order) res.result.lowest_order = lowest_domain_order(domain, k, options);
+  return res;
+}
+
+}  // namespace
+
+namespace detail {
+
+DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, const Measure& m,
+                               const DomainSolveOptions& options,
+                               const InternalOptions& internal) {
+  if (!m.cost) throw InputError("measure '" + m.name + "' has no cost function");
+  if (m.needs_z && !domain.has_z())
+    throw InputError("measure '" + m.name + "' needs elevations (z) and the input has none");
+  k = check_domain_input(domain, ok, k);
+  if (domain.is_simple_polygon()) return polygon_result(solve_polygon(domain, ok, k, m));
+  DomainSolveResult res;
+  Context cx(domain.points(), domain.z(), ok, k);
+  std::vector<Region> regions;
+  std::vector<RegionIn> in;
+  if (!detail::prepare_regions(domain, cx, regions, in, res, options)) return res;
+  const DecomposableWalks walks(cx, m, internal.force_walk_graph);
+  std::vector<RegionOut> out = solve_regions(walks, in, options);
+  // Only the regions' triangulations are read from here on, and only until joined: what is no
+  // longer needed goes first (the peak memory of a large point set is here).
+  std::vector<RegionIn>().swap(in);
+  std::vector<Region>().swap(regions);
+  Triangulation& t = res.result.triangulation;
+  const bool joined = join_regions(out, t, options);
+  std::vector<RegionOut>().swap(out);
+  if (!joined) return no_triangulation(std::move(res), domain, k, options);
+  res.result.found = true;
+  res.result.value = joined_value(cx, m, domain, t, options);  // = measure_value(m, domain, t)
+  res.status = DomainSolveResult::Status::Found;
+  res.lower_bound = res.result.value;
+  return res;
+}
+
+}  // namespace detail
+
+DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, const Measure& m,
+                               const DomainSolveOptions& options) {
+  return detail::solve_domain(domain, ok, k, m, options, {});
+}
+
+DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const OrderK& ok, int k,
+                                               const std::string& measure,
+                                               const DomainSolveOptions& options) {
+  const bool minima = measure == "min-local-minima", degree = measure == "min-max-degree";
+  const auto names = nondecomposable_measure_names();
+  if (std::find(names.begin(), names.end(), measure) == names.end())
+    throw InputError("unknown non-decomposable measure '" + measure + "'");
+  if (nondecomposable_needs_z(measure) && !domain.has_z())
+    throw InputError("measure '" + measure + "' needs elevations (z) and the input has none");
+  k = check_domain_input(domain, ok, k);
+  DomainSolveResult res;
+  if (domain.is_simple_polygon())
+    return polygon_result(solve_polygon_by_name(domain, ok, k, measure, options.find_lowest_order));
+  if (!minima && !degree) return solve_domain_pairs(domain, ok, k, pair_measure(measure), options);
+  Context cx(domain.points(), domain.z(), ok, k);
+  std::vector<Region> regions;
+  std::vector<RegionIn> in;
+  if (!detail::prepare_regions(domain, cx, regions, in, res, options)) return res;
+  // Vertices of more than one region, and the edges every triangulation has (region sides and
+  // component edges) per vertex.
+  const std::size_t n = domain.size();
+  std::vector<int> seen_in(n, -1), regions_of(n, 0);
+  std::vector<Edge> fixed;
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    const Region& r = regions[i];
+    const auto touch = [&](int v) {
+      if (seen_in[static_cast<std::size_t>(v)] != static_cast<int>(i)) {
+        seen_in[static_cast<std::size_t>(v)] = static_cast<int>(i);
+        ++regions_of[static_cast<std::size_t>(v)];
+      }
+    };
+    for (std::size_t j = 0; j < r.boundary.size(); ++j) {
+      touch(r.boundary[j]);
+      fixed.push_back(sorted_edge(r.boundary[j], r.boundary[(j + 1) % r.boundary.size()]));
+    }
+    for (const auto& c : r.components) {
+      for (const int v : c.vertices) touch(v);
+      fixed.insert(fixed.end(), c.edges.begin(), c.edges.end());
+    }
+  }
+  std::vector<char> shared(n, 0);
+  for (std::size_t v = 0; v < n; ++v) shared[v] = regions_of[v] > 1;
+  std::sort(fixed.begin(), fixed.end());
+  fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+
+  const bool found = degree ? detail::solve_regions_degree(domain, cx, in, fixed, res, options)
+                            : detail::solve_regions_minima(domain, cx, regions, in, fixed, shared,
+                                                           res, options);
+  if (!found) return no_triangulation(std::move(res), domain, k, options);
+  res.result.found = true;
+  res.result.value = nondecomposable_value(measure, domain, res.result.triangulation);
+  res.proven_optimal = res.result.value == res.lower_bound;
+  res.status = DomainSolveResult::Status::Found;
+  return res;
+}
+
+DomainSolveResult solve_domain_pairs(const Domain& domain, const OrderK& ok, int k,
+                                     const PairMeasure& m, const DomainSolveOptions& options) {
+  if (!m.cost) throw InputError("measure '" + m.name + "' has no cost function");
+  if (m.needs_z && !domain.has_z())
+    throw InputError("measure '" + m.name + "' needs elevations (z) and the input has none");
+  k = check_domain_input(domain, ok, k);
+  DomainSolveResult res;
+  if (domain.is_simple_polygon())
+    return polygon_result(solve_polygon_pairs(domain, ok, k, m, options.find_lowest_order));
+  Context cx(domain.points(), domain.z(), ok, k);
+  std::vector<Region> regions;
+  std::vector<RegionIn> in;
+  if (!detail::prepare_regions(domain, cx, regions, in, res, options)) return res;
+  if (!detail::solve_regions_pairs(domain, cx, m, in, res, options))
+    return no_triangulation(std::move(res), domain, k, options);
+  return res;
+}
+
+}  // namespace hodt
