@@ -198,8 +198,11 @@ std::string regions_svg(const std::vector<Point2>& points, const DelaunayTriangu
   const double spacing = side / std::sqrt(n);  // mean distance between points, in pixels
   const double stroke = std::clamp(spacing / 10, 0.4, 2.0);
   const double r = std::clamp(spacing / 6, 0.8, 3.5);
-  auto px = [&](int v) { return margin + static_cast<double>((LD(points[v].x) - x0) * scale); };
-  auto py = [&](int v) {  // y up
+  // x0 and y1 are copied: clang before 16 cannot capture a structured binding.
+  auto px = [&, x0 = x0](int v) {
+    return margin + static_cast<double>((LD(points[v].x) - x0) * scale);
+  };
+  auto py = [&, y1 = y1](int v) {  // y up
     return top + margin + static_cast<double>((LD(y1) - points[v].y) * scale);
   };
   std::size_t largest = 0;

@@ -387,8 +387,11 @@ std::string edges_svg(const std::vector<Point2>& points,
   const double top = 36;
   const double width = static_cast<double>(w * scale) + 2 * margin;
   const double height = static_cast<double>(h * scale) + 2 * margin + top;
-  auto px = [&](const Point2& p) { return margin + static_cast<double>((LD(p.x) - x0) * scale); };
-  auto py = [&](const Point2& p) {  // y up
+  // x0 and y1 are copied: clang before 16 cannot capture a structured binding.
+  auto px = [&, x0 = x0](const Point2& p) {
+    return margin + static_cast<double>((LD(p.x) - x0) * scale);
+  };
+  auto py = [&, y1 = y1](const Point2& p) {  // y up
     return top + margin + static_cast<double>((LD(y1) - p.y) * scale);
   };
   const double r = std::clamp(240.0 / std::sqrt(static_cast<double>(points.size())), 1.5, 4.0);

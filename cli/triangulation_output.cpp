@@ -81,8 +81,11 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
   const double width = std::max(static_cast<double>(w * scale) + 2 * margin, 560.0);
   const double height = static_cast<double>(h * scale) + 2 * margin + top + legend_h;
   const double left = (width - static_cast<double>(w * scale)) / 2;
-  auto px = [&](const Point2& p) { return left + static_cast<double>((LD(p.x) - x0) * scale); };
-  auto py = [&](const Point2& p) {  // y up
+  // x0 and y1 are copied: clang before 16 cannot capture a structured binding.
+  auto px = [&, x0 = x0](const Point2& p) {
+    return left + static_cast<double>((LD(p.x) - x0) * scale);
+  };
+  auto py = [&, y1 = y1](const Point2& p) {  // y up
     return top + margin + static_cast<double>((LD(y1) - p.y) * scale);
   };
 
