@@ -17,6 +17,14 @@ option(HODT_BUILD_TESTS "Build the test suite" ${_top})
 option(HODT_BUILD_BENCH "Build the benchmarks" ${_top})
 option(HODT_BUILD_EXAMPLES "Build the examples" ${_top})
 option(HODT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HODT_WERROR "Warnings in the project's own code are errors (g++ and clang++)" OFF)
+
+# The warnings of the project's own code: the library, the CLI, the tests, the benchmarks and the
+# examples (CGAL, Boost, GTest and the others are system headers, not warned about).
+set(HODT_WARNINGS -Wall -Wextra)
+if(HODT_WERROR)
+  list(APPEND HODT_WARNINGS -Werror)
+endif()
 
 if(HODT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -61,7 +69,7 @@ include(GNUInstallDirs)
 target_include_directories(hodt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hodt PRIVATE CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_json)
-target_compile_options(hodt PRIVATE -Wall -Wextra)
+target_compile_options(hodt PRIVATE ${HODT_WARNINGS})
 # Internal invariants (HODT_ASSERT, and the entry point's check of every result) are on in
 # debug builds and wherever HODT_ASSERTS is set (`make build` and `make test` set it, `make
 # release` does not), whether or not the tests are built.
@@ -76,7 +84,7 @@ add_executable(hodt_cli cli/main.cpp cli/commands.cpp cli/common.cpp cli/output.
 set_target_properties(hodt_cli PROPERTIES OUTPUT_NAME hodt)
 target_link_libraries(hodt_cli PRIVATE hodt::hodt CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(hodt_cli PRIVATE HODT_VERSION="${PROJECT_VERSION}")
-target_compile_options(hodt_cli PRIVATE -Wall -Wextra)
+target_compile_options(hodt_cli PRIVATE ${HODT_WARNINGS})
 
 # `cmake --install BUILD --prefix P` (or `make install`): the `hodt` program, the headers, the
 # library and a CMake package, so that another project writes find_package(hodt) and links

@@ -10,7 +10,7 @@ DEPS := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-dev libcli11-
 # ccache, when present, only speeds up rebuilds (CI's fresh machine builds without it).
 LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
-.PHONY: deps build release install demo test test-asan bench clean
+.PHONY: deps build release install demo test test-asan clang bench clean
 
 deps:
 	@missing=""; for p in $(DEPS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -48,6 +48,12 @@ test-asan: deps
 	cmake --build $(BUILD)-asan -j $(JOBS)
 	cd $(BUILD)-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 
+# The library, `hodt`, the benchmarks and the examples built by clang (Debian 12's clang 14), the
+# project's own warnings as errors (CI builds with both compilers).
+clang: deps
+	cmake -S . -B $(BUILD)-clang $(LAUNCHER) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release -DHODT_BUILD_TESTS=OFF -DHODT_WERROR=ON >/dev/null
+	cmake --build $(BUILD)-clang -j $(JOBS)
+
 bench: release
 	bash bench/run.sh $(BUILD)-release
 	bash bench/run_polygon.sh $(BUILD)-release
@@ -57,4 +63,4 @@ bench: release
 	bash bench/run_nd_points.sh $(BUILD)-release
 
 clean:
-	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-release demo-out
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-release $(BUILD)-clang demo-out

@@ -1,3 +1,4 @@
+add_compile_options(${HODT_WARNINGS})
 find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)

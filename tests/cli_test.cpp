@@ -600,7 +600,7 @@ void check_triangulate_json(const json& j, const std::string& file, const std::s
 TEST_F(Cli, TriangulateJsonOfThePolygonExample) {
   const std::string file = kData + "/../../examples/data/polygon-60.poly";
   const hodt::Domain d = hodt::read_domain(file);
-  for (const std::string measure : hodt::decomposable_measure_names()) {
+  for (const std::string& measure : hodt::decomposable_measure_names()) {
     for (const std::string k : {"0", "2", "inf"}) {
       const std::string args = "triangulate " + quote(file) + " --k " + k + " --measure " + measure;
       const CliRun r = run(args);
