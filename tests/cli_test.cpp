@@ -469,6 +469,59 @@ TEST_F(Cli, OrderRejectsBadTriangulations) {
   }
 }
 
+TEST_F(Cli, OrderRejectsJsonNumbersBeyondTheirTypes) {
+  // A number that overflows a double (anywhere, under a key hodt ignores too) is bad input on
+  // its line; an index beyond every integer type is named as written, not wrapped.
+  const std::string kite = quote(data("cli-kite.xyz"));
+  const fs::path t = dir_ / "t.json";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"8e587", "t.json:1: invalid JSON: number overflow parsing '8e587'"},
+      {"{\"triangles\":[[0,1,2],\n[1,2,5e400]]}",
+       "t.json:2: invalid JSON: number overflow parsing '5e400'"},
+      {"{\"triangles\":[[0,1,2]],\n\n\"x\":-1e400}",
+       "t.json:3: invalid JSON: number overflow parsing '-1e400'"},
+      {"{\"triangles\":[[18446744073709551615,1,2]]}",
+       "t.json:1: triangle 0: vertex 18446744073709551615 is not a vertex index"},
+      {"{\"triangles\":[[0,1,2],\n[1,9223372036854775808,2]]}",
+       "t.json:2: triangle 1: vertex 9223372036854775808 is not a vertex index"},
+      {"{\"triangles\":[[0,1,2],\n[1,4294967297,2]]}",
+       "t.json:2: triangle 1: vertex 4294967297 is not a vertex index"},
+  };
+  for (const auto& [text, msg] : cases) {
+    { std::ofstream(t) << text; }
+    const std::string args = "order " + kite + " --triangulation " + quote(t.string());
+    const std::string line = expect_error(run(args), "hodt: error: " + t.string() + ":", text);
+    EXPECT_TRUE(Contains(line, msg)) << line;
+  }
+}
+
+TEST_F(Cli, OrderRejectsDeepOrLongJsonInOneShortLine) {
+  // A triangle that is an array nested 10^5 deep, or a long one, is shown by its start: the
+  // message is short and showing it does not overflow the stack.
+  const std::string kite = quote(data("cli-kite.xyz"));
+  const fs::path t = dir_ / "t.json";
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  std::string wide = "[0";
+  for (int i = 1; i < 100000; ++i) wide += "," + std::to_string(i);
+  wide += "]";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"{\"triangles\":[" + deep + "]}",
+       "t.json:1: triangle 0: expected [a, b, c], got [[[[...]]]]"},
+      {"{\"triangles\":[[0,1," + deep + "]]}",
+       "t.json:1: triangle 0: vertex [[[[...]]]] is not a vertex index"},
+      {"{\"triangles\":[\n" + wide + "]}", "t.json:2: triangle 0: expected [a, b, c], got [0,1,2,"},
+      {"{\"triangles\":[[0,1,{\"a\":\"" + std::string(1000, 'x') + "\"}]]}",
+       "t.json:1: triangle 0: vertex {\"a\":\"xxx"},
+  };
+  for (const auto& [text, msg] : cases) {
+    { std::ofstream(t) << text; }
+    const std::string args = "order " + kite + " --triangulation " + quote(t.string());
+    const std::string line = expect_error(run(args), "hodt: error: " + t.string() + ":", msg);
+    EXPECT_TRUE(Contains(line, msg)) << line.substr(0, 200);
+    EXPECT_LT(line.size(), 200u + t.string().size());
+  }
+}
+
 TEST_F(Cli, StdinNeedsInputFormat) {
   const json a = run_json("edges - --k 1 --input-format xyz", data("cli-kite.xyz"));
   const json b = run_json("edges " + quote(data("cli-kite.xyz")) + " --k 1");

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <charconv>
 #include <climits>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -76,6 +77,53 @@ std::vector<long> json_triangle_lines(const std::string& s) {
   return lines;
 }
 
+/// A JSON value for a message: as written when it is short, else its start and "...". Nested
+/// values are shown to a depth of 3 only: dump() recurses, and the stack would not hold a
+/// deeply nested array of a file (a million '[').
+std::string shown(const nlohmann::json& v, int depth = 0) {
+  constexpr std::size_t kShort = 60;
+  if (v.is_structured()) {
+    if (depth >= 3) return v.is_array() ? "[...]" : "{...}";
+    std::string s = v.is_array() ? "[" : "{";
+    bool first = true;
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      if (s.size() > kShort) {
+        s += ",...";
+        break;
+      }
+      if (!first) s += ",";
+      first = false;
+      if (v.is_object()) s += shown(nlohmann::json(it.key()), depth + 1) + ":";
+      s += shown(*it, depth + 1);
+    }
+    return s + (v.is_array() ? "]" : "}");
+  }
+  const std::string s = v.dump(-1, ' ', true);  // ASCII: cut anywhere
+  return s.size() > kShort ? s.substr(0, kShort) + "..." : s;
+}
+
+/// Finds where a JSON text goes wrong: nlohmann's exceptions other than parse_error (a number
+/// that overflows a double: out_of_range.406) carry no position, its SAX parser reports one.
+struct JsonErrorPosition : nlohmann::json_sax<nlohmann::json> {
+  std::size_t position = 0;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t p, const std::string&, const nlohmann::json::exception&) override {
+    position = p;
+    return false;
+  }
+};
+
 TriangulationFile parse_json(const std::string& text, const std::string& name) {
   TriangulationFile out;
   out.source.file = name;
@@ -83,12 +131,24 @@ TriangulationFile parse_json(const std::string& text, const std::string& name) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ..."
+  } catch (const nlohmann::json::exception& e) {
+    // "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ...",
+    // "[json.exception.out_of_range.406] number overflow parsing '8e587'"
     std::string msg = e.what();
-    const auto colon = msg.find(": ", msg.find("parse error"));
-    if (colon != std::string::npos) msg = msg.substr(colon + 2);
-    const long line = e.byte == 0 ? 1 : line_of_offset(text, e.byte - 1);
+    std::size_t byte = 0;
+    if (const auto* pe = dynamic_cast<const nlohmann::json::parse_error*>(&e)) {
+      const auto colon = msg.find(": ", msg.find("parse error"));
+      if (colon != std::string::npos) msg = msg.substr(colon + 2);
+      byte = pe->byte;
+    } else {
+      const auto id = msg.find("] ");
+      if (msg.rfind("[json.exception.", 0) == 0 && id != std::string::npos)
+        msg = msg.substr(id + 2);
+      JsonErrorPosition where;
+      nlohmann::json::sax_parse(text, &where);
+      byte = where.position;
+    }
+    const long line = byte == 0 ? 1 : line_of_offset(text, byte - 1);
     throw InputError("invalid JSON: " + msg, name, line);
   }
   if (!j.is_object() || !j.contains("triangles"))
@@ -105,14 +165,19 @@ TriangulationFile parse_json(const std::string& text, const std::string& name) {
     const long line = i < lines.size() ? lines[i] : out.source.end_line;
     const auto& t = arr[i];
     if (!t.is_array() || t.size() != 3)
-      throw InputError("triangle " + std::to_string(i) + ": expected [a, b, c], got " + t.dump(),
+      throw InputError("triangle " + std::to_string(i) + ": expected [a, b, c], got " + shown(t),
                        name, line);
     std::array<int, 3> tri{};
     for (int k = 0; k < 3; ++k) {
       const auto& v = t[static_cast<std::size_t>(k)];
-      if (!v.is_number_integer() || v.get<long long>() < INT_MIN || v.get<long long>() > INT_MAX)
+      // An unsigned value (above INT64_MAX too) is compared as unsigned, not wrapped.
+      const bool in_int = v.is_number_unsigned()
+                              ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT_MAX)
+                              : v.is_number_integer() && v.get<long long>() >= INT_MIN &&
+                                    v.get<long long>() <= INT_MAX;
+      if (!in_int)
         throw InputError(
-            "triangle " + std::to_string(i) + ": vertex " + v.dump() + " is not a vertex index",
+            "triangle " + std::to_string(i) + ": vertex " + shown(v) + " is not a vertex index",
             name, line);
       tri[static_cast<std::size_t>(k)] = static_cast<int>(v.get<long long>());
     }
