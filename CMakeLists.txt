@@ -17,6 +17,7 @@ option(HODT_BUILD_TESTS "Build the test suite" ${_top})
 option(HODT_BUILD_BENCH "Build the benchmarks" ${_top})
 option(HODT_BUILD_EXAMPLES "Build the examples" ${_top})
 option(HODT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HODT_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; ASan and UBSan)" OFF)
 option(HODT_WERROR "Warnings in the project's own code are errors (g++ and clang++)" OFF)
 
 # The warnings of the project's own code: the library, the CLI, the tests, the benchmarks and the
@@ -28,6 +29,17 @@ endif()
 
 if(HODT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The fuzzing build: everything instrumented for libFuzzer's coverage and the sanitizers; the
+# harnesses themselves link libFuzzer (tests/fuzz/CMakeLists.txt).
+if(HODT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HODT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -72,9 +84,9 @@ target_link_libraries(hodt PRIVATE CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_j
 target_compile_options(hodt PRIVATE ${HODT_WARNINGS})
 # Internal invariants (HODT_ASSERT, and the entry point's check of every result) are on in
 # debug builds and wherever HODT_ASSERTS is set (`make build` and `make test` set it, `make
-# release` does not), whether or not the tests are built.
+# release` does not), whether or not the tests are built, and in the fuzzing build.
 option(HODT_ASSERTS "Check internal invariants and every result (slower)" OFF)
-if(HODT_ASSERTS)
+if(HODT_ASSERTS OR HODT_FUZZ)
   target_compile_definitions(hodt PUBLIC HODT_ENABLE_ASSERTS=1)
 endif()
 
@@ -105,6 +117,9 @@ install(FILES ${PROJECT_BINARY_DIR}/hodtConfig.cmake ${PROJECT_BINARY_DIR}/hodtC
 if(HODT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HODT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(HODT_BUILD_BENCH)
   add_subdirectory(bench)

@@ -6,11 +6,11 @@ BUILD ?= build
 DEPS := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-dev libcli11-dev \
         nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev \
         coinor-libcbc-dev libgdal-dev gdal-bin python3-gdal python3-numpy python3-dev pybind11-dev \
-        python3-pytest python-matplotlib-data clang clang-format
+        python3-pytest python-matplotlib-data clang clang-format libclang-rt-14-dev
 # ccache, when present, only speeds up rebuilds (CI's fresh machine builds without it).
 LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
-.PHONY: deps build release install demo test test-asan clang bench clean
+.PHONY: deps build release install demo test test-asan clang fuzz bench clean
 
 deps:
 	@missing=""; for p in $(DEPS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -54,6 +54,19 @@ clang: deps
 	cmake -S . -B $(BUILD)-clang $(LAUNCHER) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release -DHODT_BUILD_TESTS=OFF -DHODT_WERROR=ON >/dev/null
 	cmake --build $(BUILD)-clang -j $(JOBS)
 
+# The libFuzzer harnesses of tests/fuzz (clang, ASan + UBSan; libclang-rt-14-dev has libFuzzer),
+# one after the other, each for FUZZ_SECONDS seconds (default 60), or for FUZZ_RUNS executions
+# (`ci`: the counts of tests/fuzz/harnesses, as in CI). FUZZ=NAME... runs only those. Their
+# corpora grow in $(BUILD)-fuzz/fuzz/corpus; findings go to $(BUILD)-fuzz/fuzz/findings.
+FUZZ_SECONDS ?= 60
+FUZZ_LIMIT = $(if $(FUZZ_RUNS),--runs $(FUZZ_RUNS),--seconds $(FUZZ_SECONDS))
+fuzz: deps
+	cmake -S . -B $(BUILD)-fuzz $(LAUNCHER) -DCMAKE_CXX_COMPILER=clang++ -DHODT_FUZZ=ON -DHODT_WERROR=ON \
+	  -DHODT_BUILD_TESTS=OFF -DHODT_BUILD_BENCH=OFF -DHODT_BUILD_EXAMPLES=OFF \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" >/dev/null
+	cmake --build $(BUILD)-fuzz --target hodt_fuzzers -j $(JOBS)
+	bash tests/fuzz/run.sh $(BUILD)-fuzz $(FUZZ_LIMIT) $(FUZZ)
+
 bench: release
 	bash bench/run.sh $(BUILD)-release
 	bash bench/run_polygon.sh $(BUILD)-release
@@ -63,4 +76,4 @@ bench: release
 	bash bench/run_nd_points.sh $(BUILD)-release
 
 clean:
-	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-release $(BUILD)-clang demo-out
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-release $(BUILD)-clang $(BUILD)-fuzz demo-out

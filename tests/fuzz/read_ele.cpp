@@ -1,0 +1,8 @@
+// Fuzz harness: Triangle's .ele as read by `hodt order --triangulation`
+// (triangulation_harness.hpp).
+#include "triangulation_harness.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  hodt::fuzz::read_triangulation(data, size, "input.ele");
+  return 0;
+}
