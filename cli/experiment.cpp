@@ -132,6 +132,20 @@ std::vector<int> parse_orders(const std::string& s) {
   return out;
 }
 
+/// "--domain square,disk": distinct domains, in the order given.
+std::vector<std::string> parse_domains(const std::string& s) {
+  std::vector<std::string> out;
+  for (const std::string& part : split(s, ',')) {
+    if (part != "square" && part != "disk")
+      throw UsageError("--domain: unknown domain '" + part +
+                       "' (expected square, disk or square,disk)");
+    if (std::find(out.begin(), out.end(), part) != out.end())
+      throw UsageError("--domain: " + part + " is given twice");
+    out.push_back(part);
+  }
+  return out;
+}
+
 /// The four figures of one point set for one k, or their means over the runs.
 struct Figures {
   double avg_components = 0, max_components = 0, avg_size = 0, max_size = 0;
@@ -213,8 +227,12 @@ double cpu_seconds() {
 // ---- the plot -------------------------------------------------------------------------------
 
 /// A 2 x 2 grid of line charts (one per figure) of the means against k, one line per n.
-std::string plot_svg(const std::vector<std::size_t>& sizes, const std::vector<int>& orders,
-                     const std::vector<std::vector<Figures>>& mean, std::uint64_t runs) {
+/// mean[d][i][j]: domain d, size i, order j. One domain: solid lines (unit square) as before;
+/// two: the second domain's lines dashed, and the legend names both.
+std::string plot_svg(const std::vector<std::string>& domains, const std::vector<std::size_t>& sizes,
+                     const std::vector<int>& orders,
+                     const std::vector<std::vector<std::vector<Figures>>>& mean,
+                     std::uint64_t runs) {
   static const char* kColours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a",
                                    "#66a61e", "#e6ab02", "#a6761d", "#666666"};
   struct Panel {
@@ -229,7 +247,7 @@ std::string plot_svg(const std::vector<std::size_t>& sizes, const std::vector<in
   };
   const double pw = 420, ph = 300;  // panel size
   const double ml = 56, mr = 26, mt = 34, mb = 40;  // plot margins inside a panel
-  const double legend = 28;
+  const double legend = domains.size() > 1 ? 48 : 28;
   const double W = 2 * pw, Hh = 2 * ph + 40 + legend;
   std::ostringstream s;
   s.setf(std::ios::fixed);
@@ -239,15 +257,17 @@ std::string plot_svg(const std::vector<std::size_t>& sizes, const std::vector<in
     << "\" viewBox=\"0 0 " << W << " " << Hh << "\" font-family=\"sans-serif\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
     << "<text x=\"16\" y=\"26\" font-size=\"16\" fill=\"#222\">Regions of the fixed order-k "
-       "edges of uniform random points, means over "
+       "edges of uniform random points"
+    << (domains.size() == 1 && domains[0] == "disk" ? " in the unit disk" : "") << ", means over "
     << runs << " run" << (runs == 1 ? "" : "s") << "</text>\n";
   const int kmin = orders.front(), kmax = orders.back();
   for (int p = 0; p < 4; ++p) {
     const double ox = (p % 2) * pw, oy = 40 + (p / 2) * ph;
     const double x0 = ox + ml, x1 = ox + pw - mr, y0 = oy + ph - mb, y1 = oy + mt;
     double top = 0;
-    for (const auto& row : mean)
-      for (const auto& f : row) top = std::max(top, f.*panels[p].field);
+    for (const auto& per_domain : mean)
+      for (const auto& row : per_domain)
+        for (const auto& f : row) top = std::max(top, f.*panels[p].field);
     // A round upper end: 1, 2 or 5 times a power of ten, with 5 ticks.
     double step = 1;
     if (top > 0) {
@@ -278,17 +298,19 @@ std::string plot_svg(const std::vector<std::size_t>& sizes, const std::vector<in
     s << "<text x=\"" << (x0 + x1) / 2 << "\" y=\"" << y0 + 32 << "\">order k</text>\n</g>\n";
     s << "<path d=\"M" << x0 << " " << y1 << " L" << x0 << " " << y0 << " L" << x1 << " " << y0
       << "\" stroke=\"#444\" fill=\"none\"/>\n";
-    for (std::size_t i = 0; i < sizes.size(); ++i) {
-      const char* colour = kColours[i % 8];
-      s << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"";
-      for (std::size_t j = 0; j < orders.size(); ++j)
-        s << (j ? " " : "") << X(orders[j]) << "," << Y(mean[i][j].*panels[p].field);
-      s << "\"/>\n<g fill=\"" << colour << "\">\n";
-      for (std::size_t j = 0; j < orders.size(); ++j)
-        s << "<circle cx=\"" << X(orders[j]) << "\" cy=\"" << Y(mean[i][j].*panels[p].field)
-          << "\" r=\"2.5\"/>\n";
-      s << "</g>\n";
-    }
+    for (std::size_t d = 0; d < domains.size(); ++d)
+      for (std::size_t i = 0; i < sizes.size(); ++i) {
+        const char* colour = kColours[i % 8];
+        s << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\""
+          << (d > 0 ? " stroke-dasharray=\"6 4\"" : "") << " points=\"";
+        for (std::size_t j = 0; j < orders.size(); ++j)
+          s << (j ? " " : "") << X(orders[j]) << "," << Y(mean[d][i][j].*panels[p].field);
+        s << "\"/>\n<g fill=\"" << colour << "\">\n";
+        for (std::size_t j = 0; j < orders.size(); ++j)
+          s << "<circle cx=\"" << X(orders[j]) << "\" cy=\"" << Y(mean[d][i][j].*panels[p].field)
+            << "\" r=\"2.5\"/>\n";
+        s << "</g>\n";
+      }
   }
   // Legend: one entry per n.
   const double ly = 40 + 2 * ph + 16;
@@ -298,6 +320,15 @@ std::string plot_svg(const std::vector<std::size_t>& sizes, const std::vector<in
     s << "<line x1=\"" << lx << "\" y1=\"" << ly - 4 << "\" x2=\"" << lx + 24 << "\" y2=\""
       << ly - 4 << "\" stroke=\"" << kColours[i % 8] << "\" stroke-width=\"2\"/>\n"
       << "<text x=\"" << lx + 30 << "\" y=\"" << ly << "\">n = " << sizes[i] << "</text>\n";
+  }
+  if (domains.size() > 1) {  // a second row: solid for the first domain, dashed for the second
+    for (std::size_t d = 0; d < domains.size(); ++d) {
+      const double x = 16 + 130 * static_cast<double>(d), y = ly + 20;
+      s << "<line x1=\"" << x << "\" y1=\"" << y - 4 << "\" x2=\"" << x + 24 << "\" y2=\""
+        << y - 4 << "\" stroke=\"#222\" stroke-width=\"2\""
+        << (d > 0 ? " stroke-dasharray=\"6 4\"" : "") << "/>\n"
+        << "<text x=\"" << x + 30 << "\" y=\"" << y << "\">unit " << domains[d] << "</text>\n";
+    }
   }
   s << "</g>\n</svg>\n";
   return s.str();
@@ -310,6 +341,7 @@ struct ExperimentCmd {
   std::string k = "1-10";
   std::string runs = "200";
   std::string seed = "1";
+  std::string domain = "square";
   std::string threads;
   std::string csv;
   std::string svg;
@@ -323,6 +355,9 @@ struct ExperimentCmd {
     sub->add_option("--k", k, "Orders: a range A-B or a list (default 1-10)")->type_name("K");
     sub->add_option("--runs", runs, "Random point sets per n (default 200)")->type_name("R");
     sub->add_option("--seed", seed, "Seed of the random numbers (default 1)")->type_name("S");
+    sub->add_option("--domain", domain,
+                    "Where the points are: square, disk or both, square,disk (default square)")
+        ->type_name("D,...");
     sub->add_option("--threads", threads, "Worker threads (default: all cores)")
         ->type_name("T");
     sub->add_option("--csv", csv, "Also write the figures as CSV to FILE")->type_name("FILE");
@@ -331,7 +366,8 @@ struct ExperimentCmd {
     sub->add_flag("--timing", timing, "Print where the time went on stderr");
     sub->footer(
         "The experiment of Section 6 of Silveira & van Kreveld (their Tables 1 and 2): for each\n"
-        "n and k, R point sets of n points uniform in the unit square ('hodt generate points');\n"
+        "n and k, R point sets of n points uniform in the unit square ('hodt generate points';\n"
+        "with --domain disk in the unit disk, 'hodt generate points --domain disk');\n"
         "for each, the fixed order-k edges cut the convex hull into regions (faces of the\n"
         "planar graph of fixed edges, see 'hodt analyze'); per point set, the average and the\n"
         "maximum over its regions of the number of components strictly inside (connected\n"
@@ -341,12 +377,16 @@ struct ExperimentCmd {
         "components per region, and region size. --csv FILE: the header\n"
         "n,k,runs,avg_components,max_components,avg_size,max_size and one row per (n, k).\n"
         "--svg FILE: the four figures plotted against k, one line per n. Files are written\n"
-        "whole or not at all.\n\n"
+        "whole or not at all. With --domain disk or square,disk: the two tables for each\n"
+        "domain in the order given, their titles naming it, the CSV with a first column\n"
+        "domain (square or disk), and in the plot the second domain's lines dashed.\n"
+        "The paper names no domain; the disk reproduces its Tables 1 and 2 more closely (in\n"
+        "the square more small regions lie along the hull: a boundary effect, see README).\n\n"
         "Run r (0, 1, ...) of size n uses the points of 'hodt generate points --n N --seed S2'\n"
-        "with S2 = h(h(h(S) xor n) xor r) (h(x): the first output of SplitMix64 seeded with x),\n"
-        "so the figures are the same for any --threads. A progress bar is drawn on stderr\n"
-        "when it is a terminal. Each point set's order-k structure is built once for the\n"
-        "largest k.\n\n"
+        "(with --domain disk in the disk) with S2 = h(h(h(S) xor n) xor r) (h(x): the first\n"
+        "output of SplitMix64 seeded with x), so the figures are the same for any --threads.\n"
+        "A progress bar is drawn on stderr when it is a terminal. Each point set's order-k\n"
+        "structure is built once for the largest k.\n\n"
         "Example:\n"
         "  hodt experiment --n 1000,2000 --k 1-6 --runs 50 --csv table.csv --svg plot.svg\n");
   }
@@ -361,13 +401,15 @@ struct ExperimentCmd {
     int t = tbb::info::default_concurrency();
     if (!threads.empty())
       t = static_cast<int>(parse_positive("--threads", threads, kMaxThreads));
+    const auto domains = parse_domains(domain);
+    const bool plain = domains.size() == 1 && domains[0] == "square";  // today's output
     const int kmax = orders.back();
     // Before the runs, which can take hours: a file that cannot be written is known now.
     check_outputs({csv, svg});
 
     // One task per point set, the largest first (better balance at the end).
     struct Task {
-      std::size_t size_index;
+      std::size_t domain_index, size_index;
       std::uint64_t run;
     };
     std::vector<Task> tasks;
@@ -377,14 +419,18 @@ struct ExperimentCmd {
                      [&](std::size_t a, std::size_t b) { return sizes[a] > sizes[b]; });
     std::uint64_t total_points = 0;
     for (std::size_t i : by_size)
-      for (std::uint64_t q = 0; q < r; ++q) {
-        tasks.push_back({i, q});
-        total_points += sizes[i];
-      }
-    // result[size_index][run][order]
-    std::vector<std::vector<std::vector<Figures>>> result(sizes.size());
-    for (auto& per_size : result)
-      per_size.assign(static_cast<std::size_t>(r), std::vector<Figures>(orders.size()));
+      for (std::size_t d = 0; d < domains.size(); ++d)
+        for (std::uint64_t q = 0; q < r; ++q) {
+          tasks.push_back({d, i, q});
+          total_points += sizes[i];
+        }
+    // result[domain_index][size_index][run][order]
+    std::vector<std::vector<std::vector<std::vector<Figures>>>> result(domains.size());
+    for (auto& per_domain : result) {
+      per_domain.resize(sizes.size());
+      for (auto& per_size : per_domain)
+        per_size.assign(static_cast<std::size_t>(r), std::vector<Figures>(orders.size()));
+    }
     std::vector<double> build_seconds(tasks.size()), region_seconds(tasks.size());
 
     const auto wall0 = std::chrono::steady_clock::now();
@@ -398,11 +444,14 @@ struct ExperimentCmd {
         const Task& task = tasks[i];
         const std::size_t size = sizes[task.size_index];
         const auto c0 = std::chrono::steady_clock::now();
-        const auto points = random_points(size, point_set_seed(s, size, task.run));
+        const std::uint64_t set_seed = point_set_seed(s, size, task.run);
+        const auto points = domains[task.domain_index] == "disk"
+                                ? random_disk_points(size, set_seed)
+                                : random_points(size, set_seed);
         const OrderK ok(points, kmax);
         const auto c1 = std::chrono::steady_clock::now();
         const FixedEdgePartition partition(ok);
-        auto& out = result[task.size_index][task.run];
+        auto& out = result[task.domain_index][task.size_index][task.run];
         for (std::size_t j = 0; j < orders.size(); ++j) {
           const RegionFigures f = partition.figures(std::min(orders[j], ok.max_k()));
           out[j] = {f.avg_components, static_cast<double>(f.max_components), f.avg_size,
@@ -420,41 +469,46 @@ struct ExperimentCmd {
     const double cpu = cpu_seconds() - cpu0;
 
     // Means over the runs, summed in run order.
-    std::vector<std::vector<Figures>> mean(sizes.size(), std::vector<Figures>(orders.size()));
-    for (std::size_t i = 0; i < sizes.size(); ++i)
-      for (std::size_t j = 0; j < orders.size(); ++j) {
-        Figures m;
-        for (const auto& per_run : result[i]) {
-          m.avg_components += per_run[j].avg_components;
-          m.max_components += per_run[j].max_components;
-          m.avg_size += per_run[j].avg_size;
-          m.max_size += per_run[j].max_size;
+    std::vector<std::vector<std::vector<Figures>>> mean(
+        domains.size(),
+        std::vector<std::vector<Figures>>(sizes.size(), std::vector<Figures>(orders.size())));
+    const double runs_d = static_cast<double>(r);
+    for (std::size_t d = 0; d < domains.size(); ++d)
+      for (std::size_t i = 0; i < sizes.size(); ++i)
+        for (std::size_t j = 0; j < orders.size(); ++j) {
+          Figures m;
+          for (const auto& per_run : result[d][i]) {
+            m.avg_components += per_run[j].avg_components;
+            m.max_components += per_run[j].max_components;
+            m.avg_size += per_run[j].avg_size;
+            m.max_size += per_run[j].max_size;
+          }
+          mean[d][i][j] = {m.avg_components / runs_d, m.max_components / runs_d,
+                           m.avg_size / runs_d, m.max_size / runs_d};
         }
-        const double d = static_cast<double>(r);
-        mean[i][j] = {m.avg_components / d, m.max_components / d, m.avg_size / d,
-                      m.max_size / d};
-      }
 
     // Write the files first, both or neither: a file error then leaves stdout empty.
     std::vector<OutputFile> files;
     if (!csv.empty()) {
-      std::string text = "n,k,runs,avg_components,max_components,avg_size,max_size\n";
-      for (std::size_t i = 0; i < sizes.size(); ++i)
-        for (std::size_t j = 0; j < orders.size(); ++j) {
-          const Figures& f = mean[i][j];
-          text += std::to_string(sizes[i]) + "," + std::to_string(orders[j]) + "," +
-                  std::to_string(r) + "," + shortest(f.avg_components) + "," +
-                  shortest(f.max_components) + "," + shortest(f.avg_size) + "," +
-                  shortest(f.max_size) + "\n";
-        }
+      std::string text = std::string(plain ? "" : "domain,") +
+                         "n,k,runs,avg_components,max_components,avg_size,max_size\n";
+      for (std::size_t d = 0; d < domains.size(); ++d)
+        for (std::size_t i = 0; i < sizes.size(); ++i)
+          for (std::size_t j = 0; j < orders.size(); ++j) {
+            const Figures& f = mean[d][i][j];
+            text += (plain ? "" : domains[d] + ",") + std::to_string(sizes[i]) + "," +
+                    std::to_string(orders[j]) + "," + std::to_string(r) + "," +
+                    shortest(f.avg_components) + "," + shortest(f.max_components) + "," +
+                    shortest(f.avg_size) + "," + shortest(f.max_size) + "\n";
+          }
       files.push_back({csv, std::move(text)});
     }
-    if (!svg.empty()) files.push_back({svg, plot_svg(sizes, orders, mean, r)});
+    if (!svg.empty()) files.push_back({svg, plot_svg(domains, sizes, orders, mean, r)});
     write_outputs(files);
 
     std::string md;
-    auto table = [&](const std::string& title, double Figures::*avg, double Figures::*max,
-                     int digits) {
+    auto table = [&](std::size_t d, const std::string& title, double Figures::*avg,
+                     double Figures::*max, int digits) {
       md += title + "\n\n| n |";
       for (int q : orders) md += " k = " + std::to_string(q) + " |";
       md += "\n|---|";
@@ -463,18 +517,22 @@ struct ExperimentCmd {
       for (std::size_t i = 0; i < sizes.size(); ++i) {
         md += "| " + std::to_string(sizes[i]) + " |";
         for (std::size_t j = 0; j < orders.size(); ++j)
-          md += " " + fixed(mean[i][j].*avg, digits) + " / " + fixed(mean[i][j].*max, digits) +
-                " |";
+          md += " " + fixed(mean[d][i][j].*avg, digits) + " / " +
+                fixed(mean[d][i][j].*max, digits) + " |";
         md += "\n";
       }
     };
     const std::string over = " (average / maximum over the regions of a point set, each averaged "
                              "over " + std::to_string(r) + " run" + (r == 1 ? "" : "s") + ")";
-    table("Table 1: components per region" + over, &Figures::avg_components,
-          &Figures::max_components, 3);
-    md += "\n";
-    table("Table 2: region size in Delaunay triangles" + over, &Figures::avg_size,
-          &Figures::max_size, 2);
+    for (std::size_t d = 0; d < domains.size(); ++d) {
+      const std::string where = plain ? "" : ", points uniform in the unit " + domains[d];
+      if (d > 0) md += "\n";
+      table(d, "Table 1: components per region" + where + over, &Figures::avg_components,
+            &Figures::max_components, 3);
+      md += "\n";
+      table(d, "Table 2: region size in Delaunay triangles" + where + over, &Figures::avg_size,
+            &Figures::max_size, 2);
+    }
     write_output(md, "");
 
     if (timing) {

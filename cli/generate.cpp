@@ -31,6 +31,8 @@ struct GenerateCmd {
   std::string seed = "1";
   std::string shape = "delaunay";
   CLI::Option* shape_option = nullptr;
+  std::string domain = "square";
+  CLI::Option* domain_option = nullptr;
   bool z = false;
   std::string output;
 
@@ -45,6 +47,10 @@ struct GenerateCmd {
     shape_option = sub->add_option("--shape", shape,
                                    "Polygons only: delaunay (default) or partition, see below")
                        ->type_name("SHAPE");
+    domain_option = sub->add_option("--domain", domain,
+                                    "Points only: square (default, the unit square) or disk (the "
+                                    "unit disk)")
+                        ->type_name("D");
     sub->add_flag("--z", z,
                   "Polygons only: an elevation per vertex (the terrain's noise) as the first "
                   "attribute, for the terrain measures");
@@ -52,7 +58,9 @@ struct GenerateCmd {
         ->type_name("OUT");
     sub->footer(
         "Writes a random input, the same for the same N and seed on every machine:\n"
-        "  points   N distinct points uniform in the unit square, as .xyz ('x y' a line)\n"
+        "  points   N distinct points uniform in the unit square, as .xyz ('x y' a line);\n"
+        "           with --domain disk uniform in the open unit disk x^2 + y^2 < 1 instead\n"
+        "           (rejection from the square [-1, 1)^2, coordinates multiples of 2^-52)\n"
         "  polygon  a random simple polygon (neither convex nor star-shaped in general) on N\n"
         "           such points, counter-clockwise, as .poly (Triangle's format: the vertices\n"
         "           numbered from 0, the N boundary segments, no holes), of the --shape:\n"
@@ -93,6 +101,10 @@ struct GenerateCmd {
       throw UsageError("--shape: unknown shape '" + shape + "' (expected delaunay or partition)");
     if (kind != "polygon" && shape_option != nullptr && shape_option->count() > 0)
       throw UsageError("--shape: only for polygons (KIND polygon), not " + kind);
+    if (domain != "square" && domain != "disk")
+      throw UsageError("--domain: unknown domain '" + domain + "' (expected square or disk)");
+    if (kind != "points" && domain_option != nullptr && domain_option->count() > 0)
+      throw UsageError("--domain: only for points (KIND points), not " + kind);
     if (kind != "polygon" && z)
       throw UsageError("--z: only for polygons (KIND polygon); terrains always have z");
     const std::uint64_t count = parse_count("--n", n);
@@ -103,12 +115,12 @@ struct GenerateCmd {
     const std::string header = "# hodt generate " + kind + " --n " + std::to_string(count) +
                                " --seed " + std::to_string(s) +
                                (shape == "partition" ? " --shape partition" : "") +
-                               (z ? " --z" : "");
+                               (z ? " --z" : "") + (domain == "disk" ? " --domain disk" : "");
     std::string text = header + "\n";
     const auto nn = static_cast<std::size_t>(count);
     if (kind == "points") {
       text.reserve(nn * 42);
-      for (const auto& p : random_points(nn, s))
+      for (const auto& p : domain == "disk" ? random_disk_points(nn, s) : random_points(nn, s))
         text += exact_number(p.x) + " " + exact_number(p.y) + "\n";
     } else if (kind == "terrain") {
       const Terrain t = random_terrain(nn, s);

@@ -54,13 +54,12 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) {
   return z ^ (z >> 31);
 }
 
-/// n pairwise distinct integer points with coordinates in [0, range) (range <= 2^53).
-std::vector<IPoint> distinct_points(std::size_t n, std::uint64_t range, std::mt19937_64& rng) {
+/// n pairwise distinct integer points, each from draw() (later copies of a repeated point are
+/// drawn again, in index order).
+template <class Draw>
+std::vector<IPoint> distinct_points_from(std::size_t n, Draw draw) {
   std::vector<IPoint> p(n);
-  for (auto& q : p) {
-    q.x = static_cast<std::int64_t>(below(rng, range));
-    q.y = static_cast<std::int64_t>(below(rng, range));
-  }
+  for (auto& q : p) q = draw();
   // Redraw the later copies of repeated points until none is left (practically never at 2^53).
   for (;;) {
     std::vector<std::size_t> order(n);
@@ -76,11 +75,18 @@ std::vector<IPoint> distinct_points(std::size_t n, std::uint64_t range, std::mt1
         again.push_back(order[i]);
     if (again.empty()) return p;
     std::sort(again.begin(), again.end());
-    for (std::size_t i : again) {
-      p[i].x = static_cast<std::int64_t>(below(rng, range));
-      p[i].y = static_cast<std::int64_t>(below(rng, range));
-    }
+    for (std::size_t i : again) p[i] = draw();
   }
+}
+
+/// n pairwise distinct integer points with coordinates in [0, range) (range <= 2^53).
+std::vector<IPoint> distinct_points(std::size_t n, std::uint64_t range, std::mt19937_64& rng) {
+  return distinct_points_from(n, [&] {
+    IPoint q;
+    q.x = static_cast<std::int64_t>(below(rng, range));
+    q.y = static_cast<std::int64_t>(below(rng, range));
+    return q;
+  });
 }
 
 /// Cross product (b - a) x (c - a), exact (coordinates below 2^62 in magnitude differences).
@@ -345,6 +351,24 @@ std::vector<Point2> random_points(std::size_t n, std::uint64_t seed) {
   std::vector<Point2> out(n);
   for (std::size_t i = 0; i < n; ++i)
     out[i] = {static_cast<double>(ip[i].x) * kScale, static_cast<double>(ip[i].y) * kScale};
+  return out;
+}
+
+std::vector<Point2> random_disk_points(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(mix_seed(seed, 6));
+  constexpr std::int64_t kHalf = std::int64_t{1} << 52;
+  constexpr i128 kR2 = static_cast<i128>(1) << 104;  // (2^52)^2: the unit circle, excluded
+  const auto ip = distinct_points_from(n, [&] {
+    for (;;) {
+      const IPoint q{static_cast<std::int64_t>(rng() >> 11) - kHalf,
+                     static_cast<std::int64_t>(rng() >> 11) - kHalf};
+      if (static_cast<i128>(q.x) * q.x + static_cast<i128>(q.y) * q.y < kR2) return q;
+    }
+  });
+  constexpr double kStep = 2 * kScale;  // 2^-52
+  std::vector<Point2> out(n);
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = {static_cast<double>(ip[i].x) * kStep, static_cast<double>(ip[i].y) * kStep};
   return out;
 }
 

@@ -982,6 +982,20 @@ TEST_F(Cli, GenerateIsDeterministicAndReadsBack) {
   }
 }
 
+TEST_F(Cli, GeneratePointsInADisk) {
+  const std::string a = out_path("disk.xyz");
+  const CliRun r = run("generate points --n 80 --seed 5 --domain disk -o " + quote(a));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(a).rfind("# hodt generate points --n 80 --seed 5 --domain disk\n", 0), 0u);
+  EXPECT_EQ(hodt::read_domain(a).points(), hodt::random_disk_points(80, 5));
+  EXPECT_EQ(run("generate points --n 80 --seed 5 --domain disk").out, slurp(a));
+  // The default is the square, and naming it changes nothing (the header included).
+  EXPECT_EQ(run("generate points --n 80 --seed 5 --domain square").out,
+            run("generate points --n 80 --seed 5").out);
+  const CliRun h = run("generate --help");
+  EXPECT_TRUE(Contains(h.out, "--domain")) << h.out;
+}
+
 TEST_F(Cli, GeneratePolygonShapes) {
   const std::string del = out_path("del.poly"), part = out_path("part.poly");
   ASSERT_EQ(run("generate polygon --n 60 --seed 7 -o " + quote(del)).status, 0);
@@ -1019,6 +1033,11 @@ TEST_F(Cli, GenerateUsageErrors) {
            {"generate --n 10" + o, "hodt: error: KIND"},
            {"generate polygon --n 10 --shape star" + o, "hodt: error: --shape: unknown shape"},
            {"generate points --n 10 --shape partition" + o, "hodt: error: --shape: only for"},
+           {"generate points --n 10 --domain circle" + o,
+            "hodt: error: --domain: unknown domain 'circle' (expected square or disk)"},
+           {"generate points --n 10 --domain square,disk" + o, "hodt: error: --domain: unknown"},
+           {"generate polygon --n 10 --domain disk" + o, "hodt: error: --domain: only for points"},
+           {"generate terrain --n 10 --domain square" + o, "hodt: error: --domain: only for"},
        }) {
     expect_error(run(args), prefix, args);
     EXPECT_FALSE(fs::exists(out_path())) << args;
@@ -1260,6 +1279,87 @@ TEST_F(Cli, ExperimentAgreesWithTheLibrary) {
   }
 }
 
+TEST_F(Cli, ExperimentInADiskAgreesWithTheLibrary) {
+  // Run r of size n in the disk uses random_disk_points(n, h(h(h(S) ^ n) ^ r)); with both
+  // domains the CSV has a first column domain, the square's rows those of --domain square.
+  const std::string csv = out_path("e.csv"), csv_square = out_path("s.csv");
+  const std::string svg = out_path("e.svg");
+  const std::string args = "experiment --n 70,110 --k 1,3,6 --runs 3 --seed 13";
+  const CliRun r = run(args + " --domain square,disk --threads 2 --csv " + quote(csv) +
+                       " --svg " + quote(svg));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = lines_of(slurp(csv));
+  ASSERT_EQ(rows.size(), 13u);
+  EXPECT_EQ(rows[0], "domain,n,k,runs,avg_components,max_components,avg_size,max_size");
+  const CliRun sq = run(args + " --csv " + quote(csv_square));
+  ASSERT_EQ(sq.status, 0) << sq.err;
+  const auto square_rows = lines_of(slurp(csv_square));
+  ASSERT_EQ(square_rows.size(), 7u);
+  for (std::size_t i = 1; i < 7; ++i) EXPECT_EQ(rows[i], "square," + square_rows[i]);
+  std::size_t i = 7;
+  bool some_component = false;
+  for (std::uint64_t n : {70u, 110u}) {
+    std::vector<std::vector<hodt::RegionFigures>> runs;
+    for (std::uint64_t run_index = 0; run_index < 3; ++run_index) {
+      const auto p =
+          hodt::random_disk_points(n, splitmix64(splitmix64(splitmix64(13) ^ n) ^ run_index));
+      const hodt::OrderK ok(p, 6);
+      const hodt::FixedEdgePartition part(ok);
+      runs.push_back({part.figures(1), part.figures(3), part.figures(6)});
+    }
+    for (std::size_t j = 0; j < 3; ++j, ++i) {
+      const auto cells = split_on(rows[i], ',');
+      ASSERT_EQ(cells.size(), 8u);
+      EXPECT_EQ(cells[0], "disk");
+      EXPECT_EQ(cells[1], std::to_string(n));
+      double avg_c = 0, max_c = 0, avg_s = 0, max_s = 0;
+      for (const auto& per_run : runs) {  // summed in run order, as the command does
+        avg_c += per_run[j].avg_components;
+        max_c += static_cast<double>(per_run[j].max_components);
+        avg_s += per_run[j].avg_size;
+        max_s += static_cast<double>(per_run[j].max_size);
+      }
+      EXPECT_EQ(std::stod(cells[4]), avg_c / 3) << rows[i];
+      EXPECT_EQ(std::stod(cells[5]), max_c / 3) << rows[i];
+      EXPECT_EQ(std::stod(cells[6]), avg_s / 3) << rows[i];
+      EXPECT_EQ(std::stod(cells[7]), max_s / 3) << rows[i];
+      some_component = some_component || max_c > 0;
+    }
+  }
+  EXPECT_TRUE(some_component);  // k = 6 has regions with components: not a trivial comparison
+  // The tables: the square's two, then the disk's two, each naming its domain.
+  const auto lines = lines_of(r.out);
+  ASSERT_EQ(lines.size(), 27u) << r.out;
+  EXPECT_EQ(lines[0].rfind("Table 1: components per region, points uniform in the unit square", 0),
+            0u);
+  EXPECT_EQ(lines[14].rfind("Table 1: components per region, points uniform in the unit disk", 0),
+            0u);
+  EXPECT_EQ(lines[21].rfind("Table 2: region size in Delaunay triangles, points uniform in the "
+                            "unit disk",
+                            0),
+            0u);
+  // The plot: both domains' lines (the disk's dashed) and a legend naming both.
+  const std::string plot = slurp(svg);
+  std::size_t polylines = 0, dashed = 0;
+  for (std::size_t p = 0; (p = plot.find("<polyline", p)) != std::string::npos; ++p) {
+    ++polylines;
+    if (plot.substr(p, plot.find('>', p) - p).find("stroke-dasharray") != std::string::npos)
+      ++dashed;
+  }
+  EXPECT_EQ(polylines, 16u);
+  EXPECT_EQ(dashed, 8u);
+  EXPECT_TRUE(Contains(plot, "unit square") && Contains(plot, "unit disk"));
+  // Thread count and domain order change nothing in the disk's figures.
+  const std::string csv1 = out_path("e1.csv");
+  const CliRun one = run(args + " --domain disk --threads 1 --csv " + quote(csv1));
+  ASSERT_EQ(one.status, 0) << one.err;
+  const auto disk_rows = lines_of(slurp(csv1));
+  ASSERT_EQ(disk_rows.size(), 7u);
+  for (std::size_t q = 1; q < 7; ++q) EXPECT_EQ(disk_rows[q], rows[6 + q]);
+  EXPECT_EQ(lines_of(one.out).size(), 13u);
+  EXPECT_TRUE(Contains(one.out, "points uniform in the unit disk"));
+}
+
 TEST_F(Cli, ExperimentUsageErrors) {
   const std::string c = " --csv " + quote(out_path("e.csv"));
   for (const auto& [args, prefix] : std::vector<std::pair<std::string, std::string>>{
@@ -1282,6 +1382,11 @@ TEST_F(Cli, ExperimentUsageErrors) {
            {"experiment --threads 0" + c, "hodt: error: --threads: expected a positive integer"},
            {"experiment --seed x" + c, "hodt: error: --seed: expected a non-negative integer"},
            {"experiment --bogus" + c, "hodt: error: "},
+           {"experiment --domain circle" + c,
+            "hodt: error: --domain: unknown domain 'circle' (expected square, disk or "
+            "square,disk)"},
+           {"experiment --domain square,,disk" + c, "hodt: error: --domain: unknown domain ''"},
+           {"experiment --domain disk,disk" + c, "hodt: error: --domain: disk is given twice"},
        }) {
     expect_error(run(args), prefix, args);
     EXPECT_FALSE(fs::exists(out_path("e.csv"))) << args;

@@ -20,6 +20,14 @@ namespace hodt {
 /// of 2^-53). O(n) expected.
 std::vector<Point2> random_points(std::size_t n, std::uint64_t seed);
 
+/// n pairwise distinct points, uniform in the open unit disk x^2 + y^2 < 1 (coordinates are
+/// multiples of 2^-52). Method: rejection from the square [-1, 1)^2: each point is a pair of
+/// draws X, Y uniform in [-2^52, 2^52), kept when X^2 + Y^2 < 2^104 (an exact integer test), so
+/// every grid point of the open disk is equally likely and nothing is biased towards the
+/// centre or the rim. A random stream of its own (unrelated to random_points'). O(n) expected
+/// (about 4 / pi pairs per point).
+std::vector<Point2> random_disk_points(std::size_t n, std::uint64_t seed);
+
 /// The vertices, counter-clockwise, of a random simple polygon on n random points of the unit
 /// square (random_points(n, seed) in some order).
 ///
