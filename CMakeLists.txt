@@ -26,6 +26,9 @@ set(HODT_WARNINGS -Wall -Wextra)
 if(HODT_WERROR)
   list(APPEND HODT_WARNINGS -Werror)
 endif()
+# The OrderK build's phase counters (bench/: HODT_BENCH_VERBOSE=1), in a tree of their own: they
+# cost a few percent, so product builds leave them out.
+option(HODT_PHASE_COUNTERS "Count the time of each phase of the OrderK build" OFF)
 
 if(HODT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -54,6 +57,7 @@ add_library(hodt
   src/delaunay.cpp
   src/domain.cpp
   src/order_k.cpp
+  src/order_k/phases.cpp
   src/io.cpp
   src/triangulation.cpp
   src/measure.cpp
@@ -82,6 +86,10 @@ target_include_directories(hodt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/i
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hodt PRIVATE CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_json)
 target_compile_options(hodt PRIVATE ${HODT_WARNINGS})
+if(HODT_PHASE_COUNTERS)  # (on OrderK's files only: the others stay as in a product build)
+  set_source_files_properties(src/order_k.cpp src/order_k/phases.cpp
+                              PROPERTIES COMPILE_DEFINITIONS HODT_PHASE_COUNTERS=1)
+endif()
 # Internal invariants (HODT_ASSERT, and the entry point's check of every result) are on in
 # debug builds and wherever HODT_ASSERTS is set (`make build` and `make test` set it, `make
 # release` does not), whether or not the tests are built, and in the fuzzing build.

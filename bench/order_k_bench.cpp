@@ -8,8 +8,12 @@
 // Times are process CPU seconds (std::clock, all threads), so other load on the machine does
 // not inflate them, except the wall seconds of a parallel build; the Delaunay time (one
 // thread) is measured first, on the same points, in the same run.
+// HODT_BENCH_VERBOSE=1 also prints, on stderr, the time of each phase of the build and its
+// event counts (pencils, gathers, ...), when the library is configured with
+// -DHODT_PHASE_COUNTERS=ON (e.g. cmake -B build-phases -DHODT_PHASE_COUNTERS=ON ...).
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,7 +22,42 @@
 #include <vector>
 
 #include "hodt/delaunay.hpp"
+#include "hodt/detail/order_k_phases.hpp"
 #include "hodt/order_k.hpp"
+
+namespace {
+void print_phases(double total) {
+  const auto ph = hodt::detail::order_k_phases();
+  if (!ph.enabled) {
+    std::fprintf(stderr, "phase counters: not compiled in (configure with "
+                         "-DHODT_PHASE_COUNTERS=ON)\n");
+    return;
+  }
+  double sum = 0;
+  for (const auto& [name, s] : ph.seconds) sum += s;
+  std::fprintf(stderr, "| phase | s | %% of phases |\n|---|---|---|\n");
+  for (const auto& [name, s] : ph.seconds)
+    if (s > 0) std::fprintf(stderr, "| %s | %.3f | %.1f |\n", name.c_str(), s, 100 * s / sum);
+  std::fprintf(stderr, "| sum of phases | %.3f | (build CPU %.3f s) |\n", sum, total);
+  std::uint64_t pencils = 0, points = 0;
+  for (const auto& [name, c] : ph.counts) {
+    std::fprintf(stderr, "%s: %llu\n", name.c_str(), static_cast<unsigned long long>(c));
+    if (name == "pencils") pencils = c;
+    if (name == "points evaluated") points = c;
+  }
+  double pencil_s = 0;
+  for (const auto& [name, s] : ph.seconds)
+    if (name == "gather" || name == "key scan" || name == "certificate" ||
+        name == "graph search" || name == "post-processing" || name == "closure")
+      pencil_s += s;
+  if (pencils > 0)
+    std::fprintf(stderr,
+                 "pencils per point: %.2f; us per pencil (gather, key scan, certificate, graph "
+                 "search, post-processing, closure): %.3f\n",
+                 static_cast<double>(pencils) / static_cast<double>(std::max<std::uint64_t>(points, 1)),
+                 1e6 * pencil_s / static_cast<double>(pencils));
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -36,6 +75,8 @@ int main(int argc, char** argv) {
 
   const std::clock_t c0 = std::clock();
   hodt::time_cgal_delaunay(pts);
+  const bool verbose = std::getenv("HODT_BENCH_VERBOSE") != nullptr;
+  if (verbose) hodt::detail::reset_order_k_phases();
   const std::clock_t c1 = std::clock();
   const auto w1 = std::chrono::steady_clock::now();
   hodt::OrderK ok(pts, k, threads);
@@ -43,6 +84,7 @@ int main(int argc, char** argv) {
   const std::clock_t c2 = std::clock();
   const double td = double(c1 - c0) / CLOCKS_PER_SEC, tk = double(c2 - c1) / CLOCKS_PER_SEC;
   const double tw = std::chrono::duration<double>(w2 - w1).count();
+  if (verbose) print_phases(tk);
 
   std::size_t useful = 0;
   for (std::size_t e = 0; e < ok.edge_count(); ++e) useful += ok.useful_order(e) <= k;

@@ -99,8 +99,11 @@
 #include <type_traits>
 
 #include "hodt/error.hpp"
+#include "order_k/phases.hpp"
 
 namespace hodt {
+
+using namespace detail;  // the phase counters' names (order_k/phases.hpp)
 
 namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -429,6 +432,7 @@ struct Search {
 // expanded on either side, so it is met and expanded before that side stops.
 static int search_pencil(const OrderK::Impl& I, int a, int b, int K, Search& S, Pencil& pen,
                          int only = -1) {
+  HODT_PHASE(kPhaseSearch);
   const std::size_t keep = static_cast<std::size_t>(K) + 1;
   const Point2 &pa = I.P[a], &pb = I.P[b];
   const double bx = pb.x - pa.x, by = pb.y - pa.y;
@@ -601,6 +605,7 @@ struct Local {
     PY[j] = p.y;
   }
   void start(const OrderK::Impl& I, int a_) {
+    HODT_PHASE(kPhaseGather);
     a = a_;
     if (++tag == std::numeric_limits<int>::max()) {
       std::fill(stamp.begin(), stamp.end(), 0);
@@ -613,6 +618,8 @@ struct Local {
   }
   // Adds hop h + 1, unless that would exceed `cap` points; false then (nothing added).
   bool grow(const OrderK::Impl& I, std::size_t cap) {
+    HODT_PHASE(kPhaseGather);
+    HODT_EVENT(kEventGrow, 1);
     const int lo = h == 0 ? 0 : layer_end[h - 1], hi = layer_end[h];
     std::size_t extra = 0;
     for (int j = lo; j < hi; ++j) {
@@ -640,6 +647,7 @@ struct Local {
         const int u = I.adj[q];
         if (stamp[u] != tag) add(I, u);
       }
+    HODT_EVENT(kEventGathered, id.size() - static_cast<std::size_t>(layer_end.back()));
     layer_end.push_back(static_cast<int>(id.size()));
     ++h;
     return true;
@@ -806,6 +814,7 @@ struct LayerScan {
 
 static LocalResult evaluate_local(const OrderK::Impl& I, Local& L, int jb, int K, Pencil& pen,
                                   int& on_segment, std::size_t cap, int max_hops) {
+  HODT_PHASE(kPhaseCertificate);
   const std::size_t keep = static_cast<std::size_t>(K) + 1;
   const int a = L.a, b = L.id[jb];
   const double bx = L.X[jb], by = L.Y[jb];
@@ -832,7 +841,12 @@ static LocalResult evaluate_local(const OrderK::Impl& I, Local& L, int jb, int K
     ++d;
     const int lo = L.layer_end[d - 1], hi = L.layer_end[d];
     L.reserve_scratch();
-    const LayerScan ls = scan_layer(L, lo, hi, bx, by, pbx, pby, tp, keep, n_cand);
+    HODT_EVENT(kEventLayers, 1);
+    HODT_EVENT(kEventKeys, hi - lo);
+    const LayerScan ls = [&] {
+      HODT_PHASE(kPhaseKeyScan);
+      return scan_layer(L, lo, hi, bx, by, pbx, pby, tp, keep, n_cand);
+    }();
     bool badB = false;  // a point of hop d on the segment or of unknown side
     if (ls.unsure) [[unlikely]] {
       // The points of unknown side, exactly, as scan_layer classified them (same operations).
@@ -1040,6 +1054,8 @@ class Evaluator {
 
 template <class Pending>
 void Evaluator::run(Pending&& pending, bool keep_dropped) {
+  HODT_PHASE(kPhasePost);
+  HODT_EVENT(kEventPoints, 1);
   const OrderK::Impl& I = I_;
   const int K = K_, a = a_;
   const int local_hops = local_hops_;
@@ -1076,9 +1092,12 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
     const int only = I.restricted ? I.inner_side(a, b) : -1;
     bool bounded = only >= 0;
     HODT_ASSERT(only < 0 || !local_ok);  // the local evaluation gives both sides
-    if (local_ok && L.contains(b))
+    HODT_EVENT(kEventPencils, 1);
+    if (local_ok && L.contains(b)) {
       local =
           evaluate_local(I, L, L.index[b], K, pen, c0, local_cap, local_hops) == LocalResult::ok;
+      HODT_EVENT(local ? kEventLocal : kEventLocalFail, 1);
+    }
     if (!local) c0 = search_pencil(I, a, b, K, S, pen, only);
   evaluate:
     tri_w_.clear();
@@ -1187,6 +1206,7 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
     }
     if (tie) {
       // Third points on one circle: their order is the one the graph search gives.
+      HODT_EVENT(kEventTie, 1);
       pair_third.resize(r.left_begin);
       local = false;
       bounded = false;
@@ -1194,6 +1214,8 @@ void Evaluator::run(Pending&& pending, bool keep_dropped) {
       goto evaluate;
     }
     r.right_end = pair_third.size();
+    HODT_EVENT(kEventThird, r.right_end - r.left_begin);
+    HODT_PHASE(kPhaseClosure);
     if (I.restricted) {
       // Restricted build: the sides (a, x) and (b, x) of every empty order-<=K triangle
       // (a, b, x) inside the chord's sub-polygon, for any point (earlier ones too); the
@@ -1342,6 +1364,7 @@ void run_chunk(const OrderK::Impl& I, Evaluator& ev, int lo, int hi, bool keep_d
   // pencils of a's partners, starting from its Delaunay neighbours, meets all of them.
   std::vector<std::vector<int>> pending(static_cast<std::size_t>(hi - lo));
   auto add_pending = [&](int u, int v) {  // v becomes a partner of u (a < u < v)
+    HODT_EVENT(kEventPending, 1);
     if (u >= hi) {
       cross.push_back({u, v});
       return;
@@ -1350,12 +1373,16 @@ void run_chunk(const OrderK::Impl& I, Evaluator& ev, int lo, int hi, bool keep_d
     if (std::find(p.begin(), p.end(), v) == p.end()) p.push_back(v);
   };
   for (int a = lo; a < hi; ++a) {
-    ev.begin(a);
-    for (int q = I.adj_begin[a]; q < I.adj_begin[a + 1]; ++q)
-      if (I.adj[q] > a) ev.add_partner(I.adj[q]);
-    for (int b : pending[a - lo]) ev.add_partner(b);
-    std::vector<int>().swap(pending[a - lo]);
+    {
+      HODT_PHASE(kPhaseClosure);
+      ev.begin(a);
+      for (int q = I.adj_begin[a]; q < I.adj_begin[a + 1]; ++q)
+        if (I.adj[q] > a) ev.add_partner(I.adj[q]);
+      for (int b : pending[a - lo]) ev.add_partner(b);
+      std::vector<int>().swap(pending[a - lo]);
+    }
     ev.run(add_pending, keep_dropped);
+    HODT_PHASE(kPhaseStore);
     store(a);
   }
 }
@@ -1365,12 +1392,16 @@ void run_chunk(const OrderK::Impl& I, Evaluator& ev, int lo, int hi, bool keep_d
 void OrderK::Impl::build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh,
                                   std::vector<DT::Face_handle>& faces, tbb::task_arena& arena) {
   vh.assign(n, {});
-  DT::Face_handle hint;
-  for (int i = 0; i < n; ++i) {
-    vh[i] = dt.insert(CP[i], hint);
-    vh[i]->info() = i;
-    hint = vh[i]->face();
+  {
+    HODT_PHASE(kPhaseInsertion);
+    DT::Face_handle hint;
+    for (int i = 0; i < n; ++i) {
+      vh[i] = dt.insert(CP[i], hint);
+      vh[i]->info() = i;
+      hint = vh[i]->face();
+    }
   }
+  HODT_PHASE(kPhaseDelaunayArrays);
   HODT_ASSERT(static_cast<int>(dt.number_of_vertices()) == n);
   // The arrays below are read from the finished triangulation in parallel (circulations only
   // read it). The adjacency: each block of vertices into its own buffer, then into place.
@@ -1448,6 +1479,7 @@ void OrderK::Impl::build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh,
 // sides in parallel (an edge is looked up from its first half-edge, which sets both).
 void OrderK::Impl::mark_delaunay_edges(const DT& dt, const std::vector<DT::Face_handle>& faces,
                                        tbb::task_arena& arena) {
+  HODT_PHASE(kPhaseDelaunayMarks);
   is_dt.assign(from.size(), 0);
   const std::size_t H = 3 * faces.size();
   dt_twin.resize(H);
@@ -1496,6 +1528,7 @@ std::optional<std::size_t> OrderK::Impl::find_internal(int a, int b) const {
 // minimum, so the result does not depend on their order.
 void OrderK::Impl::mark_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh,
                                   tbb::task_arena& arena) {
+  HODT_PHASE(kPhaseCrossings);
   cross.resize(from.size());
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, from.size(), 1 << 14),
@@ -1580,6 +1613,7 @@ void OrderK::Impl::store_point(int a, const Evaluator& ev) {
 
 void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned threads,
                          bool restricted_build) {
+  HODT_PHASE(kPhaseOther);
   const auto t0 = std::chrono::steady_clock::now();
   n = static_cast<int>(points.size());
   HODT_ASSERT(n >= 3);
@@ -1594,6 +1628,7 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
   // Renumber along a Hilbert curve for locality.
   to_input.resize(n);
   {
+    HODT_PHASE(kPhaseHilbert);
     std::vector<HilbertItem> items(n);
     for (int i = 0; i < n; ++i) items[i] = {points[i].x, points[i].y, i};
     arena.execute([&] { hilbert_sort(items); });
@@ -1625,6 +1660,7 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
     std::vector<DT::Vertex_handle>().swap(vh);
     std::vector<DT::Face_handle>().swap(faces);
     if (on_delaunay) on_delaunay(delaunay_out);
+    HODT_PHASE(kPhaseRestricted);
     build_restricted(K, T);
   } else {
     // Typical sizes on random points (bench/RESULTS.md), so that the arrays grow in place
@@ -1654,6 +1690,7 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
   stats.points = static_cast<std::size_t>(n);
   stats.candidate_edges = from.size();
   // What only the build reads goes (the queries read none of it): 69 MB at 10^6 points.
+  HODT_PHASE(kPhaseFree);
   std::vector<std::uint8_t>().swap(is_dt);
   std::vector<int>().swap(adj_begin);
   std::vector<int>().swap(adj);
@@ -1672,6 +1709,8 @@ void OrderK::Impl::build(const std::vector<Point2>& points, int K, unsigned thre
                  delaunay_out.hull.size()) * sizeof(int) +
                 dt_twin.size() * sizeof(int) + dt_edge.size() * sizeof(std::uint32_t);
   stats.build_seconds = std::chrono::duration<double>(t2 - t0).count();
+  // CGAL's triangulation last (as its destructor would, but within the phase).
+  dt.clear();
 }
 
 // Not part of the build (a restricted structure needs two edge searches per third point for it,
@@ -1754,6 +1793,7 @@ void OrderK::Impl::build_parallel(int K, unsigned threads, int chunks) {
   };
   std::vector<Repaired> repaired;  // increasing a
   if (!todo.empty()) {
+    HODT_PHASE(kPhaseRepair);
     Evaluator ev(*this, K);
     while (!todo.empty()) {
       const auto it = todo.begin();
@@ -1780,6 +1820,7 @@ void OrderK::Impl::build_parallel(int K, unsigned threads, int chunks) {
   // Merge: the points of the chunks after the first, in pieces of consecutive points, each
   // piece in parallel into its own range of the global arrays: its points' worker edges and
   // repaired edges by increasing b. A first parallel pass counts each piece's third points.
+  HODT_PHASE(kPhaseMerge);
   for (int c = 1; c < chunks; ++c) {
     std::vector<std::size_t>().swap(outs[c].dropped_end);
     std::vector<int>().swap(outs[c].dropped);
