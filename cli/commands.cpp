@@ -43,6 +43,7 @@ struct EdgesCmd {
   std::string k;
   bool fixed = false;
   std::string format = "json";
+  unsigned threads = 0;
 
   void add(CLI::App& app) {
     auto* sub = app.add_subcommand("edges", "The useful order-k edges (and the fixed ones)");
@@ -51,6 +52,7 @@ struct EdgesCmd {
     add_k(sub, k);
     sub->add_flag("--fixed", fixed, "Also list the fixed edges");
     sub->add_option("--format", format, "json (default) or svg (a picture)")->type_name("FORMAT");
+    add_threads(sub, threads);
     add_io_options(sub, common);
     sub->footer(
         std::string() +
@@ -69,11 +71,14 @@ struct EdgesCmd {
   }
 
   void run() const {
+    with_threads(threads, [this] { run_on_threads(); });
+  }
+  void run_on_threads() const {
     const KArg karg = parse_k(k);
     if (format != "json" && format != "svg")
       throw UsageError("--format: unknown format '" + format + "' (expected json or svg)");
     const Domain domain = load(common);
-    const OrderK ok(domain.points(), karg.build_k(domain.size()));
+    const OrderK ok(domain.points(), karg.build_k(domain.size()), threads);
     const int q = std::min(karg.build_k(domain.size()), ok.max_k());
     const auto edges = ok.useful_edges(q);
     if (format == "svg") {
@@ -98,12 +103,14 @@ struct EdgesCmd {
 struct TrianglesCmd {
   Common common;
   std::string k;
+  unsigned threads = 0;
 
   void add(CLI::App& app) {
     auto* sub = app.add_subcommand("triangles", "The useful order-k triangles with their orders");
     sub->group("Commands");
     add_input(sub, common);
     add_k(sub, k);
+    add_threads(sub, threads);
     add_io_options(sub, common);
     sub->footer(std::string() +
                 "Lists every empty triangle (no input point in the closed triangle but its "
@@ -116,9 +123,12 @@ struct TrianglesCmd {
   }
 
   void run() const {
+    with_threads(threads, [this] { run_on_threads(); });
+  }
+  void run_on_threads() const {
     const KArg karg = parse_k(k);
     const Domain domain = load(common);
-    const OrderK ok(domain.points(), karg.build_k(domain.size()));
+    const OrderK ok(domain.points(), karg.build_k(domain.size()), threads);
     const int q = std::min(karg.build_k(domain.size()), ok.max_k());
     Json tris = Json::array();
     for (const auto& t : ok.useful_triangles(q)) tris.push_back({t.a, t.b, t.c, t.order});
@@ -134,6 +144,7 @@ struct TrianglesCmd {
 struct OrderCmd {
   Common common;
   std::string triangulation;
+  unsigned threads = 0;
 
   void add(CLI::App& app) {
     auto* sub = app.add_subcommand("order", "The order of each triangle of a given triangulation");
@@ -142,6 +153,7 @@ struct OrderCmd {
     sub->add_option("--triangulation", triangulation, "The triangulation: .json or .ele")
         ->required()
         ->type_name("FILE");
+    add_threads(sub, threads);
     add_io_options(sub, common);
     sub->footer(std::string() +
                 "Checks that FILE is a triangulation of the input's domain (of the convex hull, "
@@ -160,6 +172,9 @@ struct OrderCmd {
   }
 
   void run() const {
+    with_threads(threads, [this] { run_on_threads(); });
+  }
+  void run_on_threads() const {
     const Domain domain = load(common, {common.output}, {triangulation});
     TriangulationFile file = read_triangulation_file(triangulation);
     orient_counter_clockwise(domain.points(), file.triangles);
@@ -283,6 +298,7 @@ struct AnalyzeCmd {
   std::string k;
   bool regions = false;
   std::string format = "json";
+  unsigned threads = 0;
 
   void add(CLI::App& app) {
     auto* sub = app.add_subcommand("analyze", "Counts of the order-k structure of the input");
@@ -294,6 +310,7 @@ struct AnalyzeCmd {
     sub->add_option("--format", format, "json (default) or svg (the fixed edges, the largest "
                                         "region shaded)")
         ->type_name("FORMAT");
+    add_threads(sub, threads);
     add_io_options(sub, common);
     sub->footer(
         std::string() +
@@ -326,11 +343,14 @@ struct AnalyzeCmd {
   }
 
   void run() const {
+    with_threads(threads, [this] { run_on_threads(); });
+  }
+  void run_on_threads() const {
     const KArg karg = parse_k(k);
     if (format != "json" && format != "svg")
       throw UsageError("--format: unknown format '" + format + "' (expected json or svg)");
     const Domain domain = load(common);
-    const OrderK ok(domain.points(), karg.build_k(domain.size()));
+    const OrderK ok(domain.points(), karg.build_k(domain.size()), threads);
     const int q = std::min(karg.build_k(domain.size()), ok.max_k());
     const FixedEdgePartition partition(ok);
     if (format == "svg") {

@@ -1,5 +1,8 @@
 #include "common.hpp"
 
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <climits>
 #include <iterator>
@@ -45,6 +48,23 @@ CLI::Validator non_negative_integer() {
         return std::string();
       },
       "", "non-negative integer");
+}
+
+void add_threads(CLI::App* sub, unsigned& threads) {
+  sub->add_option("--threads", threads,
+                  "Threads for the parallel steps: reading, the order-k structure (default 0: "
+                  "all cores; the result does not depend on it)")
+      ->type_name("T")
+      ->check(non_negative_integer());
+}
+
+void with_threads(unsigned threads, const std::function<void()>& f) {
+  if (threads == 0) return f();
+  const std::size_t limit =
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  tbb::task_arena arena(
+      static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(limit, 1))));
+  arena.execute(f);
 }
 
 void add_input(CLI::App* sub, Common& c) {

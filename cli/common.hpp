@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <stdexcept>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,13 @@ void add_k(CLI::App* sub, std::string& k);
 /// (no limit, where an error is due) and "010" as 8 (octal); leading zeros are dropped here, so
 /// the digits are read in base 10.
 CLI::Validator non_negative_integer();
+
+/// Adds --threads T (decimal digits; default 0: all cores) for the order-k structure and the
+/// other parallel steps of a command, whose results do not depend on it.
+void add_threads(CLI::App* sub, unsigned& threads);
+/// Runs `f` with every parallel step on at most `threads` threads (0: all cores; never more
+/// than the process may use).
+void with_threads(unsigned threads, const std::function<void()>& f);
 
 /// Reads and validates the input domain of `c`, then refuses, before any work, the output
 /// c.output when it cannot be written or is one of the files read (check_outputs).
