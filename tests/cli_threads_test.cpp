@@ -15,7 +15,7 @@ TEST_F(CliThreads, OutputDoesNotDependOnTheThreadCount) {
   const std::string pts = out_path("points.xyz");
   ASSERT_EQ(run("generate points --n 3000 --seed 7 -o " + quote(pts)).status, 0);
   for (const std::string& input : {pts, data("grid5.xyz"), data("terrain-150.xyz")}) {
-    for (const std::string& cmd :
+    for (const std::string cmd :
          {"edges --k 3 --fixed", "triangles --k 2", "analyze --k 5 --regions",
           "edges --k 1 --format svg"}) {
       const std::string base = cmd.substr(0, cmd.find(' ')) + " " + quote(input) +
@@ -49,7 +49,7 @@ TEST_F(CliThreads, ThreadsTakesDecimalDigitsOnly) {
                                  std::string("analyze --k 1")}) {
     const std::string base = cmd.substr(0, cmd.find(' ')) + " " + quote(data("cli-kite.xyz")) +
                              cmd.substr(cmd.find(' ')) + " -o " + quote(out_path());
-    for (const std::string& value : {"-1", "1.5", "x", "0x10", "''", "99999999999999999999"}) {
+    for (const std::string value : {"-1", "1.5", "x", "0x10", "''", "99999999999999999999"}) {
       expect_error(run(base + " --threads " + value), "hodt: error: --threads: ", base + value);
       EXPECT_FALSE(fs::exists(out_path())) << base << " " << value;
     }
