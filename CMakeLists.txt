@@ -57,6 +57,8 @@ add_library(hodt
   src/delaunay.cpp
   src/domain.cpp
   src/order_k.cpp
+  src/order_k/build_full.cpp
+  src/order_k/build_restricted.cpp
   src/order_k/phases.cpp
   src/io.cpp
   src/triangulation.cpp
@@ -87,7 +89,8 @@ target_include_directories(hodt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/i
 target_link_libraries(hodt PRIVATE CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_json)
 target_compile_options(hodt PRIVATE ${HODT_WARNINGS})
 if(HODT_PHASE_COUNTERS)  # (on OrderK's files only: the others stay as in a product build)
-  set_source_files_properties(src/order_k.cpp src/order_k/phases.cpp
+  set_source_files_properties(src/order_k.cpp src/order_k/build_full.cpp
+                              src/order_k/build_restricted.cpp src/order_k/phases.cpp
                               PROPERTIES COMPILE_DEFINITIONS HODT_PHASE_COUNTERS=1)
 endif()
 # Internal invariants (HODT_ASSERT, and the entry point's check of every result) are on in

@@ -24,6 +24,10 @@
 
 namespace hodt {
 
+namespace detail {
+struct OrderKImpl;  // src/order_k/impl.hpp (keeps CGAL out of this header)
+}
+
 /// A triangle as three input indices a < b < c and its order (points strictly inside its
 /// circumcircle).
 struct OrderKTriangle {
@@ -154,16 +158,14 @@ class OrderK {
   /// points are cocircular), as hodt::delaunay gives it.
   const DelaunayTriangulation& delaunay() const noexcept;
 
-  struct Impl;  ///< opaque (keeps CGAL out of this header)
-
  private:
   friend class FixedEdgePartition;
   // Full build (empty otherwise): per half-edge h = 3t + i of delaunay() (triangles[t][i] ->
   // triangles[t][(i + 1) % 3]), the opposite half-edge (-1 on the hull) and the stored edge.
   const std::vector<int>& delaunay_twins() const noexcept;
   const std::vector<std::uint32_t>& delaunay_edges() const noexcept;
-  explicit OrderK(std::unique_ptr<Impl> impl);
-  std::unique_ptr<Impl> impl_;
+  explicit OrderK(std::unique_ptr<detail::OrderKImpl> impl);
+  std::unique_ptr<detail::OrderKImpl> impl_;
 };
 
 }  // namespace hodt
