@@ -1,8 +1,19 @@
 #pragma once
-// What the benchmark programs share: CPU seconds and the peak resident memory of the process.
+// What the benchmark programs share: CPU seconds, the peak resident memory of the process and
+// the time of CGAL's Delaunay triangulation (the baseline of every ratio).
 #include <sys/resource.h>
 
 #include <ctime>
+#include <vector>
+
+#include "hodt/predicates.hpp"
+
+namespace hodt {
+/// Seconds CGAL takes to build the Delaunay triangulation of `points` alone (insertion with
+/// spatial sorting, vertex info), for benchmarks reporting ratios against it (bench_util.cpp:
+/// the benchmarks' only CGAL code).
+double time_cgal_delaunay(const std::vector<Point2>& points);
+}  // namespace hodt
 
 namespace hodt::bench {
 

@@ -8,6 +8,7 @@
 #include <ctime>
 #include <exception>
 
+#include "bench_util.hpp"
 #include "hodt/delaunay.hpp"
 #include "hodt/io.hpp"
 

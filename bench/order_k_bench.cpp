@@ -21,6 +21,7 @@
 #include <random>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "hodt/delaunay.hpp"
 #include "hodt/detail/order_k_phases.hpp"
 #include "hodt/order_k.hpp"
@@ -54,7 +55,8 @@ void print_phases(double total) {
     std::fprintf(stderr,
                  "pencils per point: %.2f; us per pencil (gather, key scan, certificate, graph "
                  "search, post-processing, closure): %.3f\n",
-                 static_cast<double>(pencils) / static_cast<double>(std::max<std::uint64_t>(points, 1)),
+                 static_cast<double>(pencils) /
+                     static_cast<double>(std::max<std::uint64_t>(points, 1)),
                  1e6 * pencil_s / static_cast<double>(pencils));
 }
 }  // namespace

@@ -47,6 +47,7 @@
 #include <limits>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "hodt/delaunay.hpp"
 #include "hodt/generate.hpp"
 #include "hodt/order_k.hpp"

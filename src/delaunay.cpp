@@ -6,8 +6,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
-#include <chrono>
-
 #include "hodt/error.hpp"
 
 namespace hodt {
@@ -63,14 +61,6 @@ DelaunayTriangulation delaunay(const std::vector<Point2>& points) {
   // incident_vertices of the infinite vertex turns clockwise as seen from the hull's inside.
   std::reverse(out.hull.begin(), out.hull.end());
   return out;
-}
-
-double time_cgal_delaunay(const std::vector<Point2>& points) {
-  const auto t0 = std::chrono::steady_clock::now();
-  DT dt;
-  build(dt, points);
-  const auto t1 = std::chrono::steady_clock::now();
-  return std::chrono::duration<double>(t1 - t0).count();
 }
 
 }  // namespace hodt

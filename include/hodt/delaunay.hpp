@@ -25,8 +25,4 @@ struct DelaunayTriangulation {
 /// \pre points pairwise distinct, at least 3, not all collinear (Domain guarantees it).
 DelaunayTriangulation delaunay(const std::vector<Point2>& points);
 
-/// Seconds CGAL takes to build the Delaunay triangulation of `points` alone (insertion with
-/// spatial sorting, vertex info), for benchmarks reporting ratios against it.
-double time_cgal_delaunay(const std::vector<Point2>& points);
-
 }  // namespace hodt
