@@ -30,6 +30,26 @@ endif()
 # cost a few percent, so product builds leave them out.
 option(HODT_PHASE_COUNTERS "Count the time of each phase of the OrderK build" OFF)
 
+# `import hodt` (python/): on by default when Debian's pybind11 and numpy are found, against
+# Debian's interpreter (another python3 may come first on PATH, without numpy). Not under the
+# sanitizers (an instrumented module would need the runtime preloaded into the interpreter).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+endif()
+set(_hodt_python_default OFF)
+if(NOT HODT_SANITIZE)
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy"
+                    RESULT_VARIABLE _hodt_numpy OUTPUT_QUIET ERROR_QUIET)
+    if(pybind11_FOUND AND _hodt_numpy EQUAL 0)
+      set(_hodt_python_default ON)
+    endif()
+  endif()
+endif()
+option(HODT_BUILD_PYTHON "Build the Python module (import hodt)" ${_hodt_python_default})
+
 if(HODT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -83,6 +103,10 @@ add_library(hodt
   src/regions.cpp
 )
 add_library(hodt::hodt ALIAS hodt)
+# The library is static; the Python module (a shared object) links it.
+if(HODT_BUILD_PYTHON)
+  set_target_properties(hodt PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 include(GNUInstallDirs)
 target_include_directories(hodt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -137,4 +161,11 @@ if(HODT_BUILD_BENCH)
 endif()
 if(HODT_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(HODT_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+    find_package(pybind11 CONFIG REQUIRED)
+  endif()
+  add_subdirectory(python)
 endif()

@@ -6,7 +6,8 @@ BUILD ?= build
 DEPS := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-dev libcli11-dev \
         nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev \
         coinor-libcbc-dev libgdal-dev gdal-bin python3-gdal python3-numpy python3-dev pybind11-dev \
-        python3-pytest python-matplotlib-data clang clang-format libclang-rt-14-dev
+        python3-pytest python3-scipy python3-meshio python-matplotlib-data clang clang-format \
+        libclang-rt-14-dev
 # ccache, when present, only speeds up rebuilds (CI's fresh machine builds without it).
 LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
