@@ -16,6 +16,7 @@ endif()
 option(HODT_BUILD_TESTS "Build the test suite" ${_top})
 option(HODT_BUILD_BENCH "Build the benchmarks" ${_top})
 option(HODT_BUILD_EXAMPLES "Build the examples" ${_top})
+option(HODT_WITH_GDAL "Read rasters and write GIS formats through GDAL" ON)
 option(HODT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HODT_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; ASan and UBSan)" OFF)
 option(HODT_WERROR "Warnings in the project's own code are errors (g++ and clang++)" OFF)
@@ -70,6 +71,9 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)  # oneTBB (libtbb-dev): hodt experiment runs point sets in parallel
+if(HODT_WITH_GDAL)
+  find_package(GDAL CONFIG REQUIRED)  # libgdal-dev: rasters in, GIS vector layers out
+endif()
 
 add_library(hodt
   src/error.cpp
@@ -101,6 +105,12 @@ add_library(hodt
   src/solve/klincsek.cpp
   src/generate.cpp
   src/regions.cpp
+  src/io/points.cpp
+  src/io/raster.cpp
+  src/io/las.cpp
+  src/io/mesh_output.cpp
+  src/io/vector_output.cpp
+  src/terrain/select.cpp
 )
 add_library(hodt::hodt ALIAS hodt)
 # The library is static; the Python module (a shared object) links it.
@@ -111,6 +121,12 @@ include(GNUInstallDirs)
 target_include_directories(hodt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hodt PRIVATE CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_json)
+target_include_directories(hodt PRIVATE ${PROJECT_SOURCE_DIR}/src)
+if(HODT_WITH_GDAL)
+  # Only src/io/raster.cpp and src/io/vector_output.cpp include GDAL's headers.
+  target_link_libraries(hodt PRIVATE GDAL::GDAL)
+  target_compile_definitions(hodt PRIVATE HODT_WITH_GDAL=1)
+endif()
 target_compile_options(hodt PRIVATE ${HODT_WARNINGS})
 if(HODT_PHASE_COUNTERS)  # (on OrderK's files only: the others stay as in a product build)
   set_source_files_properties(src/order_k.cpp src/order_k/build_full.cpp

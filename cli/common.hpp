@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hodt/domain.hpp"
+#include "hodt/io.hpp"
 #include "output.hpp"
 
 namespace hodt::cli {
@@ -40,7 +41,21 @@ struct Common {
   std::string input_format;
   std::string output;
   bool pretty = false;
+  // Terrain inputs (rasters, LAS), duplicates and the CRS (add_io_options adds them).
+  int band = 1;
+  std::vector<long> srcwin;
+  long stride = 1;
+  std::string keep_class;
+  std::string returns = "all";
+  std::string duplicates;  ///< "" when not given (the rule is then "error")
+  std::string a_srs;
+  bool allow_geographic = false;
+  /// What load() learnt: the CRS (WKT, --a_srs applied) and the merged duplicates.
+  mutable ReadInfo read_info;
 };
+
+/// The JSON fields of the input: "crs" when known, "merged_duplicates" with --duplicates.
+Json input_json(const Common& c);
 
 /// The help paragraph on the input formats.
 extern const char* const kFormatsHelp;

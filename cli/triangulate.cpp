@@ -11,6 +11,8 @@
 #include "hodt/error.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/nondecomposable.hpp"
+#include "hodt/gis.hpp"
+#include "hodt/select.hpp"
 #include "hodt/triangulate.hpp"
 #include "hodt/triangulation.hpp"
 #include "output.hpp"
@@ -32,7 +34,9 @@ struct TriangulateCmd {
   Common common;
   std::string k;
   std::string measure;
-  std::string format = "json";
+  std::string format;  // "" : by the extension of -o OUT for the TIN formats, else json
+  double max_error = -1;
+  std::size_t max_points = 0;
   std::size_t max_components = TriangulateOptions{}.max_components;
   unsigned threads = 0;
 
@@ -44,7 +48,19 @@ struct TriangulateCmd {
     sub->add_option("--measure", measure, "What to optimise (the list below)")
         ->required()
         ->type_name("M");
-    sub->add_option("--format", format, "json (default), off, ele or svg")->type_name("FORMAT");
+    sub->add_option("--format", format,
+                    "json (default), off, ele, svg; gpkg, geojson, shp, fgb, ply, obj, stl, 2dm, "
+                    "xml (also by the extension of OUT)")
+        ->type_name("FORMAT");
+    sub->add_option("--max-error", max_error,
+                    "Terrain: choose the vertices first, by greedy insertion, until every input "
+                    "point is within E (vertically) of their Delaunay TIN")
+        ->type_name("E")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--max-points", max_points,
+                    "Terrain: choose at most N vertices (with or without --max-error)")
+        ->type_name("N")
+        ->check(non_negative_integer());
     sub->add_option("--max-components", max_components,
                     "Point sets and polygons with points: refuse a region with more components "
                     "inside (default 6)")
@@ -112,12 +128,48 @@ struct TriangulateCmd {
 
   void run() const {
     const KArg karg = parse_k(k);
+    std::string format = this->format;
+    if (format.empty()) format = tin_format_of_path(common.output);
+    if (format.empty()) format = "json";
     check_triangulation_format(format, common.output);
     const MeasureInfo& m = find_measure_option(measure);
+    const bool selecting = max_error >= 0 || max_points > 0;
+    if (!std::isfinite(max_error) && max_error >= 0)
+      throw UsageError("--max-error: expected a finite number");
 
     StageProgress progress;
-    const Domain domain = load(common, triangulation_outputs(format, common.output), {});
-    progress.read_done(domain.size());
+    Domain input = load(common, triangulation_outputs(format, common.output), {});
+    progress.read_done(input.size());
+    // Terrain: the vertices chosen by error first (the JSON's "selection").
+    Json extra = input_json(common);
+    std::vector<int> chosen;
+    Domain domain;
+    if (selecting) {
+      if (!input.is_point_set())
+        throw UsageError("--max-error/--max-points: " + common.input + " is not a point set");
+      if (!input.has_z())
+        throw UsageError("--max-error/--max-points: " + common.input + " has no elevations (z)");
+      progress.begin("selection");
+      SelectionOptions so;
+      so.max_error = max_error;
+      so.max_points = max_points;
+      Selection sel = select_points(input, so);
+      progress.end();
+      std::vector<Point2> pts;
+      std::vector<double> z;
+      for (int i : sel.chosen) {
+        pts.push_back(input.point(i));
+        z.push_back(input.z()[static_cast<std::size_t>(i)]);
+      }
+      extra["selection"] = {{"chosen", sel.chosen.size()},
+                            {"input_points", input.size()},
+                            {"max_error_delaunay", sel.max_error_delaunay},
+                            {"max_error", nullptr}};
+      chosen = std::move(sel.chosen);
+      domain = Domain::point_set(std::move(pts), std::move(z));
+    } else {
+      domain = std::move(input);
+    }
     if (m.needs_z && !domain.has_z())
       throw UsageError("--measure: '" + m.name + "' needs elevations (z) and " + common.input +
                        " has none");
@@ -169,6 +221,13 @@ struct TriangulateCmd {
                          r.bound};
     info.bound_is_upper = r.bound_is_upper;
     if (m.needs_z) info.marked = local_minima(domain, r.triangulation);
+    info.crs = common.read_info.crs;
+    if (selecting) {
+      progress.begin("error of the returned TIN");
+      extra["selection"]["max_error"] = max_vertical_error(input, chosen, r.triangulation);
+      progress.end();
+    }
+    info.extra = std::move(extra);
     progress.begin("write");
     write_triangulation(format, common, domain, r.triangulation, info,
                         "hodt triangulate " + common.input + " --k " + karg.text() +

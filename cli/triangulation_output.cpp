@@ -1,6 +1,8 @@
 #include "triangulation_output.hpp"
 #include "output.hpp"
 #include "hodt/measure.hpp"
+#include "hodt/gis.hpp"
+#include "hodt/nondecomposable.hpp"
 
 #include <tbb/parallel_for.h>
 
@@ -282,6 +284,14 @@ std::string node_path_of(const std::string& output) {
 }  // namespace
 
 void check_triangulation_format(const std::string& format, const std::string& output) {
+  if (is_tin_format(format)) {
+    if (output.empty() || output == "-" || !writes_regular_file(output))
+      throw UsageError("--format " + format +
+                       " is written to a file: it needs -o OUT (a regular file)");
+    if (is_vector_format(format) && !have_gdal())
+      throw UsageError("--format " + format + ": this hodt was built without GDAL");
+    return;
+  }
   if (format != "json" && format != "off" && format != "ele" && format != "svg")
     throw UsageError("--format: unknown format '" + format + "' (expected json, off, ele or svg)");
   if (format != "ele") return;
@@ -301,13 +311,22 @@ void check_triangulation_format(const std::string& format, const std::string& ou
 std::vector<std::string> triangulation_outputs(const std::string& format,
                                                const std::string& output) {
   if (format == "ele") return {node_path_of(output), output};
+  // (A .prj beside a mesh is checked too, whether or not a CRS turns up.)
+  if (is_tin_format(format)) return tin_output_paths(format, output, true);
   return {output};
 }
 
 void write_triangulation(const std::string& format, const Common& c, const Domain& d,
                          const Triangulation& t, const TriangulateInfo& info,
                          const std::string& what) {
-  if (format == "json") {
+  if (is_tin_format(format)) {
+    std::vector<int> minima;
+    if (d.has_z()) minima = local_minima(d, t);
+    std::vector<OutputFile> files;
+    for (auto& f : write_tin(format, c.output, d, t, minima, info.crs))
+      files.push_back({std::move(f.path), std::move(f.bytes)});
+    write_outputs(files);
+  } else if (format == "json") {
     ResultHeader h;
     if (info.k_text != "inf") h.k = std::stoi(info.k_text);
     h.measure = info.measure;
@@ -316,7 +335,14 @@ void write_triangulation(const std::string& format, const Common& c, const Domai
     h.integral = measure && measure->integral;
     h.bound = info.lower_bound;
     h.bound_is_upper = info.bound_is_upper;
-    const std::string text = triangulation_json(d, t, h);
+    std::string text = triangulation_json(d, t, h);
+    // The terrain fields after the contract's ones (the text ends in "}\n").
+    if (!info.extra.empty()) {
+      text.resize(text.size() - 2);
+      for (const auto& [key, value] : info.extra.items())
+        text += "," + Json(key).dump() + ":" + value.dump();
+      text += "}\n";
+    }
     write_output(c.pretty ? json_text(Json::parse(text), true) : text, c.output);
   } else if (format == "off") {
     write_output(triangulation_off(d, t), c.output);

@@ -33,6 +33,10 @@ struct TriangulateInfo {
   std::optional<double> lower_bound;
   /// The bound is from above (a maximised measure: max-convex-edges).
   bool bound_is_upper = false;
+  /// Fields written after the contract's ones ("crs", "merged_duplicates", "selection").
+  Json extra = Json::object();
+  /// The CRS (WKT) of the TIN formats' outputs, "" when unknown.
+  std::string crs{};
 };
 
 /// An SVG picture: the triangles shaded by order (order 0 white, higher orders darker greys),

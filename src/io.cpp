@@ -28,13 +28,35 @@
 #include <vector>
 
 #include "hodt/error.hpp"
+#include "io/terrain_internal.hpp"
 
 namespace hodt {
 
 namespace {
 
-constexpr const char* kValidNames = "poly, node, xyz, txt, csv";
-constexpr const char* kValidExtensions = ".poly, .node, .xyz, .txt, .csv";
+constexpr const char* kValidNames = "poly, node, xyz, txt, csv, raster, las";
+constexpr const char* kValidExtensions =
+    ".poly, .node, .xyz, .txt, .csv, .tif, .tiff, .asc, .img, .vrt, .dem, .las";
+
+/// The options of the read under way (read_domain with ReadOptions) and what it learns: the
+/// point-set readers end in make_point_set, which merges duplicates by them.
+thread_local const ReadOptions* t_options = nullptr;
+thread_local ReadInfo* t_info = nullptr;
+
+Domain make_point_set(std::vector<Point2> pts, std::vector<double> z, SourceInfo src,
+                      std::string crs = {}) {
+  if (!t_options || t_options->duplicates == Duplicates::Error) {
+    if (t_info) t_info->crs = std::move(crs);
+    return Domain::point_set(std::move(pts), std::move(z), src);
+  }
+  detail::RawPoints raw{std::move(pts), std::move(z), std::move(src), std::move(crs)};
+  const std::size_t merged = detail::merge_duplicates(raw, t_options->duplicates);
+  if (t_info) {
+    t_info->merged_duplicates = merged;
+    t_info->crs = std::move(raw.crs);
+  }
+  return Domain::point_set(std::move(raw.points), std::move(raw.z), raw.src);
+}
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -277,7 +299,7 @@ std::optional<Domain> parse_xyz_pieces(std::string_view text, const std::string&
       src.vertex_line[first[i] + j] = line_base[i] + pc.line[j];
   });
   std::vector<XyzPiece>().swap(pieces);
-  return Domain::point_set(std::move(pts), std::move(z), src);
+  return make_point_set(std::move(pts), std::move(z), src);
 }
 
 Domain parse_xyz(std::string_view text, const std::string& name) {
@@ -324,7 +346,7 @@ Domain parse_xyz(std::string_view text, const std::string& name) {
     in.fail(in.last_line(), header ? "no points: the file has only a header line"
                                    : "no points: the file " + in.emptiness());
   src.end_line = in.last_line();
-  return Domain::point_set(std::move(pts), std::move(z), src);
+  return make_point_set(std::move(pts), std::move(z), src);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -449,7 +471,7 @@ Domain parse_node(std::string_view text, const std::string& name) {
   src.file = name;
   src.vertex_line = std::move(v.lines);
   src.end_line = in.last_line();
-  return Domain::point_set(std::move(v.points), std::move(v.z), src);
+  return make_point_set(std::move(v.points), std::move(v.z), src);
 }
 
 /// The .node file beside a .poly: same base name.
@@ -617,6 +639,8 @@ Domain parse(std::string_view text, InputFormat format, const std::string& name,
     case InputFormat::Node:
       return parse_node(text, name);
     case InputFormat::Xyz:
+    case InputFormat::Raster:
+    case InputFormat::Las:
       break;
   }
   return parse_xyz(text, name);
@@ -668,6 +692,14 @@ InputFormat input_format_from_name(const std::string& name_or_extension) {
   if (s == "poly") return InputFormat::Poly;
   if (s == "node") return InputFormat::Node;
   if (s == "xyz" || s == "txt" || s == "csv") return InputFormat::Xyz;
+  if (s == "raster" || s == "tif" || s == "tiff" || s == "asc" || s == "img" || s == "vrt" ||
+      s == "dem")
+    return InputFormat::Raster;
+  if (s == "las") return InputFormat::Las;
+  if (s == "laz")
+    throw InputError(
+        "'.laz' is compressed LAS, which hodt does not read: decompress it first (laszip -i "
+        "IN.laz -o OUT.las, or pdal translate IN.laz OUT.las)");
   throw InputError("unknown input format '" + name_or_extension + "' (valid: " + kValidNames + ")");
 }
 
@@ -685,7 +717,8 @@ InputFormat input_format_of_path(const std::string& path) {
   const std::string ext = path.substr(dot);
   try {
     return input_format_from_name(ext);
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    if (lower(ext) == ".laz") throw InputError(e.description(), path, 0);
     throw InputError("unknown input extension '" + ext + "' (valid: " + kValidExtensions + ")",
                      path, 0);
   }
@@ -714,6 +747,30 @@ Domain read_domain(const std::string& path, const std::string& format_name,
   Domain d = parse(read_file(path), format, path, &vertex_file);
   if (!vertex_file.empty()) files.push_back(vertex_file);
   return d;
+}
+
+Domain read_domain(const std::string& path, const std::string& format_name,
+                   const ReadOptions& options, ReadInfo& info) {
+  info = ReadInfo{};
+  struct Scope {
+    Scope(const ReadOptions* o, ReadInfo* i) { t_options = o, t_info = i; }
+    ~Scope() { t_options = nullptr, t_info = nullptr; }
+  } scope(&options, &info);
+  if (path == "-" && format_name.empty()) return read_domain(path, format_name, info.files);
+  const InputFormat format =
+      format_name.empty() ? input_format_of_path(path) : input_format_from_name(format_name);
+  if (format == InputFormat::Raster || format == InputFormat::Las) {
+    if (path == "-")
+      throw InputError(std::string(format == InputFormat::Las ? "LAS" : "raster") +
+                           " input is read from a file, not standard input",
+                       path, 0);
+    info.files.assign(1, path);
+    detail::RawPoints raw = format == InputFormat::Las ? detail::read_las(path, options)
+                                                       : detail::read_raster(path, options);
+    return make_point_set(std::move(raw.points), std::move(raw.z), std::move(raw.src),
+                          std::move(raw.crs));
+  }
+  return read_domain(path, format_name, info.files);
 }
 
 Domain read_domain(std::istream& in, InputFormat format, const std::string& name) {

@@ -14,6 +14,11 @@ target_compile_definitions(hodt_tests PRIVATE
   HODT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   HODT_CLI_PATH="$<TARGET_FILE:hodt_cli>")
 add_dependencies(hodt_tests hodt_cli)
+if(HODT_WITH_GDAL)
+  # The terrain tests make their rasters and read the GIS outputs back with GDAL.
+  target_link_libraries(hodt_tests PRIVATE GDAL::GDAL)
+  target_compile_definitions(hodt_tests PRIVATE HODT_WITH_GDAL=1)
+endif()
 gtest_discover_tests(hodt_tests DISCOVERY_TIMEOUT 60)
 
 # The installed package used by a project of its own (not under the sanitizers: an

@@ -1,0 +1,222 @@
+// Greedy insertion (Garland & Heckbert 1995, as hmm and pydelatin do): the vertices of a
+// terrain TIN chosen by vertical error, on CGAL's Delaunay triangulation (exact predicates).
+#include "hodt/select.hpp"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/Convex_hull_traits_adapter_2.h>
+#include <CGAL/convex_hull_2.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <queue>
+#include <string>
+#include <tuple>
+
+#include "hodt/error.hpp"
+
+namespace hodt {
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P = K::Point_2;
+
+struct FaceInfo {
+  std::uint64_t stamp = 0;
+  std::vector<int> pts;  // the input points (not chosen) in the closed face
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+using Fb = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Dt = CGAL::Delaunay_triangulation_2<K, Tds>;
+using Face = Dt::Face_handle;
+
+/// The vertical distance of input point r to the plane of the lifted face f.
+double error_in(const Domain& d, const std::vector<P>& pts, Face f, int r) {
+  const int a = f->vertex(0)->info(), b = f->vertex(1)->info(), c = f->vertex(2)->info();
+  const P &pa = pts[static_cast<std::size_t>(a)], &pb = pts[static_cast<std::size_t>(b)],
+          &pc = pts[static_cast<std::size_t>(c)], &pr = pts[static_cast<std::size_t>(r)];
+  const double ux = pb.x() - pa.x(), uy = pb.y() - pa.y(), vx = pc.x() - pa.x(),
+               vy = pc.y() - pa.y(), wx = pr.x() - pa.x(), wy = pr.y() - pa.y();
+  const double det = ux * vy - uy * vx;
+  const double lb = (wx * vy - wy * vx) / det, lc = (ux * wy - uy * wx) / det;
+  const auto& z = d.z();
+  const double za = z[static_cast<std::size_t>(a)];
+  const double interp = za + lb * (z[static_cast<std::size_t>(b)] - za) +
+                        lc * (z[static_cast<std::size_t>(c)] - za);
+  return std::fabs(z[static_cast<std::size_t>(r)] - interp);
+}
+
+struct Entry {
+  double err;
+  int index;
+  Face face;
+  std::uint64_t stamp;
+  bool operator<(const Entry& o) const {  // the largest error first, then the smallest index
+    if (err != o.err) return err < o.err;
+    return index > o.index;
+  }
+};
+
+}  // namespace
+
+Selection select_points(const Domain& d, const SelectionOptions& o) {
+  if (!d.has_z()) throw InputError("--max-error/--max-points need elevations (z)");
+  const std::size_t n = d.size();
+  std::vector<P> pts(n);
+  for (std::size_t i = 0; i < n; ++i) pts[i] = P(d.points()[i].x, d.points()[i].y);
+  // The corners of the convex hull (its strictly convex vertices).
+  std::vector<int> idx(n);
+  for (std::size_t i = 0; i < n; ++i) idx[i] = static_cast<int>(i);
+  std::vector<int> hull;
+  using Traits = CGAL::Convex_hull_traits_adapter_2<K, CGAL::Pointer_property_map<P>::type>;
+  CGAL::convex_hull_2(idx.begin(), idx.end(), std::back_inserter(hull),
+                      Traits(CGAL::make_property_map(pts)));
+  std::sort(hull.begin(), hull.end());
+  if (o.max_points != 0 && o.max_points < hull.size())
+    throw InputError("--max-points " + std::to_string(o.max_points) + " is below the " +
+                     std::to_string(hull.size()) + " corners of the convex hull, which are always "
+                     "chosen");
+  std::vector<char> chosen(n, 0);
+  Dt dt;
+  for (int h : hull) {
+    dt.insert(pts[static_cast<std::size_t>(h)])->info() = h;
+    chosen[static_cast<std::size_t>(h)] = 1;
+  }
+  std::size_t count = hull.size();
+  std::uint64_t stamp = 0;
+  std::priority_queue<Entry> pq;
+  // Sets the face's worst point and queues it.
+  const auto rank = [&](Face f) {
+    f->info().stamp = ++stamp;
+    if (f->info().pts.empty()) return;
+    double worst = -1;
+    int at = -1;
+    for (int r : f->info().pts) {
+      const double e = error_in(d, pts, f, r);
+      if (e > worst || (e == worst && r < at)) worst = e, at = r;
+    }
+    pq.push({worst, at, f, f->info().stamp});
+  };
+  {
+    Face hint;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (chosen[i]) continue;
+      Dt::Locate_type lt;
+      int li;
+      Face f = dt.locate(pts[i], lt, li, hint);
+      if (lt == Dt::EDGE && dt.is_infinite(f)) f = f->neighbor(li);
+      HODT_ASSERT(!dt.is_infinite(f) && lt != Dt::OUTSIDE_CONVEX_HULL && lt != Dt::VERTEX);
+      f->info().pts.push_back(static_cast<int>(i));
+      hint = f;
+    }
+    for (Face f : dt.finite_face_handles()) rank(f);
+  }
+  Selection out;
+  std::vector<int> pool;
+  std::vector<Face> star;
+  const K::Orientation_2 orient = K().orientation_2_object();
+  while (!pq.empty()) {
+    const Entry top = pq.top();
+    if (top.face->info().stamp != top.stamp) {
+      pq.pop();
+      continue;
+    }
+    if (o.max_error >= 0 && top.err <= o.max_error) break;
+    if (o.max_points != 0 && count >= o.max_points) break;
+    out.max_error_delaunay = 0;
+    pq.pop();
+    const Dt::Vertex_handle v = dt.insert(pts[static_cast<std::size_t>(top.index)], top.face);
+    v->info() = top.index;
+    chosen[static_cast<std::size_t>(top.index)] = 1;
+    ++count;
+    // Every face around v is new or was rebuilt by the insertion's flips, and every face the
+    // insertion destroyed is one of them (CGAL reuses faces): their points are re-bucketed.
+    star.clear();
+    pool.clear();
+    auto fc = dt.incident_faces(v), done = fc;
+    do {
+      Face f = fc;
+      for (int r : f->info().pts)
+        if (!chosen[static_cast<std::size_t>(r)]) pool.push_back(r);
+      f->info().pts.clear();
+      if (!dt.is_infinite(f)) star.push_back(f);
+    } while (++fc != done);
+    for (int r : pool) {
+      const P& pr = pts[static_cast<std::size_t>(r)];
+      bool placed = false;
+      for (Face f : star) {
+        const P &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
+        if (orient(a, b, pr) != CGAL::RIGHT_TURN && orient(b, c, pr) != CGAL::RIGHT_TURN &&
+            orient(c, a, pr) != CGAL::RIGHT_TURN) {
+          f->info().pts.push_back(r);
+          placed = true;
+          break;
+        }
+      }
+      HODT_ASSERT(placed);
+      (void)placed;
+    }
+    for (Face f : star) rank(f);
+  }
+  while (!pq.empty() && pq.top().face->info().stamp != pq.top().stamp) pq.pop();
+  out.max_error_delaunay = pq.empty() ? 0.0 : pq.top().err;
+  for (std::size_t i = 0; i < n; ++i)
+    if (chosen[i]) out.chosen.push_back(static_cast<int>(i));
+  return out;
+}
+
+double max_vertical_error(const Domain& all, const std::vector<int>& chosen,
+                          const Triangulation& t) {
+  using CVb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+  using CFb = CGAL::Constrained_triangulation_face_base_2<K>;
+  using CTds = CGAL::Triangulation_data_structure_2<CVb, CFb>;
+  using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, CTds, CGAL::No_constraint_intersection_tag>;
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> vh(chosen.size());
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    const Point2& p = all.point(chosen[i]);
+    vh[i] = cdt.insert(P(p.x, p.y));
+    vh[i]->info() = chosen[i];
+  }
+  // Every edge of t a constraint: the constrained triangulation is t itself.
+  for (const auto& tri : t.triangles)
+    for (int c = 0; c < 3; ++c) {
+      const auto a = static_cast<std::size_t>(tri[static_cast<std::size_t>(c)]);
+      const auto b = static_cast<std::size_t>(tri[static_cast<std::size_t>((c + 1) % 3)]);
+      if (a < b) cdt.insert_constraint(vh[a], vh[b]);
+      else if (!cdt.is_edge(vh[a], vh[b])) cdt.insert_constraint(vh[a], vh[b]);
+    }
+  const auto& z = all.z();
+  double worst = 0;
+  Cdt::Face_handle hint;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const P p(all.points()[i].x, all.points()[i].y);
+    Cdt::Locate_type lt;
+    int li;
+    Cdt::Face_handle f = cdt.locate(p, lt, li, hint);
+    if (lt == Cdt::VERTEX) continue;  // a chosen point: on the TIN
+    if ((lt == Cdt::EDGE) && cdt.is_infinite(f)) f = f->neighbor(li);
+    if (cdt.is_infinite(f)) throw InternalError("an input point is outside the chosen points' hull");
+    hint = f;
+    const int a = f->vertex(0)->info(), b = f->vertex(1)->info(), c = f->vertex(2)->info();
+    const Point2 &pa = all.point(a), &pb = all.point(b), &pc = all.point(c);
+    const double ux = pb.x - pa.x, uy = pb.y - pa.y, vx = pc.x - pa.x, vy = pc.y - pa.y,
+                 wx = p.x() - pa.x, wy = p.y() - pa.y;
+    const double det = ux * vy - uy * vx;
+    const double lb = (wx * vy - wy * vx) / det, lc = (ux * wy - uy * wx) / det;
+    const double za = z[static_cast<std::size_t>(a)];
+    const double e = std::fabs(z[i] - (za + lb * (z[static_cast<std::size_t>(b)] - za) +
+                                       lc * (z[static_cast<std::size_t>(c)] - za)));
+    worst = std::max(worst, e);
+  }
+  return worst;
+}
+
+}  // namespace hodt
