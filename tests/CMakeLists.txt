@@ -14,11 +14,6 @@ target_compile_definitions(hodt_tests PRIVATE
   HODT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   HODT_CLI_PATH="$<TARGET_FILE:hodt_cli>")
 add_dependencies(hodt_tests hodt_cli)
-if(HODT_WITH_GDAL)
-  # The terrain tests make their rasters and read the GIS outputs back with GDAL.
-  target_link_libraries(hodt_tests PRIVATE GDAL::GDAL)
-  target_compile_definitions(hodt_tests PRIVATE HODT_WITH_GDAL=1)
-endif()
 gtest_discover_tests(hodt_tests DISCOVERY_TIMEOUT 60)
 
 # The installed package used by a project of its own (not under the sanitizers: an
@@ -27,4 +22,18 @@ if(NOT HODT_SANITIZE)
   add_test(NAME install_consumer
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR}
                    ${PROJECT_SOURCE_DIR})
+endif()
+
+# The terrain tests (rasters made and GIS outputs read back with GDAL): their own program, so
+# that the others build without GDAL's flags.
+if(HODT_WITH_GDAL)
+  add_executable(hodt_terrain_tests terrain/terrain_test.cpp terrain/terrain_cli_test.cpp)
+  target_include_directories(hodt_terrain_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(hodt_terrain_tests PRIVATE hodt::hodt GTest::gtest_main GDAL::GDAL
+                        nlohmann_json::nlohmann_json)
+  target_compile_definitions(hodt_terrain_tests PRIVATE
+    HODT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    HODT_CLI_PATH="$<TARGET_FILE:hodt_cli>")
+  add_dependencies(hodt_terrain_tests hodt_cli)
+  gtest_discover_tests(hodt_terrain_tests DISCOVERY_TIMEOUT 60)
 endif()

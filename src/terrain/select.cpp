@@ -2,7 +2,6 @@
 // terrain TIN chosen by vertical error, on CGAL's Delaunay triangulation (exact predicates).
 #include "hodt/select.hpp"
 
-#include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
@@ -19,6 +18,7 @@
 #include <tuple>
 
 #include "hodt/error.hpp"
+#include "hodt/predicates.hpp"
 
 namespace hodt {
 
@@ -174,48 +174,63 @@ Selection select_points(const Domain& d, const SelectionOptions& o) {
 
 double max_vertical_error(const Domain& all, const std::vector<int>& chosen,
                           const Triangulation& t) {
-  using CVb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
-  using CFb = CGAL::Constrained_triangulation_face_base_2<K>;
-  using CTds = CGAL::Triangulation_data_structure_2<CVb, CFb>;
-  using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, CTds, CGAL::No_constraint_intersection_tag>;
-  Cdt cdt;
-  std::vector<Cdt::Vertex_handle> vh(chosen.size());
-  for (std::size_t i = 0; i < chosen.size(); ++i) {
-    const Point2& p = all.point(chosen[i]);
-    vh[i] = cdt.insert(P(p.x, p.y));
-    vh[i]->info() = chosen[i];
+  // The input points bucketed in a grid of about n cells; each triangle tests the points of
+  // the cells its bounding box meets (closed triangle, exact orientation tests).
+  const std::size_t n = all.size();
+  double x0 = all.points()[0].x, x1 = x0, y0 = all.points()[0].y, y1 = y0;
+  for (const Point2& p : all.points()) {
+    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
   }
-  // Every edge of t a constraint: the constrained triangulation is t itself.
-  for (const auto& tri : t.triangles)
-    for (int c = 0; c < 3; ++c) {
-      const auto a = static_cast<std::size_t>(tri[static_cast<std::size_t>(c)]);
-      const auto b = static_cast<std::size_t>(tri[static_cast<std::size_t>((c + 1) % 3)]);
-      if (a < b) cdt.insert_constraint(vh[a], vh[b]);
-      else if (!cdt.is_edge(vh[a], vh[b])) cdt.insert_constraint(vh[a], vh[b]);
+  const long side = std::max<long>(1, static_cast<long>(std::sqrt(static_cast<double>(n))));
+  const double cw = (x1 - x0) / static_cast<double>(side), ch = (y1 - y0) / static_cast<double>(side);
+  const auto cell = [&](double v, double lo, double w) {
+    if (!(w > 0)) return 0L;
+    const double c = std::floor((v - lo) / w);
+    return std::clamp(static_cast<long>(c), 0L, side - 1);
+  };
+  std::vector<std::size_t> start(static_cast<std::size_t>(side * side) + 1, 0), items(n);
+  for (const Point2& p : all.points())
+    ++start[static_cast<std::size_t>(cell(p.y, y0, ch) * side + cell(p.x, x0, cw)) + 1];
+  for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2& p = all.points()[i];
+      items[fill[static_cast<std::size_t>(cell(p.y, y0, ch) * side + cell(p.x, x0, cw))]++] = i;
     }
-  const auto& z = all.z();
-  double worst = 0;
-  Cdt::Face_handle hint;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const P p(all.points()[i].x, all.points()[i].y);
-    Cdt::Locate_type lt;
-    int li;
-    Cdt::Face_handle f = cdt.locate(p, lt, li, hint);
-    if (lt == Cdt::VERTEX) continue;  // a chosen point: on the TIN
-    if ((lt == Cdt::EDGE) && cdt.is_infinite(f)) f = f->neighbor(li);
-    if (cdt.is_infinite(f)) throw InternalError("an input point is outside the chosen points' hull");
-    hint = f;
-    const int a = f->vertex(0)->info(), b = f->vertex(1)->info(), c = f->vertex(2)->info();
-    const Point2 &pa = all.point(a), &pb = all.point(b), &pc = all.point(c);
-    const double ux = pb.x - pa.x, uy = pb.y - pa.y, vx = pc.x - pa.x, vy = pc.y - pa.y,
-                 wx = p.x() - pa.x, wy = p.y() - pa.y;
-    const double det = ux * vy - uy * vx;
-    const double lb = (wx * vy - wy * vx) / det, lc = (ux * wy - uy * wx) / det;
-    const double za = z[static_cast<std::size_t>(a)];
-    const double e = std::fabs(z[i] - (za + lb * (z[static_cast<std::size_t>(b)] - za) +
-                                       lc * (z[static_cast<std::size_t>(c)] - za)));
-    worst = std::max(worst, e);
   }
+  const auto& z = all.z();
+  std::vector<char> seen(n, 0);
+  double worst = 0;
+  for (const auto& tri : t.triangles) {
+    const int a = chosen[static_cast<std::size_t>(tri[0])], b = chosen[static_cast<std::size_t>(tri[1])],
+              c = chosen[static_cast<std::size_t>(tri[2])];
+    const Point2 &pa = all.point(a), &pb = all.point(b), &pc = all.point(c);
+    const long cx0 = cell(std::min({pa.x, pb.x, pc.x}), x0, cw), cx1 = cell(std::max({pa.x, pb.x, pc.x}), x0, cw);
+    const long cy0 = cell(std::min({pa.y, pb.y, pc.y}), y0, ch), cy1 = cell(std::max({pa.y, pb.y, pc.y}), y0, ch);
+    const double ux = pb.x - pa.x, uy = pb.y - pa.y, vx = pc.x - pa.x, vy = pc.y - pa.y;
+    const double det = ux * vy - uy * vx;
+    const double za = z[static_cast<std::size_t>(a)];
+    for (long cy = cy0; cy <= cy1; ++cy)
+      for (long cx = cx0; cx <= cx1; ++cx) {
+        const auto k = static_cast<std::size_t>(cy * side + cx);
+        for (std::size_t j = start[k]; j < start[k + 1]; ++j) {
+          const std::size_t i = items[j];
+          const Point2& p = all.points()[i];
+          if (orientation(pa, pb, p) == Sign::Negative || orientation(pb, pc, p) == Sign::Negative ||
+              orientation(pc, pa, p) == Sign::Negative)
+            continue;
+          seen[i] = 1;
+          const double wx = p.x - pa.x, wy = p.y - pa.y;
+          const double lb = (wx * vy - wy * vx) / det, lc = (ux * wy - uy * wx) / det;
+          const double e = std::fabs(z[i] - (za + lb * (z[static_cast<std::size_t>(b)] - za) +
+                                             lc * (z[static_cast<std::size_t>(c)] - za)));
+          worst = std::max(worst, e);
+        }
+      }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!seen[i]) throw InternalError("an input point lies in no triangle of the returned TIN");
   return worst;
 }
 
