@@ -458,7 +458,9 @@ TEST(TerrainSelection, ErrorOfAnyTinAgainstBruteForce) {
   for (unsigned seed = 30; seed < 45; ++seed) {
     const Domain d = random_terrain(seed, 25);
     SelectionOptions o;
-    o.max_points = 8 + seed % 5;
+    SelectionOptions corners;
+    corners.max_error = 1e300;
+    o.max_points = select_points(d, corners).chosen.size() + 2 + seed % 4;
     const Selection s = select_points(d, o);
     // The brute-force Delaunay TIN of the chosen points, in positions of `chosen`.
     const auto tris = brute_delaunay(d, s.chosen);
