@@ -125,3 +125,28 @@ printf '  %-28s %8s %8s %8s %8s\n' "fewest (min-local-minima)" "$(pits 0)" "$(pi
   "$(pits 3)" "$(pits 5)"
 echo "  (k = 0 is the Delaunay triangulation; a higher order removes artificial pits)"
 echo "  wrote $out/lake-k0.json, $out/lake-k3.json, $out/lake-k3.svg (pits in red)"
+
+# ---- a real DEM: the Jacksboro fault (USGS), chosen points, fewest pits -----------------------
+npz=/usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz
+if [[ -r $npz ]] && command -v gdalwarp >/dev/null && "$hodt" triangulate --help | grep -q -- --max-error; then
+  /usr/bin/python3 "$(dirname "$0")/jacksboro_to_geotiff.py" "$npz" "$out/jacksboro-wgs84.tif"
+  # hodt refuses degrees (circles in degrees are not circles on the ground): UTM zone 17N.
+  gdalwarp -q -overwrite -t_srs EPSG:32617 -r bilinear -dstnodata -9999 \
+    "$out/jacksboro-wgs84.tif" "$out/jacksboro.tif"
+  for k in 0 3; do
+    "$hodt" triangulate "$out/jacksboro.tif" --max-error 10 --k "$k" --measure min-local-minima \
+      -o "$out/jacksboro-k$k.json" 2>/dev/null
+  done
+  "$hodt" triangulate "$out/jacksboro.tif" --max-error 10 --k 3 --measure min-local-minima \
+    -o "$out/jacksboro-k3.gpkg" 2>/dev/null
+  "$hodt" triangulate "$out/jacksboro.tif" --max-error 10 --k 3 --measure min-local-minima \
+    --format svg -o "$out/jacksboro-k3.svg" 2>/dev/null
+  field() { grep -o "\"$1\":[0-9.e+-]*" "$2" | head -1 | cut -d: -f2; }
+  echo "hodt demo: the Jacksboro fault DEM (USGS, 344 x 403 cells, reprojected to UTM 17N)"
+  echo "  --max-error 10 chose $(field chosen "$out/jacksboro-k0.json") of" \
+       "$(field input_points "$out/jacksboro-k0.json") cells (every cell within 10 m of their Delaunay TIN)"
+  printf '  %-28s %8s %8s\n' "local minima (pits)" "k = 0" "k = 3"
+  printf '  %-28s %8s %8s\n' "fewest (min-local-minima)" "$(field value "$out/jacksboro-k0.json")" \
+    "$(field value "$out/jacksboro-k3.json")"
+  echo "  wrote $out/jacksboro-k3.gpkg (layers triangles, vertices), $out/jacksboro-k3.svg"
+fi
