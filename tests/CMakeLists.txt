@@ -32,6 +32,7 @@ if(HODT_WITH_GDAL)
   target_link_libraries(hodt_terrain_tests PRIVATE hodt::hodt GTest::gtest_main GDAL::GDAL
                         nlohmann_json::nlohmann_json)
   target_compile_definitions(hodt_terrain_tests PRIVATE
+    HODT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HODT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     HODT_CLI_PATH="$<TARGET_FILE:hodt_cli>")
   add_dependencies(hodt_terrain_tests hodt_cli)

@@ -7,6 +7,7 @@
 #include <ogr_spatialref.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -476,4 +477,28 @@ TEST(TerrainSelection, ErrorOfAnyTinAgainstBruteForce) {
     const std::vector<double> e = errors(d, tris);
     EXPECT_NEAR(max_vertical_error(d, s.chosen, t), *std::max_element(e.begin(), e.end()), 1e-9);
   }
+}
+
+TEST(TerrainRaster, JacksboroDem) {
+  const std::string npz = "/usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz";
+  if (!fs::exists(npz) || !fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no " << npz;
+  Scratch s;
+  const std::string tif = s.path("j.tif");
+  const std::string cmd = "/usr/bin/python3 " HODT_SOURCE_DIR "/examples/jacksboro_to_geotiff.py " +
+                          npz + " " + tif + " && /usr/bin/python3 -c \"import numpy as np; "
+                          "e=np.load('" + npz + "')['elevation']; print(float(e.min()), "
+                          "float(e.max()), float(e[0,0]), float(e[343,402]))\" > " +
+                          s.path("v.txt");
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  double lo, hi, first, last;
+  std::ifstream(s.path("v.txt")) >> lo >> hi >> first >> last;
+  ReadOptions o;
+  ReadInfo info;
+  const Domain d = read(tif, o, info);
+  ASSERT_EQ(d.size(), 344u * 403u);
+  EXPECT_EQ(d.z().front(), static_cast<float>(first));
+  EXPECT_EQ(d.z().back(), static_cast<float>(last));
+  EXPECT_EQ(*std::min_element(d.z().begin(), d.z().end()), static_cast<float>(lo));
+  EXPECT_EQ(*std::max_element(d.z().begin(), d.z().end()), static_cast<float>(hi));
+  EXPECT_NE(info.crs.find("WGS 84"), std::string::npos);
 }
