@@ -16,6 +16,7 @@
 #include "common.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/error.hpp"
+#include "hodt/gis.hpp"
 #include "hodt/io.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/regions.hpp"
@@ -307,8 +308,9 @@ struct AnalyzeCmd {
     add_k(sub, k);
     sub->add_flag("--regions", regions,
                   "Also list the regions of the fixed edges (boundary, size, components)");
-    sub->add_option("--format", format, "json (default) or svg (the fixed edges, the largest "
-                                        "region shaded)")
+    sub->add_option("--format", format,
+                    "json (default), svg (the fixed edges, the largest region shaded) or gpkg "
+                    "(layers fixed_edges, regions; -o OUT)")
         ->type_name("FORMAT");
     add_threads(sub, threads);
     add_io_options(sub, common);
@@ -347,12 +349,29 @@ struct AnalyzeCmd {
   }
   void run_on_threads() const {
     const KArg karg = parse_k(k);
-    if (format != "json" && format != "svg")
-      throw UsageError("--format: unknown format '" + format + "' (expected json or svg)");
+    if (format != "json" && format != "svg" && format != "gpkg")
+      throw UsageError("--format: unknown format '" + format + "' (expected json, svg or gpkg)");
+    if (format == "gpkg" && (common.output.empty() || common.output == "-" ||
+                             !writes_regular_file(common.output)))
+      throw UsageError("--format gpkg is written to a file: it needs -o OUT (a regular file)");
+    if (format == "gpkg" && !have_gdal())
+      throw UsageError("--format gpkg: this hodt was built without GDAL");
     const Domain domain = load(common);
     const OrderK ok(domain.points(), karg.build_k(domain.size()), threads);
     const int q = std::min(karg.build_k(domain.size()), ok.max_k());
     const FixedEdgePartition partition(ok);
+    if (format == "gpkg") {  // layers fixed_edges and regions
+      std::vector<RegionPolygon> polys;
+      for (const Region& r : partition.regions(q))
+        polys.push_back(
+            {r.boundary, static_cast<long>(r.size), static_cast<long>(r.components.size())});
+      std::vector<OutputFile> files;
+      for (auto& f : write_analysis_layers(format, common.output, domain, ok.fixed_edges(q), polys,
+                                           common.read_info.crs))
+        files.push_back({std::move(f.path), std::move(f.bytes)});
+      write_outputs(files);
+      return;
+    }
     if (format == "svg") {
       std::vector<int> tri_region;
       const auto list = partition.regions(q, &tri_region);

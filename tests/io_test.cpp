@@ -53,7 +53,8 @@ TEST(IoFormat, Names) {
   EXPECT_EQ(hodt::input_format_from_name("txt"), InputFormat::Xyz);
   EXPECT_EQ(hodt::input_format_from_name("csv"), InputFormat::Xyz);
   const InputError e = input_error([] { hodt::input_format_from_name("off"); });
-  EXPECT_EQ(std::string(e.what()), "unknown input format 'off' (valid: poly, node, xyz, txt, csv)");
+  EXPECT_EQ(std::string(e.what()),
+            "unknown input format 'off' (valid: poly, node, xyz, txt, csv, raster, las)");
 }
 
 TEST(IoFormat, Paths) {
@@ -62,7 +63,8 @@ TEST(IoFormat, Paths) {
   EXPECT_EQ(hodt::input_format_of_path("p.csv"), InputFormat::Xyz);
   const InputError e = input_error([] { hodt::input_format_of_path("unknown.ext"); });
   EXPECT_EQ(std::string(e.what()),
-            "unknown.ext: unknown input extension '.ext' (valid: .poly, .node, .xyz, .txt, .csv)");
+            "unknown.ext: unknown input extension '.ext' (valid: .poly, .node, .xyz, .txt, .csv, "
+            ".tif, .tiff, .asc, .img, .vrt, .dem, .las)");
   const InputError f = input_error([] { hodt::input_format_of_path("dir.d/points"); });
   EXPECT_EQ(f.file(), "dir.d/points");
   EXPECT_NE(f.description().find("no file extension"), std::string::npos);

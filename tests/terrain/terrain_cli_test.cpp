@@ -256,3 +256,29 @@ TEST_F(TerrainCli, BadInputs) {
   EXPECT_EQ(run("triangulate " + quote(dem) + " --k 1 --measure min-weight --a_srs EPSG:4326 "
                 "--allow-geographic").status, 0);
 }
+
+TEST_F(TerrainCli, AnalyzeGeoPackage) {
+  const std::string dem = raster();
+  const json j = run_json("analyze " + quote(dem) + " --k 2 --a_srs EPSG:32614 --regions");
+  const std::string o = out_path("a.gpkg");
+  const CliRun r = run("analyze " + quote(dem) + " --k 2 --a_srs EPSG:32614 --format gpkg -o " +
+                       quote(o));
+  ASSERT_EQ(r.status, 0) << r.err;
+  GDALAllRegister();
+  GDALDatasetUniquePtr ds(GDALDataset::Open(o.c_str(), GDAL_OF_VECTOR));
+  ASSERT_TRUE(ds);
+  OGRLayer* e = ds->GetLayerByName("fixed_edges");
+  OGRLayer* g = ds->GetLayerByName("regions");
+  ASSERT_TRUE(e && g);
+  EXPECT_EQ(wkbFlatten(e->GetGeomType()), wkbLineString);
+  EXPECT_EQ(wkbFlatten(g->GetGeomType()), wkbPolygon);
+  EXPECT_EQ(e->GetFeatureCount(), j["fixed_edges"].get<GIntBig>());
+  EXPECT_EQ(g->GetFeatureCount(), j["regions"]["count"].get<GIntBig>());
+  GIntBig total = 0;
+  for (auto& f : *g) total += f->GetFieldAsInteger64("size");
+  GIntBig want = 0;
+  for (const auto& reg : j["regions"]["list"]) want += reg["size"].get<GIntBig>();
+  EXPECT_EQ(total, want);
+  ASSERT_TRUE(e->GetSpatialRef());
+  expect_error(run("analyze " + quote(dem) + " --k 2 --format gpkg"), "hodt: error: ", "no -o");
+}
