@@ -13,7 +13,7 @@ trap 'rm -rf "$work"' EXIT
 echo "== selection, ${n} x ${n} cells, --max-error $e"
 "$build/bench/hodt_bench_terrain" select "$work/dem.tif" "$e"
 echo "== whole run to a GeoPackage vs the chosen points as .xyz to JSON (k = 3, min-weight)"
-/usr/bin/time -f "gpkg %e s wall, %M KB" "$build/hodt" triangulate "$work/dem.tif" --max-error "$e" \
+/usr/bin/time -f "gpkg %e s wall, %U s user, %S s sys, %M KB" "$build/hodt" triangulate "$work/dem.tif" --max-error "$e" \
   --k 3 --measure min-weight -o "$work/tin.gpkg" 2>&1 | grep -v '^hodt: note'
 "$build/hodt" triangulate "$work/dem.tif" --max-error "$e" --k 0 --measure min-weight \
   -o "$work/sel.json"
@@ -21,7 +21,7 @@ echo "== whole run to a GeoPackage vs the chosen points as .xyz to JSON (k = 3, 
 import json,sys
 j=json.load(open('$work/sel.json'))
 open('$work/sel.xyz','w').write(''.join('%r %r %r\n' % tuple(v) for v in j['vertices']))"
-/usr/bin/time -f "xyz->json %e s wall, %M KB" "$build/hodt" triangulate "$work/sel.xyz" --k 3 \
+/usr/bin/time -f "xyz->json %e s wall, %U s user, %S s sys, %M KB" "$build/hodt" triangulate "$work/sel.xyz" --k 3 \
   --measure min-weight -o "$work/tin.json" 2>&1 | grep -v '^hodt: note'
 echo "== LAS, 10^7 points"
 "$build/bench/hodt_bench_terrain" las 10000000 "$work/big.las"

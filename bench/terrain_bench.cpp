@@ -1,10 +1,10 @@
 // The terrain targets of issue 17, each ratio from one process:
 //   hodt_bench_terrain select FILE E    reads FILE (a raster, LAS or point list), times the
 //       greedy selection (--max-error E) and CGAL's Delaunay triangulation of the chosen
-//       points; prints "chosen N select S delaunay D ratio S/D" (wall seconds).
+//       points; prints "chosen N select S delaunay D ratio S/D" (CPU seconds).
 //   hodt_bench_terrain las N OUT.las    writes a LAS 1.4 file of N points (format 6), then
 //       times reading it with hodt's reader (the points, before the Domain's validation).
-#include <chrono>
+#include <ctime>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -19,8 +19,10 @@
 #include "hodt/select.hpp"
 
 namespace {
+// CPU seconds of the process (both timed steps run on one thread): wall time on a loaded
+// machine measures the other processes too.
 double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 template <class T>
 void put(std::string& s, std::size_t at, T v) {

@@ -639,9 +639,12 @@ Domain parse(std::string_view text, InputFormat format, const std::string& name,
     case InputFormat::Node:
       return parse_node(text, name);
     case InputFormat::Xyz:
+      break;
     case InputFormat::Raster:
     case InputFormat::Las:
-      break;
+      throw InputError(std::string(format == InputFormat::Las ? "LAS" : "raster") +
+                           " input is read from a file, not from a stream or standard input",
+                       name, 0);
   }
   return parse_xyz(text, name);
 }
@@ -743,6 +746,15 @@ Domain read_domain(const std::string& path, const std::string& format_name,
   }
   const InputFormat format =
       format_name.empty() ? input_format_of_path(path) : input_format_from_name(format_name);
+  if (format == InputFormat::Raster || format == InputFormat::Las) {
+    // Binary formats, read by the terrain readers (with the read under way's options if any).
+    const ReadOptions defaults;
+    ReadInfo info;
+    Domain d = read_domain(path, format_name, t_options ? *t_options : defaults,
+                           t_info ? *t_info : info);
+    files.assign(1, path);
+    return d;
+  }
   std::string vertex_file;
   Domain d = parse(read_file(path), format, path, &vertex_file);
   if (!vertex_file.empty()) files.push_back(vertex_file);
