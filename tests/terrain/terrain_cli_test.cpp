@@ -245,6 +245,20 @@ TEST_F(TerrainCli, BadInputs) {
     bad("triangulate " + quote(out_path("a.las")) + " --k 1 --measure min-weight -o " + quote(o),
         "signature");
   }
+  bad(t + " --stride 0", "--stride");
+  {  // Every cell nodata: no points.
+    std::ofstream f(out_path("empty.asc"));
+    f << "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\nNODATA_value -1\n-1 -1\n-1 -1\n";
+    f.close();
+    bad("triangulate " + quote(out_path("empty.asc")) + " --k 1 --measure min-weight -o " + quote(o),
+        "no points");
+  }
+  {  // The window and the stride through the command line: 3 x 2 cells of the 9 x 7.
+    const json w = run_json("triangulate " + quote(dem) +
+                            " --k 0 --measure min-weight --srcwin 0 0 5 3 --stride 2");
+    EXPECT_EQ(w["vertices"].size(), 6u);
+    EXPECT_EQ(w["vertices"][1][0].get<double>(), 500025.0);
+  }
   {  // An STL header cannot hold an origin of 17-digit coordinates.
     std::ofstream f(out_path("far.xyz"));
     f << "1.2345678901234567e300 0 0\n-1.2345678901234567e300 1 1\n0 1.2345678901234567e300 2\n";
