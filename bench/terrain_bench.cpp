@@ -14,6 +14,7 @@
 #include <string>
 
 #include "../src/io/terrain_internal.hpp"
+#include "bench_util.hpp"
 #include "hodt/delaunay.hpp"
 #include "hodt/io.hpp"
 #include "hodt/select.hpp"

@@ -1,10 +1,7 @@
 // Fuzz harness: hodt's LAS reader on bytes in memory, with each class and returns filter. An
 // InputError is the right answer to a bad file and must name it; anything else (another
 // exception, a crash, a sanitizer report, a point that is not finite) is a finding.
-// Standalone build (until the tests/fuzz layout of issue 20 lands):
-//   clang++ -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -Iinclude \
-//     tests/fuzz/read_las.cpp src/io/las.cpp src/error.cpp -o fuzz_read_las
-//   ./fuzz_read_las -max_total_time=60
+// Built and run by make fuzz (tests/fuzz/harnesses).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>

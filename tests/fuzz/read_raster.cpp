@@ -2,11 +2,7 @@
 // window and stride options taken from the input's first bytes (the rest is the file: GDAL's
 // drivers guess the format, AAIGrid and GTiff seeds). An InputError is the right answer to a
 // bad raster or bad options and must name the input; points and heights must be finite.
-// Standalone build (until the tests/fuzz layout of issue 20 lands):
-//   clang++ -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -Iinclude \
-//     -I/usr/include/gdal -DHODT_WITH_GDAL=1 tests/fuzz/read_raster.cpp src/io/raster.cpp \
-//     src/error.cpp -lgdal -o fuzz_read_raster
-//   ./fuzz_read_raster -max_total_time=60
+// Built and run by make fuzz (tests/fuzz/harnesses).
 #include <cpl_vsi.h>
 
 #include <cmath>
