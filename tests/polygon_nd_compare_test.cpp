@@ -104,7 +104,7 @@ TEST(PolygonNdReferenceTest, ConvexQuadrilateralWithHeights) {
   for (const auto& [name, want] : std::vector<std::pair<std::string, double>>{
            {"min-local-minima", 0}, {"max-convex-edges", 1}, {"min-max-degree", 3},
            {"min-max-area-ratio", 1}}) {
-    const auto v = ref::ref_all_values(b, [&](const RefTriangulation& t) {
+    const auto v = ref::ref_all_values(b, [&, name = name](const RefTriangulation& t) {
       return ref::ref_nd_value(name, p, z, t);
     });
     const RefOptimum o = ref::ref_optimum(b, v, ref::ref_nd_maximise(name), 0);
