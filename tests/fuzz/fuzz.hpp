@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -98,6 +99,20 @@ inline void check_domain(const Domain& d) {
   check(std::adjacent_find(b.begin(), b.end()) == b.end(), "a boundary vertex twice");
   for (const auto& [a, c] : d.segments())
     check(a >= 0 && a < n && c >= 0 && c < n && a != c, "a bad segment");
+}
+
+/// A directory of the harness's own for the files it reads from disk, removed at exit.
+inline const std::string& scratch_dir() {
+  static const std::string* dir = [] {  // never destroyed: the exit handler reads it
+    char tmpl[] = "/tmp/hodt-fuzz-XXXXXX";
+    if (!mkdtemp(tmpl)) finding("mkdtemp failed");
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(scratch_dir(), ec);
+    });
+    return new std::string(tmpl);
+  }();
+  return *dir;
 }
 
 inline std::string_view bytes(const std::uint8_t* data, std::size_t size) {

@@ -24,9 +24,7 @@ const hodt::Domain& polygon() {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  char tmpl[] = "/tmp/hodt-fuzz-XXXXXX";
-  if (!mkdtemp(tmpl)) hodt::fuzz::finding("mkdtemp failed");
-  path = std::string(tmpl) + "/diagonals.txt";
+  path = hodt::fuzz::scratch_dir() + "/diagonals.txt";
   return 0;
 }
 

@@ -21,9 +21,7 @@ void write(const std::string& path, std::string_view text) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  char tmpl[] = "/tmp/hodt-fuzz-XXXXXX";
-  if (!mkdtemp(tmpl)) hodt::fuzz::finding("mkdtemp failed");
-  dir = tmpl;
+  dir = hodt::fuzz::scratch_dir();
   return 0;
 }
 
