@@ -91,6 +91,7 @@ add_library(hodt
   src/triangulate.cpp
   src/io/triangulation_file.cpp
   src/io/triangulation_writers.cpp
+  src/detail/cdt_faces.cpp
   src/solve/chord_graph.cpp
   src/solve/polygon_dp.cpp
   src/solve/polygon_order_k.cpp

@@ -15,10 +15,6 @@
 
 #include "hodt/domain.hpp"
 
-#include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_face_base_with_info_2.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
@@ -29,6 +25,8 @@
 #include <set>
 #include <string>
 
+#include "detail/cdt_faces.hpp"
+#include "detail/orientation.hpp"
 #include "hodt/error.hpp"
 
 namespace hodt {
@@ -42,10 +40,8 @@ bool lex_less(const Point2& a, const Point2& b) {
   return a.x < b.x || (a.x == b.x && a.y < b.y);
 }
 
-/// Sign of the exact orientation(a, b, c) as -1, 0, 1.
-int orient(const Point2& a, const Point2& b, const Point2& c) {
-  return static_cast<int>(orientation(a, b, c));
-}
+using detail::flip;
+using detail::orient;
 
 // ---------------------------------------------------------------------------------------------
 // Messages
@@ -137,7 +133,7 @@ std::vector<int> validate_points(const std::vector<Point2>& pts, const std::vect
   const Point2& b = pts[1];
   bool collinear = true;
   for (int i = 2; i < n && collinear; ++i)
-    if (orient(a, b, pts[static_cast<std::size_t>(i)]) != 0) collinear = false;
+    if (orient(a, b, pts[static_cast<std::size_t>(i)]) != Sign::Zero) collinear = false;
   if (collinear) whole_error(src, "all " + std::to_string(n) + " points are collinear");
   return order;
 }
@@ -185,18 +181,19 @@ Hit conflict(const Active& s, const Active& t) {
   else if (s.ri == t.ri)
     shared = s.ri, ps = s.r, u = s.li, pu = s.l, w = t.li, pw = t.l;
   if (shared >= 0) {
-    if (orient(ps, pu, pw) != 0) return {};
+    if (orient(ps, pu, pw) != Sign::Zero) return {};
     if (on_segment(ps, pw, pu)) return {Hit::OnSegment, u, t.id};
     if (on_segment(ps, pu, pw)) return {Hit::OnSegment, w, s.id};
     return {};
   }
-  const int o1 = orient(s.l, s.r, t.l), o2 = orient(s.l, s.r, t.r);
-  const int o3 = orient(t.l, t.r, s.l), o4 = orient(t.l, t.r, s.r);
-  if (o1 == 0 && on_segment(s.l, s.r, t.l)) return {Hit::OnSegment, t.li, s.id};
-  if (o2 == 0 && on_segment(s.l, s.r, t.r)) return {Hit::OnSegment, t.ri, s.id};
-  if (o3 == 0 && on_segment(t.l, t.r, s.l)) return {Hit::OnSegment, s.li, t.id};
-  if (o4 == 0 && on_segment(t.l, t.r, s.r)) return {Hit::OnSegment, s.ri, t.id};
-  if (o1 * o2 < 0 && o3 * o4 < 0) return {Hit::Cross, s.id, t.id};
+  const Sign o1 = orient(s.l, s.r, t.l), o2 = orient(s.l, s.r, t.r);
+  const Sign o3 = orient(t.l, t.r, s.l), o4 = orient(t.l, t.r, s.r);
+  if (o1 == Sign::Zero && on_segment(s.l, s.r, t.l)) return {Hit::OnSegment, t.li, s.id};
+  if (o2 == Sign::Zero && on_segment(s.l, s.r, t.r)) return {Hit::OnSegment, t.ri, s.id};
+  if (o3 == Sign::Zero && on_segment(t.l, t.r, s.l)) return {Hit::OnSegment, s.li, t.id};
+  if (o4 == Sign::Zero && on_segment(t.l, t.r, s.r)) return {Hit::OnSegment, s.ri, t.id};
+  if (o1 != Sign::Zero && o2 == flip(o1) && o3 != Sign::Zero && o4 == flip(o3))
+    return {Hit::Cross, s.id, t.id};
   return {};
 }
 
@@ -206,21 +203,25 @@ struct StatusLess {
 
   bool operator()(const Active& a, const Active& b) const {
     if (a.id == b.id) return false;
-    int o;
+    Sign o;
     if (a.li == b.li) {
       o = orient(b.l, b.r, a.r);
     } else if (b.li < a.li) {  // a starts later: compare its left end against b
       o = orient(b.l, b.r, a.l);
     } else {
-      o = -orient(a.l, a.r, b.l);
+      o = flip(orient(a.l, a.r, b.l));
     }
-    if (o == 0) throw Collision{a, b};
-    return o < 0;
+    if (o == Sign::Zero) throw Collision{a, b};
+    return o == Sign::Negative;
   }
   /// Segment a is below point q.
-  bool operator()(const Active& a, const PointKey& q) const { return orient(a.l, a.r, q.p) > 0; }
+  bool operator()(const Active& a, const PointKey& q) const {
+    return orient(a.l, a.r, q.p) == Sign::Positive;
+  }
   /// Point q is below segment a.
-  bool operator()(const PointKey& q, const Active& a) const { return orient(a.l, a.r, q.p) < 0; }
+  bool operator()(const PointKey& q, const Active& a) const {
+    return orient(a.l, a.r, q.p) == Sign::Negative;
+  }
 };
 
 /// A segment between two point ids, given to the sweep (either orientation).
@@ -317,7 +318,7 @@ Hit sweep(const std::vector<Point2>& P, const std::vector<Seg>& S, const std::ve
     Status::iterator pos = after;
     if (q || !removed) {
       pos = status.lower_bound(PointKey{R[p]});
-      if (detect && pos != status.end() && orient(pos->l, pos->r, R[p]) == 0)
+      if (detect && pos != status.end() && orient(pos->l, pos->r, R[p]) == Sign::Zero)
         return {Hit::OnSegment, order[p], pos->id};
       if (q)
         (*below)[static_cast<std::size_t>(order[p])] =
@@ -605,11 +606,11 @@ Pslg validate_pslg(const std::vector<Point2>& pts, const std::vector<int>& order
   }
   // At the lowest point (a convex corner) the turn gives the orientation; it is never straight
   // because no vertex lies on another's segment.
-  const int turn =
+  const Sign turn =
       orient(pts[static_cast<std::size_t>(cycle.back())], pts[static_cast<std::size_t>(lowest)],
              pts[static_cast<std::size_t>(cycle[1])]);
-  HODT_ASSERT(turn != 0);
-  if (turn < 0) std::reverse(cycle.begin() + 1, cycle.end());
+  HODT_ASSERT(turn != Sign::Zero);
+  if (turn == Sign::Negative) std::reverse(cycle.begin() + 1, cycle.end());
   std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
 
   Pslg out;
@@ -684,12 +685,8 @@ void remove_holes(const std::vector<Point2>& pts, const std::vector<int>& bounda
                   const std::vector<std::pair<int, int>>& interior,
                   const std::vector<Point2>& holes, const SourceInfo& src,
                   std::vector<int>& boundary_hole, std::vector<std::array<int, 2>>& segment_hole) {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
-  using Fbc = CGAL::Constrained_triangulation_face_base_2<K>;
-  using Fb = CGAL::Triangulation_face_base_with_info_2<int, K, Fbc>;
-  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-  using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+  using K = detail::cdt::K;
+  using CDT = detail::cdt::CDT;
   constexpr int kUnset = -3, kOutside = -2, kKept = -1;  // else: removed by that hole
   const std::size_t n = pts.size();
   CDT cdt;
@@ -707,18 +704,7 @@ void remove_holes(const std::vector<Point2>& pts, const std::vector<int>& bounda
   for (const auto& [a, b] : interior) cdt.insert_constraint(at_vertex(a), at_vertex(b));
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = kUnset;
   const auto flood = [&](CDT::Face_handle start, int label) {
-    std::vector<CDT::Face_handle> stack{start};
-    start->info() = label;
-    while (!stack.empty()) {
-      const CDT::Face_handle f = stack.back();
-      stack.pop_back();
-      for (int i = 0; i < 3; ++i) {
-        const CDT::Face_handle g = f->neighbor(i);
-        if (f->is_constrained(i) || g->info() != kUnset) continue;
-        g->info() = label;
-        stack.push_back(g);
-      }
-    }
+    detail::cdt::flood_faces(start, label, kUnset);
   };
   flood(cdt.infinite_face(), kOutside);
   for (std::size_t h = 0; h < holes.size(); ++h) {

@@ -30,7 +30,7 @@ double twice_signed_area(const Point2& a, const Point2& b, const Point2& c, int 
   const double s = std::ldexp(1.0, e);
   const double l = ((b.x - a.x) * s) * ((c.y - a.y) * s), r = ((b.y - a.y) * s) * ((c.x - a.x) * s);
   const double det = l - r, sum = std::abs(l) + std::abs(r);
-  // |det - exact| <= 4 eps sum without underflow or overflow (as in orient_filter.hpp); kept
+  // |det - exact| <= 4 eps sum without underflow or overflow (as in src/detail/orientation.hpp); kept
   // when that is at most 2^-40 |det|, i.e. when 2^-40 |det| >= 2^-51 sum.
   if (sum >= 0x1p-960 && sum <= 0x1p960 && std::abs(det) * 0x1p-40 >= 0x1p-51 * sum) return det;
   // Exactly, from the input doubles (each converts exactly to a rational).

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "../src/solve/domain_regions.hpp"
-#include "../src/solve/orient_filter.hpp"
+#include "../src/detail/orientation.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/generate.hpp"
 #include "hodt/measure.hpp"
@@ -115,7 +115,7 @@ TEST(RegionSpeedPaths, OrientationFilterIsExact) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   const auto check = [](const Point2& a, const Point2& b, const Point2& c) {
-    ASSERT_EQ(hodt::detail::orientation_filtered(a, b, c), hodt::orientation(a, b, c))
+    ASSERT_EQ(hodt::detail::orient(a, b, c), hodt::orientation(a, b, c))
         << a.x << "," << a.y << " " << b.x << "," << b.y << " " << c.x << "," << c.y;
   };
   for (int i = 0; i < 200000; ++i) check({u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)});

@@ -22,10 +22,6 @@
 // expanded, and kept on a stack until it is finished.
 #include "chord_graph.hpp"
 
-#include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_face_base_with_info_2.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -33,17 +29,14 @@
 #include <vector>
 
 #include "hodt/error.hpp"
-#include "orient_filter.hpp"
+#include "../detail/cdt_faces.hpp"
+#include "../detail/orientation.hpp"
 
 namespace hodt::detail {
 
 namespace {
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
-using Fbc = CGAL::Constrained_triangulation_face_base_2<K>;
-using Fb = CGAL::Triangulation_face_base_with_info_2<char, K, Fbc>;  // 1: kept (inside)
-using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+using K = cdt::K;
+using CDT = cdt::CDT;  // face label 1: kept (inside)
 
 /// p on the closed segment [a, b], for p collinear with a and b (exact: comparisons only).
 bool between_collinear(const Point2& a, const Point2& b, const Point2& p) {
@@ -140,19 +133,7 @@ struct DiagonalOracle::Impl {
     insert(cdt, all, cons);
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = 1;
     // Outside: reachable from the infinite face without crossing a polygon edge.
-    std::vector<CDT::Face_handle> stack{cdt.infinite_face()};
-    cdt.infinite_face()->info() = 0;
-    while (!stack.empty()) {
-      const CDT::Face_handle f = stack.back();
-      stack.pop_back();
-      for (int i = 0; i < 3; ++i) {
-        if (f->is_constrained(i)) continue;
-        const CDT::Face_handle g = f->neighbor(i);
-        if (g->info() == 0) continue;
-        g->info() = 0;
-        stack.push_back(g);
-      }
-    }
+    cdt::flood_faces(cdt.infinite_face(), 0, 1);
     flatten(cdt);
   }
 
@@ -283,7 +264,7 @@ struct DiagonalOracle::Impl {
     Sign o_first = Sign::Zero, o_prev = Sign::Zero;
     for (int j = b; j < e; ++j) {
       const int w = rank_at(j);
-      const Sign o = orientation_filtered(pu, P_[w], pv);
+      const Sign o = orient(pu, P_[w], pv);
       if (o == Sign::Zero && between_collinear(pu, pv, P_[w])) return false;
       if (j == b) {
         o_first = o;
@@ -311,7 +292,7 @@ struct DiagonalOracle::Impl {
       const int hn = next_slot(l, h);
       const int c = rank_at(hn);
       if (c == v) return true;
-      const Sign o = orientation_filtered(pu, pv, P_[c]);
+      const Sign o = orient(pu, pv, P_[c]);
       if (o == Sign::Zero) return false;  // a vertex on the segment before v
       if (o == Sign::Positive) {
         l = c;  // next edge (r, c): half-edge c -> r
@@ -380,6 +361,19 @@ bool stores_only_diagonals(const OrderK& ok) {
 ChordGraph build_chord_graph(const Domain& polygon, const OrderK& ok, int k,
                              const DiagonalOracle& oracle, const ChordFilter& allowed) {
   return build_chord_graph(polygon, ok, k, &oracle, allowed);
+}
+
+ChordGraph polygon_chord_graph(const Domain& polygon, const OrderK& ok, int k) {
+  // An OrderK of the polygon's own pairs needs no diagonal test.
+  if (stores_only_diagonals(ok))
+    return build_chord_graph(polygon, ok, k, static_cast<const DiagonalOracle*>(nullptr));
+  // The OrderK's Delaunay triangulation usually has every polygon edge: no CDT to build.
+  if (ok.points() == polygon.points()) {
+    const DiagonalOracle oracle(polygon.points(), polygon.boundary(), ok.delaunay());
+    return build_chord_graph(polygon, ok, k, oracle);
+  }
+  const DiagonalOracle oracle(polygon.points(), polygon.boundary());
+  return build_chord_graph(polygon, ok, k, oracle);
 }
 
 ChordGraph build_chord_graph(const Domain& polygon, const OrderK& ok, int k,

@@ -96,6 +96,10 @@ ChordGraph build_chord_graph(const Domain& polygon, const OrderK& ok, int k,
 /// (polygon_order_k) is built and used instead.
 ChordGraph build_chord_graph(const Domain& polygon, const OrderK& ok, int k,
                              const DiagonalOracle* oracle, const ChordFilter& allowed = nullptr);
+/// The chord graph of `polygon` for order k over `ok` with the cheapest diagonal test: none on
+/// an OrderK of the polygon's own pairs (stores_only_diagonals), ok.delaunay() when ok is built
+/// on the polygon's points, else a constrained Delaunay triangulation.
+ChordGraph polygon_chord_graph(const Domain& polygon, const OrderK& ok, int k);
 /// True when `ok` was built for a polygon's own pairs only (OrderK::for_polygon, where that
 /// exists): every stored edge is the root edge or a diagonal of that polygon, and the polygon
 /// solvers must be given that same polygon.

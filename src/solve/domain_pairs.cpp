@@ -33,16 +33,6 @@ namespace {
 std::uint64_t directed_key(int a, int b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
-double pair_identity(Combine c) {
-  return c == Combine::Sum ? 0.0
-         : c == Combine::Max ? -std::numeric_limits<double>::infinity()
-                             : std::numeric_limits<double>::infinity();
-}
-double pair_combine(Combine c, double a, double b) {
-  return c == Combine::Sum ? a + b : c == Combine::Max ? std::max(a, b) : std::min(a, b);
-}
-bool pair_better(Sense s, double a, double b) { return s == Sense::Minimize ? a < b : a > b; }
-
 /// At most so many choices of triangles on the edges with both sides on one walk are solved
 /// one by one (solve_walk_pairs).
 constexpr std::size_t kMaxTwinChoices = 16;
@@ -93,7 +83,7 @@ class PairWalks final : public WalkSolver {
     if (use_ == Use::Collect) {
       best.found = true;
       best.side_apex.insert(best.side_apex.end(), o.side_apex.begin(), o.side_apex.end());
-    } else if (!best.found || pair_better(m_.sense, o.value, best.value)) {
+    } else if (!best.found || better(m_.sense, o.value, best.value)) {
       best = std::move(o);
     }
   }
@@ -126,7 +116,7 @@ RegionOut PairWalks::solve(const std::vector<int>& walk, int region) const {
   }
   const PairMeasure& m = m_;
   const bool once = m.combine == Combine::Sum;  // a term on one side of its edge only
-  const double id = pair_identity(m.combine);
+  const double id = identity(m.combine);
   // Per walk side: the third corners across it that its term takes the best over (none: no
   // term), and the terms computed so far by apex.
   std::vector<std::vector<int>> across(L);
@@ -229,7 +219,7 @@ RegionOut PairWalks::solve(const std::vector<int>& walk, int region) const {
     for (std::size_t i = 0; i < across[P].size(); ++i) {
       const double v = m.cost(QuadView{&cx.pts, &cx.z, a, b, apex, across[P][i]}) +
                        (lam_across[P] ? (*lam_across[P])[i] : 0.0);
-      if (i == 0 || pair_better(m.sense, v, best)) best = v;
+      if (i == 0 || better(m.sense, v, best)) best = v;
     }
     memo[P].emplace_back(apex, best);
     return best;
@@ -250,7 +240,7 @@ RegionOut PairWalks::solve(const std::vector<int>& walk, int region) const {
       }
       if (!possible) break;
       WalkPairResult x = pairs_on_walk(cx.pts, cx.z, walk, g, m, &side);
-      if (x.found && x.value != penalty && (!w.found || pair_better(m.sense, x.value, w.value)))
+      if (x.found && x.value != penalty && (!w.found || better(m.sense, x.value, w.value)))
         w = std::move(x);
       std::size_t i = 0;
       while (i < twins.size() && ++pick[i] == twins[i].ys.size()) pick[i++] = 0;
@@ -291,8 +281,8 @@ bool solve_regions_pairs(const Domain& domain, const Context& cx, const PairMeas
   std::vector<RegionOut> cur = solve_regions(relax, in, options);
   Triangulation t;
   if (!join_regions(cur, t, options)) return false;
-  double bound = pair_identity(m.combine);
-  for (const RegionOut& o : cur) bound = pair_combine(m.combine, bound, o.value);
+  double bound = identity(m.combine);
+  for (const RegionOut& o : cur) bound = combine(m.combine, bound, o.value);
   std::vector<RegionOut> relaxed;  // kept for the Lagrangian bound of a Sum
   if (m.combine == Combine::Sum) relaxed = cur;
 
@@ -323,7 +313,7 @@ bool solve_regions_pairs(const Domain& domain, const Context& cx, const PairMeas
         dir.emplace_back(directed_key(tr[static_cast<std::size_t>(e)], tr[static_cast<std::size_t>((e + 1) % 3)]),
                          tr[static_cast<std::size_t>((e + 2) % 3)]);
     std::sort(dir.begin(), dir.end());
-    double v = pair_identity(m.combine);
+    double v = identity(m.combine);
     for (const auto& [key, c] : dir) {
       const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
       const std::uint64_t rev = directed_key(b, a);
@@ -337,7 +327,7 @@ bool solve_regions_pairs(const Domain& domain, const Context& cx, const PairMeas
       } else {
         continue;  // the domain's boundary
       }
-      v = pair_combine(m.combine, v, m.cost(QuadView{&cx.pts, &cx.z, a, b, c, d}));
+      v = combine(m.combine, v, m.cost(QuadView{&cx.pts, &cx.z, a, b, c, d}));
     }
     return v;
   };
@@ -365,7 +355,7 @@ bool solve_regions_pairs(const Domain& domain, const Context& cx, const PairMeas
     RegionOut o = solve_region(with_current, in[i]);
     if (!o.found) return false;
     const double v = local(i, o.triangles);
-    if (!pair_better(m.sense, v, value[i])) return false;
+    if (!better(m.sense, v, value[i])) return false;
     place(cur[i].triangles, static_cast<int>(i), false);
     place(o.triangles, static_cast<int>(i), true);
     cur[i] = std::move(o);
@@ -375,8 +365,8 @@ bool solve_regions_pairs(const Domain& domain, const Context& cx, const PairMeas
   if (m.combine != Combine::Sum) {
     // Only the regions at the extreme value matter: those re-solved while that improves.
     for (int round = 0; round < 16; ++round) {
-      double worst = pair_identity(m.combine);
-      for (const double v : value) worst = pair_combine(m.combine, worst, v);
+      double worst = identity(m.combine);
+      for (const double v : value) worst = combine(m.combine, worst, v);
       bool improved = false;
       for (std::size_t i = 0; i < R; ++i) {
         if (value[i] != worst || !improve(i)) continue;
@@ -449,7 +439,7 @@ bool solve_regions_pairs(const Domain& domain, const Context& cx, const PairMeas
         double best = 0;
         for (std::size_t i = 0; i < Y.size(); ++i) {
           const double v = m.cost(QuadView{&cx.pts, &cx.z, a, b, xa->second.first, Y[i]}) + lam[i];
-          if (i == 0 || pair_better(m.sense, v, best)) best = v, ia = i;
+          if (i == 0 || better(m.sense, v, best)) best = v, ia = i;
         }
         const auto ib = std::lower_bound(Y.begin(), Y.end(), yb->second.first);
         if (ib == Y.end() || *ib != yb->second.first || static_cast<std::size_t>(ib - Y.begin()) == ia) continue;
@@ -476,10 +466,10 @@ bool solve_regions_pairs(const Domain& domain, const Context& cx, const PairMeas
         break;
       for (std::size_t x = 0; x < todo.size(); ++x)
         rel[static_cast<std::size_t>(todo[x].id)] = std::move(again[x]);
-      double b2 = pair_identity(m.combine);
-      for (const RegionOut& o : rel) b2 = pair_combine(m.combine, b2, o.value);
+      double b2 = identity(m.combine);
+      for (const RegionOut& o : rel) b2 = combine(m.combine, b2, o.value);
       at_lambda = b2;
-      if (pair_better(m.sense, bound, b2)) bound = b2;  // the tighter of the two
+      if (better(m.sense, bound, b2)) bound = b2;  // the tighter of the two
     }
     // The built-in max-convex-edges counts: its optimum is an integer (and the sums above are
     // exact: 0/1 costs, multipliers on the grid).

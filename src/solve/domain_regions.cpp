@@ -26,10 +26,6 @@
 // every input point (the OrderK's), triangle sides on the convex hull are the domain boundary.
 #include "domain_regions.hpp"
 
-#include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_face_base_with_info_2.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -38,6 +34,7 @@
 #include <mutex>
 #include <numeric>
 
+#include "../detail/cdt_faces.hpp"
 #include "connections.hpp"
 #include "hodt/error.hpp"
 
@@ -58,12 +55,8 @@ int highest(const std::vector<Point2>& pts, const RegionComponent& c) {
 /// Delaunay triangulation of all points labels its triangles by face (a flood across the
 /// unconstrained edges); `domain_boundary` gets the edges with the domain on one side only.
 std::vector<Region> constraint_faces(const Domain& d, std::vector<Edge>& domain_boundary) {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
-  using Fbc = CGAL::Constrained_triangulation_face_base_2<K>;
-  using Fb = CGAL::Triangulation_face_base_with_info_2<int, K, Fbc>;  // face label, -1 outside
-  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-  using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+  using K = cdt::K;
+  using CDT = cdt::CDT;  // face label, -1 outside
   const auto& pts = d.points();
   CDT cdt;
   std::vector<std::pair<K::Point_2, int>> input;
@@ -81,21 +74,7 @@ std::vector<Region> constraint_faces(const Domain& d, std::vector<Edge>& domain_
   HODT_ASSERT(cdt.number_of_vertices() == pts.size());
   // Label faces: flood fills across unconstrained edges; the outside first (label -1).
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -2;
-  const auto flood = [&](CDT::Face_handle start, int label) {
-    std::vector<CDT::Face_handle> stack{start};
-    start->info() = label;
-    while (!stack.empty()) {
-      const CDT::Face_handle f = stack.back();
-      stack.pop_back();
-      for (int i = 0; i < 3; ++i) {
-        if (f->is_constrained(i)) continue;
-        const CDT::Face_handle g = f->neighbor(i);
-        if (g->info() != -2) continue;
-        g->info() = label;
-        stack.push_back(g);
-      }
-    }
-  };
+  const auto flood = [&](CDT::Face_handle start, int label) { cdt::flood_faces(start, label, -2); };
   flood(cdt.infinite_face(), -1);
   for (const Point2& h : d.holes()) {
     const CDT::Face_handle f = cdt.locate(K::Point_2(h.x, h.y));
@@ -190,7 +169,7 @@ void fill_neighbours(Context& cx, std::vector<int> need, bool useful_only,
   constexpr std::size_t kBlock = std::size_t{1} << 16;
   const std::size_t blocks = (cx.ok.edge_count() + kBlock - 1) / kBlock;
   std::vector<std::vector<std::array<int, 2>>> found(blocks);  // (slot, neighbour)
-  with_threads(options, [&] {
+  with_threads(options.threads, [&] {
     tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t blk) {
       const std::size_t last = std::min(cx.ok.edge_count(), (blk + 1) * kBlock);
       for (std::size_t e = blk * kBlock; e < last; ++e) {
@@ -279,7 +258,7 @@ bool prepare_regions(const Domain& domain, Context& cx, std::vector<Region>& reg
     const std::vector<int>& hull = cx.ok.delaunay().hull;
     for (std::size_t i = 0; i < hull.size(); ++i)
       cx.domain_boundary.push_back(sorted_edge(hull[i], hull[(i + 1) % hull.size()]));
-    with_threads(options, [&] { regions = FixedEdgePartition(cx.ok).regions(cx.k); });
+    with_threads(options.threads, [&] { regions = FixedEdgePartition(cx.ok).regions(cx.k); });
   } else {
     regions = constraint_faces(domain, cx.domain_boundary);
   }
@@ -337,7 +316,7 @@ std::vector<RegionOut> solve_regions(const WalkSolver& solver, const std::vector
       }
     });
   };
-  with_threads(options, work);
+  with_threads(options.threads, work);
   return out;
 }
 
@@ -353,7 +332,7 @@ bool join_regions(const std::vector<RegionOut>& out, Triangulation& t,
   }
   t.triangles.resize(tri_at.back());
   t.orders.resize(order_at.back());
-  with_threads(options, [&] {
+  with_threads(options.threads, [&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 1 << 10), [&](const auto& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
         std::copy(out[i].triangles.begin(), out[i].triangles.end(),
@@ -381,7 +360,7 @@ double joined_value(const Context& cx, const Measure& m, const Domain& domain,
   const std::size_t T = t.triangles.size();
   std::vector<double> cost(std::min<std::size_t>(T, std::size_t{1} << 16));
   double value = 0;
-  with_threads(options, [&] {
+  with_threads(options.threads, [&] {
     for (std::size_t b = 0; b < T; b += cost.size()) {
       const std::size_t count = std::min(cost.size(), T - b);
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1 << 10), [&](const auto& r) {

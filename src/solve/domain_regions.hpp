@@ -5,9 +5,6 @@
 // the best over the combinations of connections of the walks it becomes (solve_region), and
 // the regions' triangulations are joined. What "solved" means is the measure family's: a
 // WalkSolver solves one walk and merges the results of two combinations.
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -22,6 +19,7 @@
 #include "hodt/regions.hpp"
 #include "hodt/solve_domain.hpp"
 #include "hodt/triangulation.hpp"
+#include "../detail/threads.hpp"
 #include "region_walk.hpp"
 
 namespace hodt::detail {
@@ -117,21 +115,6 @@ class DecomposableWalks final : public WalkSolver {
  private:
   bool force_walk_graph_;
 };
-
-/// Runs f on options.threads threads (0: in the caller's arena, all cores by default; more than
-/// the process may use would only make oneTBB warn).
-template <class F>
-void with_threads(const DomainSolveOptions& options, F&& f) {
-  if (options.threads > 0) {
-    const std::size_t limit =
-        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
-    tbb::task_arena arena(
-        static_cast<int>(std::min<std::size_t>(options.threads, std::max<std::size_t>(limit, 1))));
-    arena.execute(f);
-  } else {
-    f();
-  }
-}
 
 /// The regions of a domain that is not a simple polygon, with the context's domain boundary
 /// and component neighbours filled in; false (and `res` says why) when a region has more

@@ -4,12 +4,13 @@
 //
 // Independent of OrderK and of the CDT walk of polygon_dp.cpp: every pair of vertices is tested
 // for being a diagonal by the textbook O(n) test (cone at both ends, no boundary edge touched),
-// with exact predicates only. O(n^3) time, O(n^2) memory. Orders of the triangles are counted
+// with exact predicates only (src/detail/segments.hpp). O(n^3) time, O(n^2) memory. Orders of the triangles are counted
 // point by point (O(n) each) only when the measure reads them.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
 
+#include "../detail/segments.hpp"
 #include "hodt/error.hpp"
 #include "hodt/solve.hpp"
 
@@ -17,31 +18,13 @@ namespace hodt {
 
 namespace {
 
-bool closed_segments_meet(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  if (std::max(a.x, b.x) < std::min(c.x, d.x) || std::max(c.x, d.x) < std::min(a.x, b.x) ||
-      std::max(a.y, b.y) < std::min(c.y, d.y) || std::max(c.y, d.y) < std::min(a.y, b.y))
-    return false;
-  const Sign o1 = orientation(a, b, c), o2 = orientation(a, b, d);
-  if (o1 == o2 && o1 != Sign::Zero) return false;
-  const Sign o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-  if (o3 == o4 && o3 != Sign::Zero) return false;
-  if (o1 != Sign::Zero && o2 != Sign::Zero && o3 != Sign::Zero && o4 != Sign::Zero)
-    return true;  // proper crossing
-  return (o1 == Sign::Zero && on_segment(a, b, c)) || (o2 == Sign::Zero && on_segment(a, b, d)) ||
-         (o3 == Sign::Zero && on_segment(c, d, a)) || (o4 == Sign::Zero && on_segment(c, d, b));
-}
-
 /// The direction from P[s] to x lies strictly inside the polygon's interior angle at s
 /// (counter-clockwise polygon).
 bool in_cone(const std::vector<Point2>& P, int s, const Point2& x) {
   const int n = static_cast<int>(P.size());
   const Point2& prev = P[static_cast<std::size_t>((s + n - 1) % n)];
-  const Point2& cur = P[static_cast<std::size_t>(s)];
   const Point2& next = P[static_cast<std::size_t>((s + 1) % n)];
-  const bool left_of_out = orientation(cur, next, x) == Sign::Positive;
-  const bool left_of_in = orientation(prev, cur, x) == Sign::Positive;
-  if (orientation(prev, cur, next) != Sign::Negative) return left_of_out && left_of_in;
-  return left_of_out || left_of_in;  // reflex corner
+  return detail::inside_angle(P[static_cast<std::size_t>(s)], prev, next, false, x);
 }
 
 /// P[s] P[t] (positions along the counter-clockwise boundary, not adjacent) is a diagonal.
@@ -58,7 +41,7 @@ bool is_diagonal(const std::vector<Point2>& P, int s, int t) {
       if (orientation(a, b, o) == Sign::Zero && on_segment(a, b, o)) return false;
       continue;
     }
-    if (closed_segments_meet(a, b, P[static_cast<std::size_t>(i)], P[static_cast<std::size_t>(j)]))
+    if (detail::closed_segments_meet(a, b, P[static_cast<std::size_t>(i)], P[static_cast<std::size_t>(j)]))
       return false;
   }
   return true;

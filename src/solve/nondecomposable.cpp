@@ -124,12 +124,7 @@ int clamp_k(const Domain& polygon, int k) {
 }
 
 detail::ChordGraph graph_for(const Domain& polygon, const OrderK& ok, int k) {
-  // An OrderK of the polygon's own pairs needs no diagonal test.
-  if (detail::stores_only_diagonals(ok))
-    return detail::build_chord_graph(polygon, ok, clamp_k(polygon, k),
-                                     static_cast<const detail::DiagonalOracle*>(nullptr));
-  const detail::DiagonalOracle oracle(polygon.points(), polygon.boundary());
-  return detail::build_chord_graph(polygon, ok, clamp_k(polygon, k), oracle);
+  return detail::polygon_chord_graph(polygon, ok, clamp_k(polygon, k));
 }
 
 }  // namespace

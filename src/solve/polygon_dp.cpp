@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "../detail/check_input.hpp"
 #include "chord_graph.hpp"
 #include "hodt/error.hpp"
 #include "hodt/solve.hpp"
@@ -59,36 +60,16 @@ void detail::check_solver_input(const Domain& polygon, const OrderK& ok, int k,
     throw InputError("solve_polygon: the domain is not a simple polygon without inner points");
   if (needs_z && !polygon.has_z())
     throw InputError("measure '" + name + "' needs elevations (z) and the input has none");
-  if (k < 0) throw InputError("solve_polygon: k must be non-negative, got " + std::to_string(k));
-  if (ok.size() != polygon.size())
-    throw InputError("solve_polygon: the OrderK was built on " + std::to_string(ok.size()) +
-                     " points, the polygon has " + std::to_string(polygon.size()));
+  check_order_k_fits(polygon, ok, k, "solve_polygon", "polygon");
   if (ok.restricted() && !same_cycle(ok.polygon_boundary(), polygon.boundary()))
     throw InputError("solve_polygon: the OrderK was built for another polygon (OrderK::for_polygon)");
-  const int n = static_cast<int>(polygon.size());
-  if (ok.max_k() < std::min(k, std::max(0, n - 3)))
-    throw InputError("solve_polygon: k = " + std::to_string(k) + " exceeds the OrderK's max_k " +
-                     std::to_string(ok.max_k()));
 }
 
 namespace {
 
 /// The DP of Theorem 1 without the lowest-order fallback.
 SolveResult solve_impl(const Domain& polygon, const OrderK& ok, int k, const Measure& m) {
-  const detail::ChordGraph g = [&] {
-    // An OrderK of the polygon's own pairs needs no diagonal test.
-    if (detail::stores_only_diagonals(ok))
-      return detail::build_chord_graph(polygon, ok, k,
-                                       static_cast<const detail::DiagonalOracle*>(nullptr));
-    // The OrderK's Delaunay triangulation usually has every polygon edge: no CDT to build.
-    if (ok.points() == polygon.points()) {
-      const detail::DiagonalOracle oracle(polygon.points(), polygon.boundary(), ok.delaunay());
-      return detail::build_chord_graph(polygon, ok, k, oracle);
-    }
-    const detail::DiagonalOracle oracle(polygon.points(), polygon.boundary());
-    return detail::build_chord_graph(polygon, ok, k, oracle);
-  }();
-  return detail::solve_on_graph(polygon, g, m);
+  return detail::solve_on_graph(polygon, detail::polygon_chord_graph(polygon, ok, k), m);
 }
 
 void check_input(const Domain& polygon, const OrderK& ok, int k, const Measure& m) {

@@ -52,26 +52,6 @@ std::vector<int> face_walk(const std::vector<Point2>& pts, const std::vector<Edg
   return walk;
 }
 
-bool segments_cross(const std::vector<Point2>& pts, const Edge& e, const Edge& f) {
-  const auto P = [&](int v) -> const Point2& { return pts[static_cast<std::size_t>(v)]; };
-  if (e[0] == f[0] || e[0] == f[1] || e[1] == f[0] || e[1] == f[1]) {
-    // Sharing an end: they overlap only when collinear in the same direction.
-    int c = e[0] == f[0] || e[0] == f[1] ? e[0] : e[1];
-    const int a = e[0] == c ? e[1] : e[0], b = f[0] == c ? f[1] : f[0];
-    return orient(P(c), P(a), P(b)) == Sign::Zero && same_ray(P(c), P(a), P(b));
-  }
-  const Sign o1 = orient(P(e[0]), P(e[1]), P(f[0])), o2 = orient(P(e[0]), P(e[1]), P(f[1]));
-  const Sign o3 = orient(P(f[0]), P(f[1]), P(e[0])), o4 = orient(P(f[0]), P(f[1]), P(e[1]));
-  if (o1 != o2 && o3 != o4 && o1 != Sign::Zero && o2 != Sign::Zero && o3 != Sign::Zero &&
-      o4 != Sign::Zero)
-    return true;
-  // Touching: an end on the other segment.
-  return (o1 == Sign::Zero && on_segment(P(e[0]), P(e[1]), P(f[0]))) ||
-         (o2 == Sign::Zero && on_segment(P(e[0]), P(e[1]), P(f[1]))) ||
-         (o3 == Sign::Zero && on_segment(P(f[0]), P(f[1]), P(e[0]))) ||
-         (o4 == Sign::Zero && on_segment(P(f[0]), P(f[1]), P(e[1])));
-}
-
 WalkChords::WalkChords(const std::vector<Point2>& pts, const std::vector<int>& walk)
     : pts_(pts), walk_(walk) {
   for (std::size_t i = 0; i < walk.size(); ++i)

@@ -10,8 +10,9 @@
 #include <vector>
 
 #include "chord_graph.hpp"
+#include "../detail/orientation.hpp"
+#include "../detail/segments.hpp"
 #include "hodt/predicates.hpp"
-#include "orient_filter.hpp"
 
 namespace hodt::detail {
 
@@ -19,33 +20,8 @@ using Edge = std::array<int, 2>;
 
 inline Edge sorted_edge(int a, int b) { return a < b ? Edge{a, b} : Edge{b, a}; }
 
-/// hodt::orientation, with its floating-point filter inlined (orient_filter.hpp; exact).
-inline Sign orient(const Point2& a, const Point2& b, const Point2& c) {
-  return detail::orientation_filtered(a, b, c);
-}
-
 /// a is higher than b: larger y, then larger x.
 inline bool higher(const Point2& a, const Point2& b) { return a.y > b.y || (a.y == b.y && a.x > b.x); }
-
-/// For collinear v, a, b (a, b != v): a and b lie on the same ray from v. Exact.
-inline bool same_ray(const Point2& v, const Point2& a, const Point2& b) {
-  return (a.x > v.x) == (b.x > v.x) && (a.x < v.x) == (b.x < v.x) && (a.y > v.y) == (b.y > v.y) &&
-         (a.y < v.y) == (b.y < v.y);
-}
-
-/// Direction d (a point) strictly inside the interior angle at v of the walk p -> v -> x
-/// (interior on the left: counter-clockwise from the ray v->x to the ray v->p). `tip`: p and x
-/// are the same vertex (v ends an edge dangling into the interior: all but that ray).
-inline bool inside_angle(const Point2& v, const Point2& p, const Point2& x, bool tip, const Point2& d) {
-  const Sign ox = orient(v, x, d);
-  if (tip) return !(ox == Sign::Zero && same_ray(v, x, d));
-  const Sign turn = orient(v, x, p);
-  const Sign op = orient(v, p, d);
-  if (turn == Sign::Positive) return ox == Sign::Positive && op == Sign::Negative;
-  if (turn == Sign::Negative) return ox == Sign::Positive || op == Sign::Negative;
-  // p, v, x collinear, p opposite x (a straight angle): the left half-plane of v->x.
-  return ox == Sign::Positive;
-}
 
 /// a before b in counter-clockwise angular order around o, from the direction +x (exact).
 inline bool ccw_before(const Point2& o, const Point2& a, const Point2& b) {
@@ -59,10 +35,6 @@ inline bool ccw_before(const Point2& o, const Point2& a, const Point2& b) {
 /// from -> to on its boundary with the face on its left.
 std::vector<int> face_walk(const std::vector<Point2>& pts, const std::vector<Edge>& edges, int from,
                            int to);
-
-/// Segments e and f (input indices of pts) share a point other than a common end, or overlap
-/// along a common end (collinear, the same direction). Exact.
-bool segments_cross(const std::vector<Point2>& pts, const Edge& e, const Edge& f);
 
 /// Walks up to this length are solved by the small-walk DP (small_walk_dp.cpp: a dense table
 /// and the edge scan of WalkChords); longer ones through build_walk_graph.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "../detail/check_input.hpp"
 #include "domain_regions.hpp"
 #include "hodt/error.hpp"
 #include "hodt/nondecomposable.hpp"
@@ -21,21 +22,13 @@ using detail::RegionIn;
 using detail::RegionOut;
 using detail::sorted_edge;
 
-/// The checks of both entry points; returns k clamped to n - 3.
+/// The checks of the entry points; returns k clamped to n - 3.
 int check_domain_input(const Domain& domain, const OrderK& ok, int k) {
-  if (k < 0) throw InputError("solve_domain: k must be non-negative, got " + std::to_string(k));
-  const int n = static_cast<int>(domain.size());
-  if (ok.size() != domain.size())
-    throw InputError("solve_domain: the OrderK was built on " + std::to_string(ok.size()) +
-                     " points, the domain has " + std::to_string(n));
+  k = detail::check_order_k_fits(domain, ok, k, "solve_domain", "domain");
   if (ok.restricted() && !domain.is_simple_polygon())
     throw InputError("solve_domain: the OrderK was built for a simple polygon "
                      "(OrderK::for_polygon); a point set or a polygon with points needs the full "
                      "build");
-  k = std::min(k, std::max(0, n - 3));
-  if (ok.max_k() < k)
-    throw InputError("solve_domain: k = " + std::to_string(k) + " exceeds the OrderK's max_k " +
-                     std::to_string(ok.max_k()));
   return k;
 }
 

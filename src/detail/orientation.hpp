@@ -1,6 +1,7 @@
 #pragma once
-// Internal: the orientation predicate with an inline floating-point filter, for the hot loops
-// of the region solvers (src/solve/region_walk.hpp). Exact: it returns hodt::orientation's sign.
+// Internal: the library's one filtered orientation predicate, inline for the hot loops (the
+// region walks, the diagonal oracle, the segment sweep of Domain). Exact: it returns
+// hodt::orientation's sign.
 //
 // det = l - r with l = (b.x - a.x)(c.y - a.y), r = (b.y - a.y)(c.x - a.x), in doubles. Without
 // underflow or overflow, |det - det_exact| <= (3 + 16 eps) eps (|l| + |r|), eps = 2^-53
@@ -16,7 +17,8 @@
 
 namespace hodt::detail {
 
-inline Sign orientation_filtered(const Point2& a, const Point2& b, const Point2& c) {
+/// hodt::orientation(a, b, c), with the filter above inlined.
+inline Sign orient(const Point2& a, const Point2& b, const Point2& c) {
   const double l = (b.x - a.x) * (c.y - a.y);
   const double r = (b.y - a.y) * (c.x - a.x);
   const double det = l - r;
@@ -30,5 +32,8 @@ inline Sign orientation_filtered(const Point2& a, const Point2& b, const Point2&
   }
   return orientation(a, b, c);
 }
+
+/// The opposite sign.
+constexpr Sign flip(Sign s) { return static_cast<Sign>(-static_cast<int>(s)); }
 
 }  // namespace hodt::detail
