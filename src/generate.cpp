@@ -29,6 +29,7 @@
 #include <unordered_set>
 
 #include "hodt/delaunay.hpp"
+#include "hodt/error.hpp"
 
 namespace hodt {
 namespace {
@@ -373,7 +374,7 @@ std::vector<Point2> random_disk_points(std::size_t n, std::uint64_t seed) {
 }
 
 std::vector<Point2> random_simple_polygon(std::size_t n, std::uint64_t seed) {
-  if (n < 3) throw std::invalid_argument("random_simple_polygon: n must be at least 3");
+  if (n < 3) throw InputError("random_simple_polygon: n must be at least 3");
   std::mt19937_64 rng(mix_seed(seed, 0));
   auto ip = distinct_points(n, std::uint64_t{1} << 53, rng);  // = random_points(n, seed)
   std::mt19937_64 order_rng(mix_seed(seed, 1));
@@ -391,7 +392,7 @@ std::vector<Point2> random_simple_polygon(std::size_t n, std::uint64_t seed) {
 }
 
 std::vector<Point2> random_delaunay_polygon(std::size_t n, std::uint64_t seed) {
-  if (n < 3) throw std::invalid_argument("random_delaunay_polygon: n must be at least 3");
+  if (n < 3) throw InputError("random_delaunay_polygon: n must be at least 3");
   std::mt19937_64 rng(mix_seed(seed, 0));
   // First on random_points(n, seed) exactly; then on more points (see generate.hpp).
   std::vector<IPoint> ip = distinct_points(n, std::uint64_t{1} << 53, rng);
@@ -449,7 +450,7 @@ std::vector<Point2> random_delaunay_polygon(std::size_t n, std::uint64_t seed) {
 std::vector<Point2> random_grid_polygon(std::size_t n, std::size_t grid, std::uint64_t seed) {
   if (n < 3 || grid < 2 || grid > (std::size_t{1} << 26) ||
       static_cast<unsigned long long>(grid) * grid < n)
-    throw std::invalid_argument("random_grid_polygon: need n >= 3, 2 <= grid <= 2^26, n <= grid^2");
+    throw InputError("random_grid_polygon: need n >= 3, 2 <= grid <= 2^26, n <= grid^2");
   std::mt19937_64 rng(mix_seed(seed, 2));
   const std::uint64_t cells = static_cast<std::uint64_t>(grid) * grid;
   auto draw = [&] {

@@ -143,10 +143,10 @@ void FixedEdgePartition::init() {
   for (const auto& t : tri) {
     for (int v : t)
       if (v < 0 || v >= n)
-        throw std::invalid_argument("FixedEdgePartition: triangle vertex " + std::to_string(v) +
+        throw InputError("FixedEdgePartition: triangle vertex " + std::to_string(v) +
                                     " out of range");
     if (!trusted && orientation(P[t[0]], P[t[1]], P[t[2]]) != Sign::Positive)
-      throw std::invalid_argument("FixedEdgePartition: triangle (" + std::to_string(t[0]) + ", " +
+      throw InputError("FixedEdgePartition: triangle (" + std::to_string(t[0]) + ", " +
                                   std::to_string(t[1]) + ", " + std::to_string(t[2]) +
                                   ") is not counter-clockwise");
   }
@@ -168,7 +168,7 @@ void FixedEdgePartition::init() {
         int count = 0;  // half-edges a -> b
         for (int i = out.begin[a]; i < out.begin[a + 1]; ++i) count += out_to[i] == b;
         if (count != 1)
-          throw std::invalid_argument("FixedEdgePartition: half-edge " + std::to_string(a) +
+          throw InputError("FixedEdgePartition: half-edge " + std::to_string(a) +
                                       "->" + std::to_string(b) + " in two triangles");
       }
       if (twin_[h] >= 0) continue;
@@ -189,14 +189,14 @@ void FixedEdgePartition::init() {
     const int a = from(h), b = to(h);
     const auto e = ok.find_edge(a, b);
     if (!e)
-      throw std::invalid_argument("FixedEdgePartition: Delaunay edge " + std::to_string(a) + "-" +
+      throw InputError("FixedEdgePartition: Delaunay edge " + std::to_string(a) + "-" +
                                   std::to_string(b) + " is not an edge of the OrderK");
     HODT_ASSERT(*e <= UINT32_MAX);
     ok_edge_[h] = static_cast<std::uint32_t>(*e);
     if (g >= 0) ok_edge_[g] = ok_edge_[h];
   }
   if (hull_half_edges != static_cast<int>(dt.hull.size()))
-    throw std::invalid_argument("FixedEdgePartition: not a triangulation of the convex hull");
+    throw InputError("FixedEdgePartition: not a triangulation of the convex hull");
   if (trusted) return;  // ok's own Delaunay triangulation has every fixed edge
   // Every fixed edge of ok must be an edge of dt (it is when dt is a Delaunay triangulation).
   std::size_t fixed_in_dt = 0, fixed_in_ok = 0;
@@ -205,7 +205,7 @@ void FixedEdgePartition::init() {
   for (std::size_t e = 0; e < ok.edge_count(); ++e)
     if (ok.is_fixed(e, 0)) ++fixed_in_ok;
   if (fixed_in_dt != fixed_in_ok)
-    throw std::invalid_argument(
+    throw InputError(
         "FixedEdgePartition: a fixed edge is missing from the triangulation (not Delaunay?)");
 }
 

@@ -414,7 +414,25 @@ TEST(GenerateTest, DelaunayPolygonsAreSimpleAndCounterClockwise) {
   ASSERT_EQ(big.size(), 100000u);
   expect_simple_ccw(big, "delaunay n 100000");
   expect_delaunay_edges(big, "delaunay n 100000");
-  EXPECT_THROW(hodt::random_delaunay_polygon(2, 1), std::invalid_argument);
+  EXPECT_THROW(hodt::random_delaunay_polygon(2, 1), hodt::InputError);
+}
+
+TEST(GenerateTest, BadArgumentsAreInputErrors) {
+  for (std::size_t n : {0u, 1u, 2u}) {
+    EXPECT_THROW(hodt::random_simple_polygon(n, 1), hodt::InputError) << n;
+    EXPECT_THROW(hodt::random_delaunay_polygon(n, 1), hodt::InputError) << n;
+    EXPECT_THROW(hodt::random_grid_polygon(n, 4, 1), hodt::InputError) << n;
+  }
+  EXPECT_THROW(hodt::random_grid_polygon(4, 1, 1), hodt::InputError);   // grid < 2
+  EXPECT_THROW(hodt::random_grid_polygon(17, 4, 1), hodt::InputError);  // n > grid^2
+  try {
+    hodt::random_simple_polygon(2, 7);
+    ADD_FAILURE() << "no exception";
+  } catch (const hodt::InputError& e) {
+    EXPECT_STREQ(e.what(), "random_simple_polygon: n must be at least 3");
+  }
+  EXPECT_EQ(hodt::random_grid_polygon(16, 4, 1).size(), 16u);  // a full grid is fine
+  EXPECT_EQ(hodt::random_simple_polygon(3, 1).size(), 3u);
 }
 
 TEST(GenerateTest, DelaunayPolygonUsesTheRandomPoints) {

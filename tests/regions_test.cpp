@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "hodt/delaunay.hpp"
+#include "hodt/error.hpp"
 #include "hodt/generate.hpp"
 #include "hodt/order_k.hpp"
 #include "reference/brute_force.hpp"
@@ -416,18 +417,18 @@ TEST(RegionsTest, RejectsATriangulationThatIsNotDelaunay) {
   const auto fixed0 = ok.fixed_edges(0);
   const bool diagonal_02 = std::binary_search(fixed0.begin(), fixed0.end(), Edge{0, 2});
   if (diagonal_02) {
-    EXPECT_THROW(FixedEdgePartition(ok, bad), std::invalid_argument);
+    EXPECT_THROW(FixedEdgePartition(ok, bad), hodt::InputError);
   } else {
     bad.triangles = {{0, 1, 2}, {0, 2, 3}};
-    EXPECT_THROW(FixedEdgePartition(ok, bad), std::invalid_argument);
+    EXPECT_THROW(FixedEdgePartition(ok, bad), hodt::InputError);
   }
   DelaunayTriangulation clockwise = lib.delaunay();
   std::swap(clockwise.triangles[0][0], clockwise.triangles[0][1]);
-  EXPECT_THROW(FixedEdgePartition(ok, clockwise), std::invalid_argument);
+  EXPECT_THROW(FixedEdgePartition(ok, clockwise), hodt::InputError);
   DelaunayTriangulation overlapping;
   overlapping.triangles = {{0, 1, 2}, {0, 1, 2}};
   overlapping.hull = {0, 1, 2, 3};
-  EXPECT_THROW(FixedEdgePartition(ok, overlapping), std::invalid_argument);
+  EXPECT_THROW(FixedEdgePartition(ok, overlapping), hodt::InputError);
 }
 
 // ---- random sets --------------------------------------------------------------------------

@@ -67,7 +67,7 @@ std::vector<Point2> random_simple_polygon(std::size_t n, std::uint64_t seed);
 /// probability 1). The polygons are in general neither convex nor star-shaped.
 /// O(n log n) expected, dominated by the Delaunay triangulation: about 5 s at n = 10^6.
 /// \pre n >= 3
-/// \throws std::invalid_argument when n < 3.
+/// \throws InputError when n < 3.
 std::vector<Point2> random_delaunay_polygon(std::size_t n, std::uint64_t seed);
 
 /// A random simple polygon, counter-clockwise, whose n vertices are distinct points of the
@@ -77,7 +77,7 @@ std::vector<Point2> random_delaunay_polygon(std::size_t n, std::uint64_t seed);
 /// collinear with its ends) it starts again with the next random numbers.
 /// O(n log n) expected (plus O(grid^2) when n > grid^2 / 4: the cells are then shuffled).
 /// \pre n >= 3, 2 <= grid <= 2^26, n <= grid^2 (a full grid works too).
-/// \throws std::invalid_argument when the preconditions fail.
+/// \throws InputError when the preconditions fail.
 std::vector<Point2> random_grid_polygon(std::size_t n, std::size_t grid, std::uint64_t seed);
 
 /// A random terrain: points and one elevation per point.

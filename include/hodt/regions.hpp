@@ -71,7 +71,7 @@ class FixedEdgePartition {
   explicit FixedEdgePartition(const OrderK& ok);
   /// The same over a given Delaunay triangulation of ok.points() (any of them, when points
   /// are cocircular); its triangles (counter-clockwise) and the size of its hull are read.
-  /// \throws std::invalid_argument if `dt` is not one (a clockwise or repeated triangle, an
+  /// \throws InputError if `dt` is not one (a clockwise or repeated triangle, an
   /// edge missing from ok, a hull of another size, a fixed edge of ok missing from dt).
   FixedEdgePartition(const OrderK& ok, DelaunayTriangulation dt);
 
