@@ -1,6 +1,6 @@
 // min-max-degree on a domain's regions (domain_regions.hpp: solve_regions_degree; Silveira &
 // van Kreveld, Theorem 2 per walk, Section 6 for the regions). A region's walks are solved by
-// the occurrence-degree DP of nd_walk.hpp, which bounds each vertex's degree from below within
+// the occurrence-degree DP of walk_dp.hpp, which bounds each vertex's degree from below within
 // the region; the regions are coupled only through the vertices they share, whose degree is
 // the sum over the regions around them.
 //
@@ -18,7 +18,7 @@
 #include "chord_graph.hpp"
 #include "domain_regions.hpp"
 #include "hodt/error.hpp"
-#include "nd_walk.hpp"
+#include "walk_dp.hpp"
 
 namespace hodt::detail {
 

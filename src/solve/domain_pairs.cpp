@@ -24,7 +24,7 @@
 #include "chord_graph.hpp"
 #include "domain_regions.hpp"
 #include "hodt/error.hpp"
-#include "nd_walk.hpp"
+#include "walk_dp.hpp"
 
 namespace hodt::detail {
 

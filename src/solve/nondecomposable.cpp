@@ -43,7 +43,7 @@
 #include <vector>
 
 #include "chord_graph.hpp"
-#include "nd_walk.hpp"
+#include "walk_dp.hpp"
 #include "hodt/error.hpp"
 #include "hodt/nondecomposable.hpp"
 
