@@ -34,12 +34,17 @@ void print_phases(double total) {
                          "-DHODT_PHASE_COUNTERS=ON)\n");
     return;
   }
+  // The counters read the time stamp counter: wall time, which on a loaded machine includes the
+  // time the thread waited for a core. The CPU column scales them to the build's CPU time.
   double sum = 0;
   for (const auto& [name, s] : ph.seconds) sum += s;
-  std::fprintf(stderr, "| phase | s | %% of phases |\n|---|---|---|\n");
+  const double cpu = sum > 0 ? total / sum : 0;
+  std::fprintf(stderr, "| phase | counter s | CPU s (scaled) | %% |\n|---|---|---|---|\n");
   for (const auto& [name, s] : ph.seconds)
-    if (s > 0) std::fprintf(stderr, "| %s | %.3f | %.1f |\n", name.c_str(), s, 100 * s / sum);
-  std::fprintf(stderr, "| sum of phases | %.3f | (build CPU %.3f s) |\n", sum, total);
+    if (s > 0)
+      std::fprintf(stderr, "| %s | %.3f | %.2f | %.1f |\n", name.c_str(), s, s * cpu,
+                   100 * s / sum);
+  std::fprintf(stderr, "| sum of phases | %.3f | %.2f (build CPU) | 100 |\n", sum, total);
   std::uint64_t pencils = 0, points = 0;
   for (const auto& [name, c] : ph.counts) {
     std::fprintf(stderr, "%s: %llu\n", name.c_str(), static_cast<unsigned long long>(c));
@@ -53,11 +58,11 @@ void print_phases(double total) {
       pencil_s += s;
   if (pencils > 0)
     std::fprintf(stderr,
-                 "pencils per point: %.2f; us per pencil (gather, key scan, certificate, graph "
-                 "search, post-processing, closure): %.3f\n",
+                 "pencils per point: %.2f; CPU us per pencil (gather, key scan, certificate, "
+                 "graph search, post-processing, closure): %.3f\n",
                  static_cast<double>(pencils) /
                      static_cast<double>(std::max<std::uint64_t>(points, 1)),
-                 1e6 * pencil_s / static_cast<double>(pencils));
+                 1e6 * pencil_s * cpu / static_cast<double>(pencils));
 }
 }  // namespace
 
