@@ -61,12 +61,15 @@ with tempfile.TemporaryDirectory() as tmp:
     code, out, err, cli_rss, cli_wall = peak(["script", "-qec", cmd, "/dev/null"])
     if code != 0:
         sys.exit(f"hodt failed: {out}{err}")
-    text = out.replace("\r", "\n")
+    text = out.replace("\r", "\n").replace("\033[K", "")
+    # "hodt: read N vertices (X s)", then "hodt: STAGE ... X s" or "hodt: STAGE done X s"
     stages = {}
-    for m in re.finditer(r"hodt: (.+?)(?: \.\.\.)?(?: done)? \(([0-9.]+) s\)", text):
+    for m in re.finditer(r"hodt: (read [0-9]+ vertices) \(([0-9.]+) s\)", text):
+        stages["read"] = float(m.group(2))
+    for m in re.finditer(r"hodt: (.+?)(?: \.\.\.| done) ([0-9.]+) s", text):
         stages[m.group(1).strip()] = float(m.group(2))
-    read = sum(v for s, v in stages.items() if s.startswith("read"))
-    write = sum(v for s, v in stages.items() if s.startswith("write"))
+    read = stages.get("read", 0.0)
+    write = stages.get("write", 0.0)
     cli_solve = sum(stages.values()) - read - write
     import json
     with open(out_json) as f:
