@@ -5,7 +5,7 @@ excluded on both sides) and peak memory. Each side runs in its own process.
     PYTHONPATH=BUILD/python /usr/bin/python3 bench/python_triangulate.py BUILD/hodt [N] [K]
 
 The module's process makes the same points with the same generator (the file holds them
-exactly) rather than reading the file. The CLI's stage times come from its progress lines (shown on a terminal only: it runs under
+exactly) rather than reading the file. Times are CPU seconds (the machine is shared). The CLI's stage times come from its progress lines (shown on a terminal only: it runs under
 `script`); its solve time is the sum of its stages but "read" and "write". Peak memory: the
 maximum resident set (getrusage of the child) of each process; the Python one includes the
 interpreter, numpy and the (n, 2) input array.
@@ -30,11 +30,11 @@ import numpy as np
 import hodt
 # The points of the file, made again (the file holds them exactly: %.17g).
 pts = np.random.default_rng(20261221).random((int(sys.argv[1]), 2))
-t0 = time.perf_counter()
+t0 = time.process_time()  # CPU seconds of the process, every thread
 d = hodt.Domain(pts)
-t1 = time.perf_counter()
+t1 = time.process_time()
 tin = hodt.triangulate(d, k=int(sys.argv[2]), measure=sys.argv[3])
-t2 = time.perf_counter()
+t2 = time.process_time()
 print(f"{t1 - t0:.3f} {t2 - t1:.3f} {len(tin.triangles)} {tin.value!r}")
 """
 
@@ -46,7 +46,8 @@ def peak(args, **kw):
     err = proc.stderr.read().decode()
     _, status, usage = os.wait4(proc.pid, 0)
     proc.returncode = os.waitstatus_to_exitcode(status)
-    return proc.returncode, out, err, usage.ru_maxrss, time.perf_counter() - t0
+    return (proc.returncode, out, err, usage.ru_maxrss, time.perf_counter() - t0,
+            usage.ru_utime + usage.ru_stime)
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -58,7 +59,7 @@ with tempfile.TemporaryDirectory() as tmp:
     # The CLI under `script` (a terminal: stage lines with their times).
     out_json = os.path.join(tmp, "out.json")
     cmd = f"{cli} triangulate {path} --k {k} --measure {measure} -o {out_json}"
-    code, out, err, cli_rss, cli_wall = peak(["script", "-qec", cmd, "/dev/null"])
+    code, out, err, cli_rss, cli_wall, cli_cpu = peak(["script", "-qec", cmd, "/dev/null"])
     if code != 0:
         sys.exit(f"hodt failed: {out}{err}")
     text = out.replace("\r", "\n").replace("\033[K", "")
@@ -76,17 +77,24 @@ with tempfile.TemporaryDirectory() as tmp:
         cli_out = json.load(f)
 
     # The module in a fresh process (its own peak memory).
-    code, out, err, py_rss, py_wall = peak([sys.executable, "-c", CHILD, str(n), str(k), measure])
+    code, out, err, py_rss, py_wall, py_cpu = peak([sys.executable, "-c", CHILD, str(n), str(k), measure])
     if code != 0:
         sys.exit(f"python failed: {err}")
     validate, py_solve, tris, value = out.split()
     same = int(tris) == len(cli_out["triangles"]) and float(value) == cli_out["value"]
 
 print(f"n = {n}, k = {k}, {measure}; CLI stages: {stages}")
-print(f"CLI solve (stages but read/write) {cli_solve:.2f} s; module triangulate(Domain) "
-      f"{float(py_solve):.2f} s (+ Domain validation {float(validate):.2f} s)")
-print(f"time ratio module / CLI: {float(py_solve) / cli_solve:.3f}; "
-      f"with validation: {(float(py_solve) + float(validate)) / cli_solve:.3f}")
+# On a loaded machine wall times measure the load: compare CPU seconds. The CLI's reading and
+# writing are single-threaded, so their CPU is at most their wall time: the CLI's solve CPU is
+# at least its total CPU minus the read and write wall times.
+cli_solve_cpu = cli_cpu - read - write
+print(f"CLI: CPU {cli_cpu:.2f} s in all, read {read:.2f} s and write {write:.2f} s wall, "
+      f"stages (wall) but read/write {cli_solve:.2f} s")
+print(f"module: triangulate(Domain) CPU {float(py_solve):.2f} s (+ Domain validation "
+      f"{float(validate):.2f} s)")
+print(f"CPU ratio module / CLI solve: at most {float(py_solve) / cli_solve_cpu:.3f}, at least "
+      f"{float(py_solve) / cli_cpu:.3f}; with the validation at most "
+      f"{(float(py_solve) + float(validate)) / cli_solve_cpu:.3f}")
 print(f"peak RSS: CLI {cli_rss / 1024:.0f} MiB, module process {py_rss / 1024:.0f} MiB, "
       f"ratio {py_rss / cli_rss:.3f}; wall: CLI {cli_wall:.1f} s, module process {py_wall:.1f} s")
 print(f"same triangle count and value: {same}")

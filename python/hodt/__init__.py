@@ -41,7 +41,8 @@ class Measure:
 
     Slower than the built-in measures: the cost is called once per candidate triangle with the
     GIL taken for each call (the solvers' threads then wait on each other). An exception in
-    cost stops the run and is raised by triangulate()."""
+    cost stops the run and is raised by triangulate(). The view is valid during the call only
+    (do not keep it)."""
 
     def __init__(self, cost, combine="sum", sense="min", name="python", needs_z=False,
                  needs_order=False):
@@ -63,7 +64,8 @@ class PairMeasure:
     counter-clockwise, q.p(v), q.z(v); it must not depend on which triangle is which.
     combine: "sum", "max" or "min"; sense: "min" or "max".
 
-    Slower than the built-in measures: the GIL is taken for each call of cost."""
+    Slower than the built-in measures: the GIL is taken for each call of cost. The view is
+    valid during the call only."""
 
     def __init__(self, cost, combine="max", sense="min", name="python-pair", needs_z=False,
                  no_edge_value=0.0):
