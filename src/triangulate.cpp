@@ -13,13 +13,11 @@
 // between stages or from the regions' progress (oneTBB carries it out of the parallel loop).
 #include "hodt/triangulate.hpp"
 
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "detail/threads.hpp"
 #include "hodt/error.hpp"
 #include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
@@ -191,22 +189,11 @@ class Run {
   const TriangulateOptions& o_;
 };
 
-/// Runs f on options.threads threads (0: all cores; never more than the process may use,
-/// which would only make oneTBB warn).
-TriangulateResult on_threads(unsigned threads, Run& run) {
-  if (threads == 0) return run();
-  const std::size_t limit =
-      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
-  tbb::task_arena arena(
-      static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(limit, 1))));
-  TriangulateResult r;
-  arena.execute([&] { r = run(); });
-  return r;
-}
-
 TriangulateResult solve(const Domain& d, int k, const Target& m, const TriangulateOptions& o) {
   Run run(d, k, m, o);
-  return on_threads(o.threads, run);
+  TriangulateResult r;
+  detail::with_threads(o.threads, [&] { r = run(); });
+  return r;
 }
 
 }  // namespace
