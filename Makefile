@@ -11,7 +11,7 @@ DEPS := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-dev libcli11-
 # ccache, when present, only speeds up rebuilds (CI's fresh machine builds without it).
 LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
-.PHONY: deps build release install demo test test-asan clang fuzz bench clean
+.PHONY: deps build release install demo test test-asan clang fuzz bench format format-check clean
 
 deps:
 	@missing=""; for p in $(DEPS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -75,6 +75,14 @@ bench: release
 	bash bench/run_points.sh $(BUILD)-release
 	bash bench/run_triangulate.sh $(BUILD)-release
 	bash bench/run_nd_points.sh $(BUILD)-release
+
+# The C++ sources follow .clang-format (Debian 12's clang-format 14): `make format` applies it,
+# `make format-check` (run by .ci/run) fails on any file it would change.
+FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' '*.h')
+format: deps
+	clang-format -i $(FORMAT_FILES)
+format-check: deps
+	clang-format --dry-run -Werror $(FORMAT_FILES)
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-release $(BUILD)-clang $(BUILD)-fuzz demo-out
