@@ -74,6 +74,10 @@ find_package(TBB REQUIRED)  # oneTBB (libtbb-dev): hodt experiment runs point se
 if(HODT_WITH_GDAL)
   find_package(GDAL CONFIG REQUIRED)  # libgdal-dev: rasters in, GIS vector layers out
 endif()
+# COIN-OR CBC over CLP (coinor-libcbc-dev): the exact MILP region solver, only in
+# src/solve/region_milp.cpp.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 
 add_library(hodt
   src/error.cpp
@@ -104,6 +108,7 @@ add_library(hodt
   src/solve/domain_pairs.cpp
   src/solve/solve_domain.cpp
   src/solve/klincsek.cpp
+  src/solve/region_milp.cpp
   src/generate.cpp
   src/regions.cpp
   src/io/points.cpp
@@ -121,7 +126,7 @@ endif()
 include(GNUInstallDirs)
 target_include_directories(hodt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(hodt PRIVATE CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(hodt PRIVATE CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_json PkgConfig::CBC)
 target_include_directories(hodt PRIVATE ${PROJECT_SOURCE_DIR}/src)
 if(HODT_WITH_GDAL)
   # Only src/io/raster.cpp and src/io/vector_output.cpp include GDAL's headers.

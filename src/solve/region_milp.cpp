@@ -1,0 +1,524 @@
+// A region solved exactly as a 0/1 program over its empty order-<=k triangles (see
+// region_milp.hpp for the formulation and the tolerances). COIN-OR CBC (branch and bound) over
+// CLP (the relaxations), through OSI; nothing of them leaves this file.
+#include "region_milp.hpp"
+
+#include <CbcEventHandler.hpp>
+#include <CbcModel.hpp>
+#include <CoinPackedMatrix.hpp>
+#include <OsiClpSolverInterface.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "chord_graph.hpp"
+#include "hodt/error.hpp"
+
+namespace hodt::detail {
+
+namespace {
+
+using Edge = std::array<int, 2>;
+
+std::uint64_t key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+/// Side of the undirected edge {a, b} that lies left of a -> b: 0 when a < b (left of
+/// min -> max, as OrderK::third_points numbers them), else 1.
+int left_side(int a, int b) { return a < b ? 0 : 1; }
+
+/// A region edge (outer walk or component): per side (left of min -> max, right), whether the
+/// region lies there: 0 no, 1 yes, 2 not known yet (an edge on a cycle of a component: the
+/// side the flood reaches it from).
+struct RegionEdge {
+  std::int8_t side[2] = {0, 0};
+};
+
+/// The candidate triangles of a region and the constraint rows over them.
+struct Program {
+  std::vector<std::array<int, 3>> tri;  // counter-clockwise
+  std::vector<int> order;
+  std::vector<double> cost;
+  // Rows: coefficients per row as (column, +-1), right-hand side (an equality).
+  std::vector<std::vector<std::pair<int, int>>> rows;
+  std::vector<int> rhs;
+  bool infeasible = false;  // a region side no candidate covers
+};
+
+/// The edges of each component lying on a cycle of it (not bridges), as keys.
+std::unordered_set<std::uint64_t> cycle_edges(const RegionComponent& c) {
+  std::unordered_set<std::uint64_t> out;
+  const std::size_t E = c.edges.size();
+  if (E < 3) return out;
+  const auto id = [&](int v) {
+    return static_cast<int>(std::lower_bound(c.vertices.begin(), c.vertices.end(), v) - c.vertices.begin());
+  };
+  std::vector<int> parent(c.vertices.size());
+  const auto find = [&](int x) {
+    while (parent[static_cast<std::size_t>(x)] != x)
+      x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    return x;
+  };
+  // An edge is on a cycle when its ends are joined by the other edges. O(E^2 alpha), components
+  // are small.
+  for (std::size_t skip = 0; skip < E; ++skip) {
+    std::iota(parent.begin(), parent.end(), 0);
+    for (std::size_t i = 0; i < E; ++i)
+      if (i != skip) parent[static_cast<std::size_t>(find(id(c.edges[i][0])))] = find(id(c.edges[i][1]));
+    if (find(id(c.edges[skip][0])) == find(id(c.edges[skip][1])))
+      out.insert(key(c.edges[skip][0], c.edges[skip][1]));
+  }
+  return out;
+}
+
+Program build_program(const std::vector<Point2>& pts, const std::vector<double>& z, const OrderK& ok,
+                      int k, const Measure& m, const std::function<bool(int, int)>& on_boundary,
+                      const std::vector<int>& boundary, const std::vector<RegionComponent>& components) {
+  Program pg;
+  std::vector<int> verts = boundary;
+  std::vector<Edge> cons;
+  std::unordered_map<std::uint64_t, RegionEdge> redge;
+  const std::size_t L = boundary.size();
+  for (std::size_t i = 0; i < L; ++i) {
+    const int a = boundary[i], b = boundary[(i + 1) % L];
+    redge[key(a, b)].side[left_side(a, b)] = 1;
+  }
+  for (const auto& c : components) {
+    verts.insert(verts.end(), c.vertices.begin(), c.vertices.end());
+    const auto cyc = cycle_edges(c);
+    for (const auto& e : c.edges) {
+      const std::int8_t s = cyc.count(key(e[0], e[1])) ? 2 : 1;
+      redge[key(e[0], e[1])] = RegionEdge{{s, s}};
+    }
+  }
+  for (const auto& [kk, e] : redge) {
+    (void)e;
+    cons.push_back({static_cast<int>(kk >> 32), static_cast<int>(kk & 0xffffffffu)});
+  }
+  std::sort(cons.begin(), cons.end());
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  const auto in_region = [&](int v) { return std::binary_search(verts.begin(), verts.end(), v); };
+  std::unique_ptr<DiagonalOracle> oracle;  // built on the first free-segment question
+  std::unordered_map<std::uint64_t, bool> free_cache;
+  const auto is_free = [&](int u, int v) {
+    const auto [it, fresh] = free_cache.try_emplace(key(u, v), false);
+    if (fresh) {
+      if (!oracle) oracle = std::make_unique<DiagonalOracle>(pts, verts, cons);
+      it->second = oracle->is_diagonal(u, v);
+    }
+    return it->second;
+  };
+  // Flood over directed edges a -> b whose left side is to be explored.
+  struct TripleHash {
+    std::size_t operator()(const std::array<int, 3>& t) const {
+      std::uint64_t h = static_cast<std::uint32_t>(t[0]);
+      h = h * 0x9E3779B97F4A7C15ull + static_cast<std::uint32_t>(t[1]);
+      h = h * 0x9E3779B97F4A7C15ull + static_cast<std::uint32_t>(t[2]);
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+  std::unordered_set<std::array<int, 3>, TripleHash> seen_tri;
+  std::unordered_set<std::uint64_t> seen_side;  // key * 2 + side of the directed edges pushed
+  std::vector<Edge> stack;
+  const auto side_id = [](int a, int b) { return key(a, b) * 2 + static_cast<std::uint64_t>(left_side(a, b)); };
+  const auto push = [&](int a, int b) {
+    if (seen_side.insert(side_id(a, b)).second) stack.push_back({a, b});
+  };
+  for (std::size_t i = 0; i < L; ++i) push(boundary[i], boundary[(i + 1) % L]);
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const auto e = ok.find_edge(a, b);
+    if (!e) continue;
+    for (const ThirdPoint& tp : ok.third_points(*e, left_side(a, b))) {
+      if (tp.order > k) continue;
+      const int c = tp.c;
+      if (!in_region(c)) continue;
+      // The triangle's other two edges b -> c and c -> a (the triangle on their left).
+      bool ok_tri = true;
+      for (const Edge& d : {Edge{b, c}, Edge{c, a}}) {
+        const auto it = redge.find(key(d[0], d[1]));
+        if (it != redge.end()) {
+          if (it->second.side[left_side(d[0], d[1])] == 0) ok_tri = false;
+        } else if (!is_free(d[0], d[1])) {
+          ok_tri = false;
+        }
+        if (!ok_tri) break;
+      }
+      if (!ok_tri) continue;
+      // Reached: a triangle in the region (see the header). Reached again across another of
+      // its edges: the same triangle.
+      std::array<int, 3> srt{a, b, c};
+      std::sort(srt.begin(), srt.end());
+      if (!seen_tri.insert(srt).second) continue;
+      pg.tri.push_back({a, b, c});
+      pg.order.push_back(tp.order);
+      TriangleView v{&pts, &z, a, b, c, tp.order, {on_boundary(a, b), on_boundary(b, c), on_boundary(c, a)}};
+      pg.cost.push_back(m.cost(v));
+      for (const Edge& d : {Edge{a, b}, Edge{b, c}, Edge{c, a}}) {
+        const auto it = redge.find(key(d[0], d[1]));
+        if (it == redge.end()) {
+          push(d[1], d[0]);  // a free edge: the other side is in the region too
+          continue;
+        }
+        auto& sd = it->second.side;
+        const int here = left_side(d[0], d[1]);
+        if (sd[here] == 2) {  // an edge on a component's cycle: the region is on this side only
+          sd[here] = 1;
+          sd[1 - here] = 0;
+        }
+        if (sd[1 - here] == 1) push(d[1], d[0]);
+      }
+    }
+  }
+  // Rows: per region side where the region lies (sum = 1), per other edge (left - right = 0).
+  std::unordered_map<std::uint64_t, int> row_of;  // key * 2 + side for region edges, key * 2 else
+  const auto row = [&](std::uint64_t rk, int rhs) {
+    const auto [it, fresh] = row_of.try_emplace(rk, static_cast<int>(pg.rows.size()));
+    if (fresh) {
+      pg.rows.emplace_back();
+      pg.rhs.push_back(rhs);
+    }
+    return it->second;
+  };
+  // A side on a component's cycle that the flood never reached borders another face (inside
+  // the cycle) or has no candidate: no row (in the second case the covering argument of the
+  // header leaves the program infeasible by itself).
+  for (const auto& [kk, e] : redge)
+    for (int s = 0; s < 2; ++s)
+      if (e.side[s] == 1) row(kk * 2 + static_cast<std::uint64_t>(s), 1);
+  const std::size_t region_rows = pg.rows.size();
+  for (std::size_t t = 0; t < pg.tri.size(); ++t) {
+    const auto& tr = pg.tri[t];
+    for (int i = 0; i < 3; ++i) {
+      const int u = tr[static_cast<std::size_t>(i)], v = tr[static_cast<std::size_t>((i + 1) % 3)];
+      const int s = left_side(u, v);
+      const std::uint64_t kk = key(u, v);
+      if (redge.count(kk))
+        pg.rows[static_cast<std::size_t>(row(kk * 2 + static_cast<std::uint64_t>(s), 1))].emplace_back(static_cast<int>(t), 1);
+      else
+        pg.rows[static_cast<std::size_t>(row(kk * 2, 0))].emplace_back(static_cast<int>(t), s == 0 ? 1 : -1);
+    }
+  }
+  for (std::size_t r = 0; r < region_rows; ++r)
+    if (pg.rows[r].empty()) pg.infeasible = true;  // a side of the region no candidate covers
+  return pg;
+}
+
+/// Stops CBC on a cancel or reports its progress.
+class Events : public CbcEventHandler {
+ public:
+  Events(const RegionMilpOptions& o, double sign) : o_(o), sign_(sign) {}
+  CbcAction event(CbcEvent which) override {
+    if (o_.cancel && o_.cancel->load(std::memory_order_relaxed)) return stop;
+    if (o_.progress && (which == node || which == solution) && model_) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_ >= std::chrono::seconds(1) || which == solution) {
+        last_ = now;
+        o_.progress(sign_ * model_->getObjValue(), sign_ * model_->getBestPossibleObjValue());
+      }
+    }
+    return noAction;
+  }
+  CbcEventHandler* clone() const override { return new Events(*this); }
+
+ private:
+  const RegionMilpOptions& o_;
+  double sign_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+/// One LP-then-MILP solve of a program's rows over columns with the given upper bounds and
+/// objective (minimised). Extra columns and rows may be appended by the caller beforehand.
+struct Solve {
+  enum class Status { Optimal, Infeasible, Stopped } status = Status::Infeasible;
+  std::vector<double> x;
+  double objective = 0, bound = 0;
+  bool has_solution = false;
+  bool lp_integral = false;
+  std::size_t nodes = 0;
+};
+
+class Lp {
+ public:
+  /// Columns: the program's triangles (0 / 1) then `extra_cols` more; rows: the program's, then
+  /// `extra` (coefficients, lower, upper).
+  struct ExtraRow {
+    std::vector<std::pair<int, double>> coef;
+    double lo, hi;
+  };
+  Lp(const Program& pg, int extra_cols, const std::vector<ExtraRow>& extra) {
+    const int n = static_cast<int>(pg.tri.size()) + extra_cols;
+    CoinPackedMatrix mat(false, 0, 0);
+    mat.setDimensions(0, n);
+    std::vector<double> rlo, rhi;
+    for (std::size_t r = 0; r < pg.rows.size(); ++r) {
+      std::vector<int> idx;
+      std::vector<double> val;
+      for (const auto& [c, v] : pg.rows[r]) {
+        idx.push_back(c);
+        val.push_back(v);
+      }
+      mat.appendRow(static_cast<int>(idx.size()), idx.data(), val.data());
+      rlo.push_back(pg.rhs[r]);
+      rhi.push_back(pg.rhs[r]);
+    }
+    for (const auto& e : extra) {
+      std::vector<int> idx;
+      std::vector<double> val;
+      for (const auto& [c, v] : e.coef) {
+        idx.push_back(c);
+        val.push_back(v);
+      }
+      mat.appendRow(static_cast<int>(idx.size()), idx.data(), val.data());
+      rlo.push_back(e.lo);
+      rhi.push_back(e.hi);
+    }
+    std::vector<double> clo(static_cast<std::size_t>(n), 0.0), chi(static_cast<std::size_t>(n), 1.0),
+        obj(static_cast<std::size_t>(n), 0.0);
+    si_.messageHandler()->setLogLevel(0);
+    si_.loadProblem(mat, clo.data(), chi.data(), obj.data(), rlo.data(), rhi.data());
+    for (int c = 0; c < n; ++c) si_.setInteger(c);
+    si_.setDblParam(OsiPrimalTolerance, 1e-9);
+    si_.setDblParam(OsiDualTolerance, 1e-9);
+    si_.setHintParam(OsiDoReducePrint, true, OsiHintTry);
+    n_ = n;
+  }
+  int columns() const { return n_; }
+  void set_objective(const std::vector<double>& c) { si_.setObjective(c.data()); }
+  void set_upper(int col, double u) { si_.setColUpper(col, u); }
+
+  Solve run(const RegionMilpOptions& opt, double sign, double seconds_left, bool first) {
+    Solve out;
+    if (first) si_.initialSolve();
+    else si_.resolve();
+    if (si_.isProvenPrimalInfeasible()) return out;
+    if (!si_.isProvenOptimal()) {
+      // CLP gave up (should not happen on these bounded programs): let CBC decide.
+    } else {
+      const double* x = si_.getColSolution();
+      bool integral = true;
+      for (int c = 0; c < n_ && integral; ++c)
+        if (std::fabs(x[c] - std::round(x[c])) > 1e-9) integral = false;
+      if (integral && !opt.branch_always) {
+        out.status = Solve::Status::Optimal;
+        out.x.assign(x, x + n_);
+        out.objective = out.bound = si_.getObjValue();
+        out.has_solution = out.lp_integral = true;
+        return out;
+      }
+    }
+    CbcModel model(si_);
+    model.setLogLevel(0);
+    model.messageHandler()->setLogLevel(0);
+    model.solver()->messageHandler()->setLogLevel(0);
+    model.setAllowableFractionGap(kMilpRelativeGap);
+    model.setAllowableGap(0);
+    model.setIntegerTolerance(1e-9);
+    if (seconds_left > 0) model.setMaximumSeconds(seconds_left);
+    Events ev(opt, sign);
+    model.passInEventHandler(&ev);
+    model.branchAndBound();
+    out.nodes = static_cast<std::size_t>(model.getNodeCount());
+    if (model.bestSolution()) {
+      out.has_solution = true;
+      out.x.assign(model.bestSolution(), model.bestSolution() + n_);
+      out.objective = model.getObjValue();
+    }
+    out.bound = model.getBestPossibleObjValue();
+    if (model.isProvenOptimal() && !model.isSecondsLimitReached() && model.status() == 0)
+      out.status = out.has_solution ? Solve::Status::Optimal : Solve::Status::Infeasible;
+    else if (model.isProvenInfeasible())
+      out.status = Solve::Status::Infeasible;
+    else
+      out.status = Solve::Status::Stopped;
+    return out;
+  }
+
+ private:
+  OsiClpSolverInterface si_;
+  int n_ = 0;
+};
+
+/// The triangles chosen by x (rounded), checked against every row exactly.
+std::vector<std::size_t> chosen(const Program& pg, const std::vector<double>& x) {
+  std::vector<std::size_t> out;
+  std::vector<char> on(pg.tri.size(), 0);
+  for (std::size_t t = 0; t < pg.tri.size(); ++t)
+    if (x[t] > 0.5) {
+      out.push_back(t);
+      on[t] = 1;
+    }
+  for (std::size_t r = 0; r < pg.rows.size(); ++r) {
+    int s = 0;
+    for (const auto& [c, v] : pg.rows[r])
+      if (on[static_cast<std::size_t>(c)]) s += v;
+    if (s != pg.rhs[r]) throw std::logic_error("solve_region_milp: the solver's solution is not a triangulation");
+  }
+  return out;
+}
+
+bool first_better(const Measure& m, double a, double b) {
+  return m.sense == Sense::Minimize ? a < b : a > b;
+}
+
+}  // namespace
+
+RegionMilpResult solve_region_milp(const std::vector<Point2>& pts, const std::vector<double>& z,
+                                   const OrderK& ok, int k, const Measure& m,
+                                   const std::function<bool(int, int)>& on_boundary,
+                                   const std::vector<int>& boundary,
+                                   const std::vector<RegionComponent>& components,
+                                   const RegionMilpOptions& options) {
+  RegionMilpResult res;
+  const auto start = std::chrono::steady_clock::now();
+  const auto seconds_left = [&]() -> double {
+    if (options.time_limit <= 0) return 0;
+    const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::max(1e-3, options.time_limit - used);
+  };
+  const Program pg = build_program(pts, z, ok, k, m, on_boundary, boundary, components);
+  res.candidates = pg.tri.size();
+  res.rows = pg.rows.size();
+  if (pg.infeasible || pg.tri.empty()) {
+    res.infeasible = true;
+    return res;
+  }
+  const std::size_t T = pg.tri.size();
+  const auto finish = [&](const std::vector<double>& x) {
+    const auto pick = chosen(pg, x);
+    res.found = true;
+    res.triangles.clear();
+    res.orders.clear();
+    double v = 0;
+    for (std::size_t i = 0; i < pick.size(); ++i) {
+      res.triangles.push_back(pg.tri[pick[i]]);
+      res.orders.push_back(pg.order[pick[i]]);
+      v = i == 0 ? pg.cost[pick[i]] : combine(m, v, pg.cost[pick[i]]);
+    }
+    res.value = v;
+  };
+  const double sign = m.sense == Sense::Minimize ? 1.0 : -1.0;  // CBC minimises sign * objective
+  res.lp_integral = true;
+  const bool bottleneck = (m.combine == Combine::Max && m.sense == Sense::Minimize) ||
+                          (m.combine == Combine::Min && m.sense == Sense::Maximize);
+  if (m.combine == Combine::Sum) {
+    Lp lp(pg, 0, {});
+    std::vector<double> c(T);
+    for (std::size_t t = 0; t < T; ++t) c[t] = sign * pg.cost[t];
+    lp.set_objective(c);
+    const Solve s = lp.run(options, sign, seconds_left(), true);
+    ++res.solves;
+    res.nodes += s.nodes;
+    res.lp_integral = s.lp_integral;
+    if (s.status == Solve::Status::Infeasible) {
+      res.infeasible = true;
+      return res;
+    }
+    if (s.has_solution) finish(s.x);
+    res.optimal = s.status == Solve::Status::Optimal;
+    res.bound = res.optimal ? res.value : sign * s.bound;
+    return res;
+  }
+  if (bottleneck) {
+    // Distinct costs, best first; feasible(i): a triangulation with every cost at least as
+    // good as thr[i]. Monotone in i: binary search for the first feasible.
+    std::vector<double> thr = pg.cost;
+    std::sort(thr.begin(), thr.end(), [&](double a, double b) { return first_better(m, a, b); });
+    thr.erase(std::unique(thr.begin(), thr.end()), thr.end());
+    std::vector<int> rank(T);
+    for (std::size_t t = 0; t < T; ++t)
+      rank[t] = static_cast<int>(std::lower_bound(thr.begin(), thr.end(), pg.cost[t],
+                                                  [&](double a, double b) { return first_better(m, a, b); }) -
+                                 thr.begin());
+    Lp lp(pg, 0, {});
+    // The LP objective leans on the better triangles (ranks), which makes integral vertices
+    // likelier; any objective decides feasibility.
+    std::vector<double> c(T);
+    for (std::size_t t = 0; t < T; ++t) c[t] = static_cast<double>(rank[t]) / static_cast<double>(thr.size());
+    lp.set_objective(c);
+    bool first = true;
+    bool stopped = false;
+    const auto feasible = [&](std::size_t i) -> int {  // 1 yes, 0 no, -1 stopped
+      for (std::size_t t = 0; t < T; ++t) lp.set_upper(static_cast<int>(t), static_cast<std::size_t>(rank[t]) <= i ? 1.0 : 0.0);
+      const Solve s = lp.run(options, 1.0, seconds_left(), first);
+      first = false;
+      ++res.solves;
+      res.nodes += s.nodes;
+      if (!s.lp_integral) res.lp_integral = false;
+      if (s.has_solution) {
+        const RegionMilpResult keep = res;
+        finish(s.x);
+        if (keep.found && !first_better(m, res.value, keep.value)) {
+          res.triangles = keep.triangles;
+          res.orders = keep.orders;
+          res.value = keep.value;
+        }
+      }
+      if (s.status == Solve::Status::Stopped) return s.has_solution ? 1 : -1;
+      return s.status == Solve::Status::Optimal ? 1 : 0;
+    };
+    std::size_t hi = thr.size() - 1;  // feasible
+    const int top = feasible(hi);
+    if (top == 0) {
+      res.infeasible = true;
+      return res;
+    }
+    if (top < 0) return res;  // stopped before any triangulation
+    std::size_t lo = 0;       // thr[lo - 1] infeasible (none for lo = 0)
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      const int f = feasible(mid);
+      if (f < 0 || (options.cancel && options.cancel->load())) {
+        stopped = true;
+        break;
+      }
+      if (f == 1) hi = mid;
+      else lo = mid + 1;
+    }
+    // The incumbent's value is at most thr[hi]; every threshold before lo is infeasible.
+    res.optimal = !stopped;
+    res.bound = stopped ? thr[lo] : res.value;
+    if (!stopped && res.value != thr[hi])
+      throw std::logic_error("solve_region_milp: bottleneck value differs from its threshold");
+    return res;
+  }
+  // A max of maxima (or a min of minima): one more 0/1 column per triangle, y_t <= x_t,
+  // sum y = 1, the objective the chosen y's cost.
+  std::vector<Lp::ExtraRow> extra;
+  Lp::ExtraRow one{{}, 1, 1};
+  for (std::size_t t = 0; t < T; ++t) {
+    extra.push_back({{{static_cast<int>(T + t), 1.0}, {static_cast<int>(t), -1.0}}, -1e30, 0});
+    one.coef.emplace_back(static_cast<int>(T + t), 1.0);
+  }
+  extra.push_back(one);
+  Lp lp(pg, static_cast<int>(T), extra);
+  std::vector<double> c(2 * T, 0.0);
+  for (std::size_t t = 0; t < T; ++t) c[T + t] = sign * pg.cost[t];
+  lp.set_objective(c);
+  const Solve s = lp.run(options, sign, seconds_left(), true);
+  ++res.solves;
+  res.nodes += s.nodes;
+  res.lp_integral = s.lp_integral;
+  if (s.status == Solve::Status::Infeasible) {
+    res.infeasible = true;
+    return res;
+  }
+  if (s.has_solution) finish(s.x);
+  res.optimal = s.status == Solve::Status::Optimal;
+  res.bound = res.optimal ? res.value : sign * s.bound;
+  return res;
+}
+
+}  // namespace hodt::detail
