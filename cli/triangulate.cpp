@@ -2,7 +2,10 @@
 // src/triangulate.cpp), write the result as JSON, OFF, Triangle's .ele/.node or SVG.
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -30,8 +33,29 @@ const MeasureInfo& find_measure_option(const std::string& name) {
                    measure_names_joined() + ")");
 }
 
+RegionSolver parse_region_solver(const std::string& s) {
+  if (s == "auto") return RegionSolver::Auto;
+  if (s == "enumerate") return RegionSolver::Enumerate;
+  if (s == "milp") return RegionSolver::Milp;
+  throw UsageError("--region-solver: unknown value '" + s + "' (expected auto, enumerate or milp)");
+}
+
+/// --time-limit: a finite non-negative number of seconds (0: none).
+double parse_time_limit(const std::string& s) {
+  const std::string msg = "--time-limit: expected a non-negative number of seconds, got '" + s + "'";
+  if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) throw UsageError(msg);
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size() || errno != 0 || !std::isfinite(v) || v < 0 || std::signbit(v))
+    throw UsageError(msg);
+  return v;
+}
+
 struct TriangulateCmd {
   Common common;
+  std::string region_solver = "auto";
+  std::string time_limit = "0";
   std::string k;
   std::string measure;
   std::string format;  // "" : by the extension of -o OUT for the TIN formats, else json
@@ -62,10 +86,19 @@ struct TriangulateCmd {
         ->type_name("N")
         ->check(non_negative_integer());
     sub->add_option("--max-components", max_components,
-                    "Point sets and polygons with points: refuse a region with more components "
-                    "inside (default 6)")
+                    "Point sets and polygons with points: the most components inside a region "
+                    "that is enumerated (default 6); more go to the MILP (auto) or are refused "
+                    "(enumerate, and the non-decomposable measures)")
         ->type_name("N")
         ->check(non_negative_integer());
+    sub->add_option("--region-solver", region_solver,
+                    "auto (default), enumerate or milp: how a region with components inside is "
+                    "solved (decomposable measures; see below)")
+        ->type_name("S");
+    sub->add_option("--time-limit", time_limit,
+                    "Seconds for the MILP solves (default 0: none); when reached the answer is "
+                    "the best found, with \"optimal\":false and its bound")
+        ->type_name("SEC");
     sub->add_option("--threads", threads,
                     "Threads for the order-k structure and the regions (default 0: all cores; "
                     "the result does not depend on it)")
@@ -136,6 +169,8 @@ struct TriangulateCmd {
     const bool selecting = max_error >= 0 || max_points > 0;
     if (!std::isfinite(max_error) && max_error >= 0)
       throw UsageError("--max-error: expected a finite number");
+    const RegionSolver rs = parse_region_solver(region_solver);
+    const double seconds = parse_time_limit(time_limit);
 
     StageProgress progress;
     Domain input = load(common, triangulation_outputs(format, common.output), {});
@@ -174,9 +209,17 @@ struct TriangulateCmd {
       throw UsageError("--measure: '" + m.name + "' needs elevations (z) and " + common.input +
                        " has none");
 
+    if (karg.inf && m.kind == MeasureKind::Decomposable && !domain.is_simple_polygon() &&
+        rs != RegionSolver::Enumerate && domain.size() > kNoLimitMaxPoints)
+      throw UsageError("--k inf: " + common.input + " has " + std::to_string(domain.size()) +
+                       " points; the exact solve with no order limit (the minimum-weight "
+                       "triangulation problem is NP-hard) is limited to " +
+                       std::to_string(kNoLimitMaxPoints) + " points: give a finite --k");
     TriangulateOptions opt;
     opt.threads = threads;
     opt.max_components = max_components;
+    opt.region_solver = rs;
+    opt.time_limit = seconds;
     if (progress.on()) opt.progress = progress.callback();
     const TriangulateResult r =
         triangulate(domain, karg.inf ? kNoLimit : karg.value, m.name, opt);
@@ -198,9 +241,16 @@ struct TriangulateCmd {
       throw NoTriangulationError("no order-" + karg.text() + " triangulation of " + common.input +
                                  " exists; the lowest order with one is " + lowest);
     }
+    if (r.status == TriangulateStatus::Stopped)
+      throw UsageError("--time-limit " + time_limit + " reached before a triangulation of every "
+                       "region of " + common.input + " was found; raise --time-limit");
     if (r.status != TriangulateStatus::Found)
       throw InternalError("hodt triangulate: the run ended without a result");
-    if (!r.optimal) {
+    if (!r.optimal && m.kind == MeasureKind::Decomposable) {
+      std::cerr << "hodt: note: --time-limit " << time_limit << " reached: the value "
+                << exact_number(r.value) << " is not proven optimal; the optimum is at "
+                << (r.bound_is_upper ? "most " : "least ") << exact_number(*r.bound) << "\n";
+    } else if (!r.optimal) {
       const std::string what =
           domain.is_point_set() ? "point sets" : "polygons with points inside";
       const bool vertices = m.kind == MeasureKind::MaxDegree || m.kind == MeasureKind::LocalMinima;

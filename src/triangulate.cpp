@@ -148,11 +148,20 @@ class Run {
   }
 
   void general(TriangulateResult& r) {
+    if (k_ == kNoLimit && m_.kind == MeasureKind::Decomposable &&
+        o_.region_solver != RegionSolver::Enumerate && d_.size() > kNoLimitMaxPoints)
+      throw InputError("no order limit on " + std::to_string(d_.size()) +
+                       " points: the exact solve (minimum-weight triangulation is NP-hard) is "
+                       "limited to " + std::to_string(kNoLimitMaxPoints) + " points");
+    if (!(o_.time_limit >= 0) || !std::isfinite(o_.time_limit))
+      throw InputError("time_limit must be a finite number of seconds >= 0");
     const int kk = build_k();
     stage("OrderK (k = " + std::to_string(kk) + ")");
     const OrderK ok(d_.points(), kk, o_.threads);
     DomainSolveOptions opt;
     opt.max_components = o_.max_components;
+    opt.region_solver = o_.region_solver;
+    opt.time_limit = o_.time_limit;
     opt.threads = o_.threads;
     opt.find_lowest_order = o_.find_lowest_order;
     stage("regions");
@@ -173,6 +182,10 @@ class Run {
       r.status = TriangulateStatus::TooManyComponents;
       r.culprit_boundary = std::move(ds.culprit_boundary);
       r.culprit_components = ds.culprit_components;
+      return;
+    }
+    if (ds.status == DomainSolveResult::Status::Stopped) {
+      r.status = TriangulateStatus::Stopped;
       return;
     }
     take(r, std::move(ds.result));

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -876,9 +877,19 @@ TEST_F(Cli, TriangulateBadInputs) {
       {"triangulate " + poly + " --measure min-weight" + o, "hodt: error: --k", ""},
       {"triangulate " + poly + " --k 1" + o, "hodt: error: --measure", ""},
       {"triangulate " + quote(data("grid5.xyz")) +
-           " --k 4 --measure min-weight --max-components 2" + o,
+           " --k 4 --measure min-weight --max-components 2 --region-solver enumerate" + o,
        "hodt: error: a region of " + data("grid5.xyz") + " (boundary ",
        "has 9 components inside, more than --max-components 2"},
+      {"triangulate " + poly + " --k 1 --measure min-weight --region-solver simplex" + o,
+       "hodt: error: --region-solver: unknown value 'simplex'", "auto, enumerate or milp"},
+      {"triangulate " + poly + " --k 1 --measure min-weight --time-limit -1" + o,
+       "hodt: error: --time-limit: expected a non-negative number of seconds", "'-1'"},
+      {"triangulate " + poly + " --k 1 --measure min-weight --time-limit abc" + o,
+       "hodt: error: --time-limit: expected a non-negative number of seconds", "'abc'"},
+      {"triangulate " + poly + " --k 1 --measure min-weight --time-limit inf" + o,
+       "hodt: error: --time-limit: expected a non-negative number of seconds", "'inf'"},
+      {"triangulate " + poly + " --k 1 --measure min-weight --time-limit ''" + o,
+       "hodt: error: --time-limit: expected a non-negative number of seconds", "''"},
   };
   for (const auto& c : cases) {
     const std::string line = expect_error(run(c.args), c.prefix, c.args);
@@ -916,11 +927,33 @@ TEST_F(Cli, TriangulateInfOnPointSetsAndPolygonsWithPoints) {
     b.erase("k");
     EXPECT_EQ(a.dump(), b.dump());
   }
-  // Few edges are fixed at k = n - 3: a larger point set is one region with many components.
+  // Few edges are fixed at k = n - 3: a larger point set is one region with many components,
+  // refused by the enumeration, solved by the 0/1 program (auto, the default).
   expect_error(run("triangulate " + quote(data("cli-random-30.csv")) +
-                   " --k inf --measure min-weight -o " + quote(out_path())),
+                   " --k inf --measure min-weight --region-solver enumerate -o " + quote(out_path())),
                "hodt: error: a region of ", "more than --max-components 6");
   EXPECT_FALSE(fs::exists(out_path()));
+  const std::string args = "triangulate " + quote(data("cli-random-30.csv")) + " --measure min-weight";
+  json a = run_json(args + " --k inf"), b = run_json(args + " --k 27 --region-solver milp");
+  EXPECT_EQ(a["k"], "inf");
+  EXPECT_EQ(a.count("optimal"), 0u);
+  EXPECT_NEAR(a["value"].get<double>(), b["value"].get<double>(), 1e-9 * b["value"].get<double>());
+  // Beyond the 0/1 program's limit: refused at once, naming the size and the limit.
+  const CliRun gen = run("generate points --n 301 --seed 3");
+  ASSERT_EQ(gen.status, 0);
+  const fs::path big = fs::path(out_path()).parent_path() / "big-301.xyz";
+  {
+    std::ofstream f(big);
+    f << gen.out;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  expect_error(run("triangulate " + quote(big.string()) + " --k inf --measure min-weight -o " +
+                   quote(out_path())),
+               "hodt: error: --k inf: " + big.string() + " has 301 points",
+               "is limited to 300 points: give a finite --k");
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(20));
+  EXPECT_FALSE(fs::exists(out_path()));
+  fs::remove(big);
 }
 
 TEST_F(Cli, TriangulateAndGenerateHelp) {

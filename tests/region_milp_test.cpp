@@ -246,6 +246,51 @@ TEST(RegionMilp, WholeSmallDomainsMatchTheBruteForce) {
   std::printf("cases %zu found %zu not found %zu branched %zu\n", cases, found, not_found, branched);
 }
 
+/// solve_domain with --region-solver milp (every region by the 0/1 program) and auto with the
+/// enumeration limit at 0 (every region with components by it) on whole small inputs.
+TEST(RegionMilp, SolveDomainMilpMatchesTheBruteForce) {
+  std::size_t found = 0, milp_regions = 0, index = 0;
+  for (const Case& c : small_cases()) {
+    if (index++ % 2) continue;  // every other input (the first test has them all)
+    const hodt::Domain dom = domain_of(c);
+    const hodt::reference::BruteDomain brute(c.pts, c.boundary, c.segs);
+    const int n = static_cast<int>(c.pts.size());
+    const hodt::OrderK ok(c.pts, n - 3);
+    for (const auto& name : measure_names()) {
+      const hodt::Measure& m = hodt::decomposable_measure(name);
+      const auto& rm = hodt::reference::reference_measure(name);
+      for (int k = 0; k <= 4; ++k) {
+        const int kk = std::min(k, n - 3);
+        const auto want = brute.optimum(rm, kk);
+        for (int mode = 0; mode < 2; ++mode) {
+          hodt::DomainSolveOptions o;
+          o.threads = 1;
+          o.region_solver = mode == 0 ? hodt::DomainSolveOptions::RegionSolver::Milp
+                                      : hodt::DomainSolveOptions::RegionSolver::Auto;
+          o.enumerate_limit = 0;
+          const auto got = hodt::solve_domain(dom, ok, kk, m, o);
+          const std::string what = c.label + " " + name + " k=" + std::to_string(kk) + " mode " +
+                                   std::to_string(mode) + "\n" +
+                                   hodt::reference::domain_as_code(c.pts, c.boundary, c.segs);
+          ASSERT_EQ(got.status == hodt::DomainSolveResult::Status::Found, want.found) << what;
+          if (!want.found) {
+            if (got.result.lowest_order) EXPECT_EQ(*got.result.lowest_order, want.lowest_order) << what;
+            continue;
+          }
+          ++found;
+          milp_regions += got.milp_regions;
+          EXPECT_TRUE(got.proven_optimal) << what;
+          EXPECT_TRUE(close(got.result.value, want.value)) << what << "\n" << got.result.value << " vs " << want.value;
+          EXPECT_NO_THROW(hodt::validate_triangulation(dom, got.result.triangulation.triangles)) << what;
+          EXPECT_LE(got.result.triangulation.max_order, kk) << what;
+        }
+      }
+    }
+  }
+  EXPECT_GT(found, 1000u);
+  EXPECT_GT(milp_regions, 800u);
+}
+
 /// The fixed-edge regions of a point set, each solved by the MILP, joined.
 TEST(RegionMilp, FixedEdgeRegionsMatchTheEnumeration) {
   std::mt19937_64 rng(715);

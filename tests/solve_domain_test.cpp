@@ -129,11 +129,22 @@ TEST(DomainSolver, TooManyComponentsNamesTheRegion) {
   const hodt::OrderK ok(d.points(), 4);
   hodt::DomainSolveOptions opt;
   opt.max_components = 3;
+  opt.region_solver = hodt::DomainSolveOptions::RegionSolver::Enumerate;
   const auto r = hodt::solve_domain(d, ok, 4, hodt::decomposable_measure("min-weight"), opt);
   EXPECT_EQ(r.status, hodt::DomainSolveResult::Status::TooManyComponents);
   EXPECT_EQ(r.culprit_components, 9u);
   EXPECT_EQ(r.culprit_boundary.size(), 16u);
   EXPECT_FALSE(r.result.found);
+  // Under auto (the default) the region goes to the 0/1 program instead.
+  opt.region_solver = hodt::DomainSolveOptions::RegionSolver::Auto;
+  const auto a = hodt::solve_domain(d, ok, 4, hodt::decomposable_measure("min-weight"), opt);
+  EXPECT_EQ(a.status, hodt::DomainSolveResult::Status::Found);
+  EXPECT_EQ(a.milp_regions, 1u);
+  EXPECT_TRUE(a.proven_optimal);
+  opt.region_solver = hodt::DomainSolveOptions::RegionSolver::Milp;
+  const auto e = hodt::solve_domain(d, ok, 4, hodt::decomposable_measure("min-weight"), opt);
+  ASSERT_EQ(e.status, hodt::DomainSolveResult::Status::Found);
+  EXPECT_EQ(a.result.value, e.result.value);
 }
 
 }  // namespace

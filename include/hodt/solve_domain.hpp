@@ -23,6 +23,7 @@
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/solve.hpp"
+#include "hodt/triangulate.hpp"
 #include "hodt/triangulation.hpp"
 
 namespace hodt {
@@ -31,9 +32,30 @@ struct PairMeasure;  // nondecomposable.hpp
 
 /// Limits and feedback of solve_domain.
 struct DomainSolveOptions {
-  /// Regions with more components inside are refused (the enumeration is exponential in
-  /// them): TooManyComponents.
+  /// How a region is solved (solve_domain, decomposable measures):
+  ///  - Auto: a region without components by the walk DP; one with components by the Theorem 5
+  ///    enumeration when it has at most max_components of them and its number of combinations
+  ///    of connections (the product of the components' candidate counts) is at most
+  ///    enumerate_limit, else exactly as a 0/1 program over its empty order-<=k triangles
+  ///    (COIN-OR CBC; optimal within 1e-9 relative for the sums, exact for the bottleneck
+  ///    measures);
+  ///  - Enumerate: the enumeration always; a region with more than max_components components is
+  ///    refused (TooManyComponents);
+  ///  - Milp: every region by the 0/1 program.
+  /// The non-decomposable measures always enumerate (and refuse as Enumerate does).
+  using RegionSolver = hodt::RegionSolver;
+  RegionSolver region_solver = RegionSolver::Auto;
+  /// Enumerate, and the non-decomposable measures: regions with more components inside are
+  /// refused (the enumeration is exponential in them): TooManyComponents. Auto: regions with
+  /// more go to the 0/1 program.
   std::size_t max_components = 6;
+  /// Auto: most combinations of connections a region is enumerated with (measured: beyond it
+  /// the 0/1 program is faster; bench/RESULTS.md).
+  double enumerate_limit = 2000;
+  /// Seconds for the 0/1 programs of the whole solve (0: no limit). When it runs out, each
+  /// region keeps the best triangulation found so far and the result is not proven optimal
+  /// (proven_optimal false, lower_bound the proven bound); a region with none yet: Stopped.
+  double time_limit = 0;
   /// Worker threads for the regions (0: all cores).
   unsigned threads = 0;
   /// When no order-k triangulation exists (a polygon with points), find the lowest order that
@@ -54,6 +76,7 @@ struct DomainSolveResult {
     Found,              ///< `result` holds an optimal order-k triangulation of the domain
     NoTriangulation,    ///< no order-k triangulation exists (result.lowest_order when known)
     TooManyComponents,  ///< a region has more than max_components components inside
+    Stopped,            ///< time_limit reached before a region had any triangulation
   };
   Status status = Status::Found;
   SolveResult result;
@@ -63,8 +86,10 @@ struct DomainSolveResult {
   /// Equal to result.value except for the non-decomposable measures on domains with several
   /// regions (solve_domain_nondecomposable, solve_domain_pairs).
   double lower_bound = 0;
-  /// Found: result.value is the optimum (always, except as said for lower_bound).
+  /// Found: result.value is the optimum (always, except as said for lower_bound, and when
+  /// time_limit stopped a 0/1 program).
   bool proven_optimal = true;
+  std::size_t milp_regions = 0;  ///< regions solved by the 0/1 program
   /// TooManyComponents: the region's outer boundary walk (input indices) and its count.
   std::vector<int> culprit_boundary;
   std::size_t culprit_components = 0;

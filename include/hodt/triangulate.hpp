@@ -38,14 +38,36 @@ inline constexpr int kNoLimit = std::numeric_limits<int>::max();
 using ProgressCallback =
     std::function<bool(std::string_view stage, std::size_t done, std::size_t total)>;
 
-/// How triangulate() works; none of it changes the answer.
+/// How a region of a point set or of a polygon with points is solved (decomposable measures):
+///  - Auto: a region without components by the walk DP; one with components by the Theorem 5
+///    enumeration when it has at most max_components of them and few enough combinations of
+///    connections (DomainSolveOptions::enumerate_limit), else exactly as a 0/1 program over its
+///    empty order-<=k triangles (COIN-OR CBC: optimal within 1e-9 relative for the sums,
+///    exact for the bottleneck measures);
+///  - Enumerate: the enumeration always (a region with more than max_components components is
+///    refused: TooManyComponents);
+///  - Milp: every region by the 0/1 program.
+/// The non-decomposable measures always enumerate.
+enum class RegionSolver { Auto, Enumerate, Milp };
+
+/// No order limit (kNoLimit) on a point set or a polygon with points, decomposable measure: the
+/// 0/1 program over every empty triangle of the whole domain (minimum-weight triangulation is
+/// NP-hard), refused beyond this many points (InputError, before any work).
+inline constexpr std::size_t kNoLimitMaxPoints = 300;
+
+/// How triangulate() works; none of it changes the answer (but time_limit may stop it early).
 struct TriangulateOptions {
   /// Worker threads for the order-k structure and the regions (0: all cores).
   unsigned threads = 0;
-  /// Point sets and polygons with points inside: a region with more components inside is
-  /// refused (TriangulateStatus::TooManyComponents): the enumeration of Lemma 4 is exponential
-  /// in them.
+  /// Point sets and polygons with points inside: the most components inside a region that the
+  /// enumeration of Lemma 4 (exponential in them) takes; a region with more goes to the 0/1
+  /// program under RegionSolver::Auto and is refused (TriangulateStatus::TooManyComponents)
+  /// under Enumerate and for the non-decomposable measures.
   std::size_t max_components = 6;
+  RegionSolver region_solver = RegionSolver::Auto;
+  /// Seconds for the 0/1 programs (0: no limit). When it runs out the best triangulation found
+  /// is returned with optimal = false and its bound (Stopped when a region has none yet).
+  double time_limit = 0;
   /// When no order-k triangulation exists, find the lowest order that has one (may cost much
   /// more than the solve itself).
   bool find_lowest_order = true;
@@ -59,6 +81,7 @@ enum class TriangulateStatus {
   NoTriangulation,    ///< no order-k triangulation exists; `lowest_order` when known
   TooManyComponents,  ///< a region has more than options.max_components components inside
   Cancelled,          ///< the progress callback returned false
+  Stopped,            ///< options.time_limit ran out before every region had a triangulation
 };
 
 struct TriangulateResult {

@@ -196,6 +196,7 @@ void fill_neighbours(Context& cx, std::vector<int> need, bool useful_only,
 RegionOut solve_region(const WalkSolver& solver, const RegionIn& r) {
   const Context& cx = solver.cx;
   const std::vector<int>& bnd = *r.boundary;
+  if (solver.take_whole(r, -1)) return solver.solve_whole(r);
   if (r.components->empty()) return solver.solve_boundary(bnd, r.id);
   // Components from the highest top vertex down; candidates: OrderK edges to higher vertices
   // that are free segments of the region (outer walk and component edges as constraints).
@@ -227,6 +228,9 @@ RegionOut solve_region(const WalkSolver& solver, const RegionIn& r) {
     }
     if (cand[i].empty()) return {};  // u cannot be joined by an order-k edge
   }
+  double combinations = 1;
+  for (const auto& c : cand) combinations *= static_cast<double>(c.size());
+  if (solver.take_whole(r, combinations)) return solver.solve_whole(r);
   // The combinations in Gray order with incremental crossing counters (connections.hpp).
   std::vector<std::size_t> radix(comps.size());
   for (std::size_t i = 0; i < comps.size(); ++i) radix[i] = cand[i].size();

@@ -6,7 +6,9 @@
 // the regions' triangulations are joined. What "solved" means is the measure family's: a
 // WalkSolver solves one walk and merges the results of two combinations.
 #include <algorithm>
+#include <chrono>
 #include <cstddef>
+#include <optional>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -46,6 +48,10 @@ struct RegionOut {
   // Pairs, collecting: (directed walk side a -> b as a << 32 | b, a third corner some
   // triangulation of the region has on it), over every combination of connections.
   std::vector<std::pair<std::uint64_t, int>> side_apex;
+  // The 0/1 program (region_milp.hpp): solved by it; proven optimal (else `bound` is its
+  // proven bound; the value when proven); stopped by the time limit before any triangulation.
+  bool milp = false, proven = true, stopped = false;
+  double bound = 0;
 };
 
 /// The data every walk of one domain solve reads: the points, the OrderK and k, the domain's
@@ -94,6 +100,17 @@ class WalkSolver {
   }
   /// Folds `next` (found: another combination's result) into `best` (found or not).
   virtual void merge(RegionOut& best, RegionOut&& next) const = 0;
+  /// Whether region r is solved whole by solve_whole instead of by its combinations of
+  /// connections; `combinations` is their number, or -1 before they are counted (solve_region
+  /// asks at both points). Never by default.
+  virtual bool take_whole(const RegionIn& r, double combinations) const {
+    (void)r, (void)combinations;
+    return false;
+  }
+  virtual RegionOut solve_whole(const RegionIn& r) const {
+    (void)r;
+    return {};
+  }
 
   const Context& cx;
 };
@@ -109,8 +126,17 @@ class DecomposableWalks final : public WalkSolver {
   RegionOut solve(const std::vector<int>& walk, int region) const override;
   RegionOut solve_boundary(const std::vector<int>& boundary, int region) const override;
   void merge(RegionOut& best, RegionOut&& next) const override;
+  /// The 0/1 program of region_milp.hpp as `region_solver` says (DomainSolveOptions): every
+  /// region (Milp), or under Auto one with more than max_components components or more than
+  /// enumerate_limit combinations. solve_domain.cpp.
+  bool take_whole(const RegionIn& r, double combinations) const override;
+  RegionOut solve_whole(const RegionIn& r) const override;
 
   const Measure& m;
+  RegionSolver region_solver = RegionSolver::Enumerate;
+  std::size_t max_components = 0;
+  double enumerate_limit = 0;
+  std::optional<std::chrono::steady_clock::time_point> deadline;  // of the time limit
 
  private:
   bool force_walk_graph_;

@@ -3,10 +3,13 @@
 // no order-k triangulation exists, the lowest order that has one is found on OrderKs of
 // doubling order (min-max-order).
 #include <algorithm>
+#include <chrono>
+#include <limits>
 #include <string>
 
 #include "../detail/check_input.hpp"
 #include "domain_regions.hpp"
+#include "region_milp.hpp"
 #include "hodt/error.hpp"
 #include "hodt/nondecomposable.hpp"
 #include "hodt/solve.hpp"
@@ -85,9 +88,34 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
   Context cx(domain.points(), domain.z(), ok, k);
   std::vector<Region> regions;
   std::vector<RegionIn> in;
-  if (!detail::prepare_regions(domain, cx, regions, in, res, options)) return res;
-  const DecomposableWalks walks(cx, m, internal.force_walk_graph);
+  // Only the enumeration refuses regions for their components (Auto and Milp take any).
+  DomainSolveOptions prep = options;
+  if (options.region_solver != RegionSolver::Enumerate)
+    prep.max_components = std::numeric_limits<std::size_t>::max();
+  if (!detail::prepare_regions(domain, cx, regions, in, res, prep)) return res;
+  DecomposableWalks walks(cx, m, internal.force_walk_graph);
+  walks.region_solver = options.region_solver;
+  walks.max_components = options.max_components;
+  walks.enumerate_limit = options.enumerate_limit;
+  if (options.time_limit > 0)
+    walks.deadline = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(options.time_limit));
   std::vector<RegionOut> out = solve_regions(walks, in, options);
+  // The 0/1 programs: how many, whether the time limit stopped one, the combined bound.
+  bool proven = true, stopped = false;
+  double bound = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (out[i].milp) ++res.milp_regions;
+    if (!out[i].proven) proven = false;
+    if (out[i].stopped) stopped = true;
+    const double b = out[i].milp ? out[i].bound : out[i].value;
+    bound = i == 0 ? b : combine(m, bound, b);
+  }
+  if (stopped) {
+    res.status = DomainSolveResult::Status::Stopped;
+    return res;
+  }
   // Only the regions' triangulations are read from here on, and only until joined: what is no
   // longer needed goes first (the peak memory of a large point set is here).
   std::vector<RegionIn>().swap(in);
@@ -99,8 +127,42 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
   res.result.found = true;
   res.result.value = joined_value(cx, m, domain, t, options);  // = measure_value(m, domain, t)
   res.status = DomainSolveResult::Status::Found;
-  res.lower_bound = res.result.value;
+  res.lower_bound = proven ? res.result.value : bound;
+  res.proven_optimal = proven;
   return res;
+}
+
+bool DecomposableWalks::take_whole(const RegionIn& r, double combinations) const {
+  switch (region_solver) {
+    case RegionSolver::Milp: return true;
+    case RegionSolver::Enumerate: return false;
+    case RegionSolver::Auto:
+      return combinations < 0 ? r.components->size() > max_components
+                              : combinations > enumerate_limit;
+  }
+  return false;
+}
+
+RegionOut DecomposableWalks::solve_whole(const RegionIn& r) const {
+  RegionMilpOptions o;
+  if (deadline) {
+    const double left =
+        std::chrono::duration<double>(*deadline - std::chrono::steady_clock::now()).count();
+    o.time_limit = std::max(left, 1e-3);
+  }
+  RegionMilpResult res = solve_region_milp(
+      cx.pts, cx.z, cx.ok, cx.k, m, [&](int a, int b) { return cx.on_boundary(a, b); },
+      *r.boundary, *r.components, o);
+  RegionOut out;
+  out.milp = true;
+  out.found = res.found;
+  out.value = res.value;
+  out.proven = res.optimal;
+  out.bound = res.optimal ? res.value : res.bound;
+  out.stopped = !res.found && !res.infeasible;
+  out.triangles = std::move(res.triangles);
+  out.orders = std::move(res.orders);
+  return out;
 }
 
 }  // namespace detail
