@@ -939,9 +939,9 @@ TEST_F(Cli, TriangulateInfOnPointSetsAndPolygonsWithPoints) {
   EXPECT_EQ(a.count("optimal"), 0u);
   EXPECT_NEAR(a["value"].get<double>(), b["value"].get<double>(), 1e-9 * b["value"].get<double>());
   // Beyond the 0/1 program's limit: refused at once, naming the size and the limit.
-  const CliRun gen = run("generate points --n 301 --seed 3");
+  const CliRun gen = run("generate points --n 201 --seed 3");
   ASSERT_EQ(gen.status, 0);
-  const fs::path big = fs::path(out_path()).parent_path() / "big-301.xyz";
+  const fs::path big = fs::path(out_path()).parent_path() / "big-201.xyz";
   {
     std::ofstream f(big);
     f << gen.out;
@@ -949,8 +949,8 @@ TEST_F(Cli, TriangulateInfOnPointSetsAndPolygonsWithPoints) {
   const auto t0 = std::chrono::steady_clock::now();
   expect_error(run("triangulate " + quote(big.string()) + " --k inf --measure min-weight -o " +
                    quote(out_path())),
-               "hodt: error: --k inf: " + big.string() + " has 301 points",
-               "is limited to 300 points: give a finite --k");
+               "hodt: error: --k inf: " + big.string() + " has 201 points",
+               "is limited to 200 points: give a finite --k");
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(20));
   EXPECT_FALSE(fs::exists(out_path()));
   fs::remove(big);

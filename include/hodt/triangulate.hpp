@@ -52,8 +52,9 @@ enum class RegionSolver { Auto, Enumerate, Milp };
 
 /// No order limit (kNoLimit) on a point set or a polygon with points, decomposable measure: the
 /// 0/1 program over every empty triangle of the whole domain (minimum-weight triangulation is
-/// NP-hard), refused beyond this many points (InputError, before any work).
-inline constexpr std::size_t kNoLimitMaxPoints = 300;
+/// NP-hard), refused beyond this many points (InputError, before any work): 200 uniform
+/// points take about 90 s on a loaded 2-core machine (bench/RESULTS.md).
+inline constexpr std::size_t kNoLimitMaxPoints = 200;
 
 /// How triangulate() works; none of it changes the answer (but time_limit may stop it early).
 struct TriangulateOptions {

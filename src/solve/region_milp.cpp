@@ -292,6 +292,10 @@ class Lp {
     for (int c = 0; c < n; ++c) si_.setInteger(c);
     si_.setDblParam(OsiPrimalTolerance, 1e-9);
     si_.setDblParam(OsiDualTolerance, 1e-9);
+    // The dual simplex from the start: these programs are very degenerate (most rows are
+    // left = right with right-hand side 0), where CLP's primal stalls (100 points, no order
+    // limit, min-weight: 98 s primal, 4 s dual on the loaded 2-core machine).
+    si_.setHintParam(OsiDoDualInInitial, true, OsiHintDo);
     si_.setHintParam(OsiDoReducePrint, true, OsiHintTry);
     n_ = n;
   }
