@@ -26,7 +26,7 @@
 #include "hodt/generate.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 
 using hodt::bench::peak_mb;
 using hodt::bench::seconds_since;

@@ -3,7 +3,7 @@
 // Run: build/examples/custom_measure
 #include <cstdio>
 
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 
 int main() {
   // A small non-convex polygon on integer coordinates (either orientation is accepted).

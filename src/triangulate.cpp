@@ -21,7 +21,7 @@
 #include "hodt/error.hpp"
 #include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "hodt/solve_domain.hpp"
 
 namespace hodt {

@@ -21,7 +21,7 @@
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/regions.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "hodt/triangulation.hpp"
 
 #include "cli_fixture.hpp"

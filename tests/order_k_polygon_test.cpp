@@ -24,7 +24,7 @@
 #include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/predicates.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "hodt/solve_domain.hpp"
 #include "test_util.hpp"
 

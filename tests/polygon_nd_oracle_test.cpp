@@ -38,7 +38,7 @@
 #include "hodt/measure.hpp"
 #include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "hodt/triangulation.hpp"
 #include "test_util.hpp"
 #include "reference/polygon_brute_force.hpp"

@@ -26,7 +26,7 @@
 #include "hodt/generate.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "hodt/triangulation.hpp"
 #include "test_util.hpp"
 #include "reference/polygon_brute_force.hpp"

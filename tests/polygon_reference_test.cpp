@@ -18,7 +18,7 @@
 #include "hodt/error.hpp"
 #include "hodt/generate.hpp"
 #include "hodt/order_k.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "reference/polygon_brute_force.hpp"
 
 namespace {

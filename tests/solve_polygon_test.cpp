@@ -1,4 +1,4 @@
-// Tests of the polygon solvers (solve.hpp) and the decomposable measures (measure.hpp):
+// Tests of the polygon solvers (solve_polygon.hpp) and the decomposable measures (measure.hpp):
 // the order-k DP of Theorem 1 against Klincsek's unrestricted DP (k >= n - 3) and against the
 // exhaustive reference (small n), invariants on every result, monotonicity in k, hand-made
 // polygons, and a polygon whose only order-k triangulations use a diagonal that is not a useful
@@ -22,7 +22,7 @@
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/predicates.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "hodt/triangulation.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/polygon_brute_force.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "hodt/error.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 
 namespace hodt::test {
 

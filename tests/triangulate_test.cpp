@@ -18,7 +18,7 @@
 #include "hodt/measure.hpp"
 #include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "hodt/solve_domain.hpp"
 #include "hodt/triangulate.hpp"
 #include "hodt/triangulation.hpp"

@@ -22,7 +22,7 @@
 #include "hodt/domain.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "hodt/triangulate.hpp"
 #include "hodt/triangulation.hpp"
 

@@ -12,7 +12,7 @@
 
 #include "../detail/segments.hpp"
 #include "hodt/error.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 
 namespace hodt {
 

@@ -17,7 +17,7 @@
 #include "../detail/check_input.hpp"
 #include "chord_graph.hpp"
 #include "hodt/error.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 
 namespace hodt {
 

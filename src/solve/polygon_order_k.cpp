@@ -6,7 +6,7 @@
 
 #include "chord_graph.hpp"
 #include "hodt/error.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 
 namespace hodt {
 

@@ -12,7 +12,7 @@
 #include "region_milp.hpp"
 #include "hodt/error.hpp"
 #include "hodt/nondecomposable.hpp"
-#include "hodt/solve.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "hodt/solve_domain.hpp"
 
 namespace hodt {

@@ -1,5 +1,5 @@
 #pragma once
-/// \file solve.hpp
+/// \file solve_polygon.hpp
 /// Optimal order-k triangulations of simple polygons (Silveira & van Kreveld, Section 3,
 /// Theorem 1) and the unrestricted O(n^3) dynamic program of Klincsek (k = infinity).
 
