@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The two commands of the README: `make demo` and `make test` (Debian 12, as root).
 # Both install what is missing, build, and run.
 SHELL := /bin/bash

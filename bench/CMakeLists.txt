@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_compile_options(${HODT_WARNINGS})
 # Benchmarks: plain programs with fixed seeds, one configuration per process so that peak
 # memory (ru_maxrss) belongs to that configuration alone. bench/run.sh drives them and writes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The baseline of the benchmarks' ratios: CGAL's Delaunay triangulation of the points alone.
 #include "bench_util.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What the benchmark programs share: CPU seconds, the peak resident memory of the process and
 // the time of CGAL's Delaunay triangulation (the baseline of every ratio).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Compares two hodt binaries on every input of tests/data and examples/data: `hodt triangulate`
 # for every measure at k = 0, 1, 2, 3 and inf (JSON, OFF and SVG), and `hodt analyze`, `edges
 # --fixed`, `triangles` at k = 2. Stdout, stderr and the exit code must be byte-identical.

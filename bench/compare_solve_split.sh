@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Old and new build trees alternately under the same load (issue 14's src/solve/ restructuring):
 # the point-set bench (n = 10^5, k = 1, 3, 5) and the non-decomposable measures on a terrain
 # point set (n = 20000, k = 1, 3, one thread), each pair twice; says whether each pair wrote the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CGAL's Delaunay triangulation of the points of an input file, the reference of the
 // whole-command benchmarks (bench/run_triangulate.sh):
 //   hodt_bench_delaunay FILE

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A synthetic DEM for bench/run_terrain.sh: N x N cells of fractal value noise (octaves of
 bilinearly interpolated random grids, seed 1), in metres on a 1 m grid in UTM 17N, as a GeoTIFF.
 Run with Debian's /usr/bin/python3 (python3-numpy, python3-gdal): make_dem.py N OUT.tif"""

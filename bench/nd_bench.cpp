@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Non-decomposable measures on random terrain polygons (issue 4), in one process:
 //   hodt_bench_nd N K [SEED] [MEASURES]
 // The polygon is random_delaunay_polygon(N, SEED) with terrain_elevations(vertices, SEED) as z.

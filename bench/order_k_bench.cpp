@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // OrderK build against CGAL's Delaunay triangulation of the same points, in one process:
 //   hodt_bench_order_k N K [SEED [THREADS]]
 // prints one Markdown table row; with THREADS = 1 (the default):

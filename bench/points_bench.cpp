@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Optimal order-k triangulation of uniform random point sets through the fixed-edge regions
 // (issue 5), in one process:
 //   hodt_bench_points N K [SEED] [THREADS]

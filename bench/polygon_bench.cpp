@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Optimal order-k triangulation of random simple polygons (issue 3), in one process:
 //   hodt_bench_polygon N K MEASURE [SEED]      -> one row of the polygon table
 //   hodt_bench_polygon --klincsek N K [SEED]   -> one row of the Klincsek table

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """hodt.triangulate against `hodt triangulate` on the same uniform points: time (file reading
 excluded on both sides) and peak memory. Each side runs in its own process.
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Reproduces the OrderK table of bench/RESULTS.md:  bash bench/run.sh [BUILD_DIR]
 # HODT_BENCH_THREADS="2" adds the table of parallel builds (CPU and wall seconds).
 set -euo pipefail

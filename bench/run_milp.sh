@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Issue 15's figures (bench/RESULTS.md): the whole `hodt triangulate` where regions with many
 # components go to the 0/1 program (--region-solver auto), each row timed in this run.
 #   bash bench/run_milp.sh [BUILD_DIR]        (HODT_BENCH_QUICK=1: the small rows only)

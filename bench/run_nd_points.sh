@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # min-max-degree and min-local-minima on terrain point sets (issue 5, item 3): the value, the
 # proven lower bound ("-" when the value is proven optimal) and the CPU seconds of the whole
 # `hodt triangulate` (one thread).   bash bench/run_nd_points.sh [BUILD_DIR]

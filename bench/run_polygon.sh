@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Reproduces the polygon tables of bench/RESULTS.md:  bash bench/run_polygon.sh [BUILD_DIR]
 set -euo pipefail
 build=${1:-build-release}

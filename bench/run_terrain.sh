@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The terrain targets of issue 17 (figures in bench/RESULTS.md):
 #   bash bench/run_terrain.sh BUILD [N] [E]
 # 1. an N x N synthetic DEM (bench/make_dem.py, default N = 4000) through the greedy selection

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The whole `hodt triangulate` command on a point set against CGAL's Delaunay triangulation of
 # the same points (issue 5's target: 10^6 uniform points, k = 3, min-weight, at most 15 x).
 #   bash bench/run_triangulate.sh [BUILD_DIR]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Feasibility spike (not part of the library): all pencils of one point a as ONE rotational
 // sweep in the plane inverted at a.
 //

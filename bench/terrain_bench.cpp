@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The terrain targets of issue 17, each ratio from one process:
 //   hodt_bench_terrain select FILE E    reads FILE (a raster, LAS or point list), times the
 //       greedy selection (--max-error E) and CGAL's Delaunay triangulation of the chosen

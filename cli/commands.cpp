@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The hodt command line: subcommands of the command-line contract, parsed with CLI11, each a
 // few lines over the library; errors mapped to exit codes here and nowhere else.
 #include "commands.hpp"

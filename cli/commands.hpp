@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file commands.hpp
 /// The `hodt` command line (see docs/cli.md, the command-line contract): option

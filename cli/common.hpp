@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file common.hpp
 /// What the subcommands of the `hodt` command line share: the usage error, the --k value, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hodt complete: the triangulation of lowest order of a simple polygon that contains a given
 // set of diagonals (Silveira & van Kreveld, Section 4: completing a partial triangulation).
 #include <charconv>

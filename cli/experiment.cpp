@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hodt experiment: the experiment of Silveira & van Kreveld, Section 6 (Tables 1 and 2). For
 // each n and k, --runs uniform random point sets; per point set the average and the maximum,
 // over the regions of its fixed order-k edges, of the number of components inside and of the

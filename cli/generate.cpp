@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hodt generate: seeded random inputs (points, simple polygons, terrains) in the input formats
 // of hodt, with every number written so that it reads back exactly.
 #include "hodt/generate.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file output.hpp
 /// Writing results: JSON text (compact or pretty), SVG pictures, and files written whole or

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The progress bar text shared by the commands (progress.hpp).
 #include "progress.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file progress.hpp
 /// What the long-running commands show on a terminal (stderr, only when it is one): stage lines

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file subcommands.hpp
 /// Subcommands that live in a file of their own (cli/<name>.cpp). Each adds itself to the app;

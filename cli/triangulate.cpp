@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hodt triangulate: parse the options, hodt::triangulate (which chooses the solver: see
 // src/triangulate.cpp), write the result as JSON, OFF, Triangle's .ele/.node or SVG.
 

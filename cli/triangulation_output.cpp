@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "triangulation_output.hpp"
 #include "output.hpp"
 #include "hodt/measure.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file triangulation_output.hpp
 /// The result of `hodt triangulate` and `hodt complete` written to -o: JSON (the contract's

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_compile_options(${HODT_WARNINGS})
 # Small programs using the public API; built in CI so that they keep compiling.
 add_executable(order_k_basics order_k_basics.cpp)

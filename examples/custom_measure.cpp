@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A user-defined decomposable measure through the C++ API: minimise the sum of squared edge
 // lengths (each interior edge is shared by two triangles, so it counts half in each).
 // Run: build/examples/custom_measure

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // User-defined measures of two triangles sharing an edge (Silveira & van Kreveld, Theorem 4)
 // through the C++ API: a min-max function and a count of a property of the quadrilateral.
 //  - "min-max-quad-perimeter": minimise the largest perimeter of the quadrilateral formed by

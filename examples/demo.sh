@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The hodt demo: the order-2 structure of a 200-point terrain, and optimal order-2
 # triangulations of a 60-vertex polygon.
 #

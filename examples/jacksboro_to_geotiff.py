@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The Jacksboro fault DEM that Debian's python-matplotlib-data ships (USGS, 344 x 403 cells,
 WGS 84 degrees) written as a GeoTIFF, for `make demo`. Run with Debian's /usr/bin/python3
 (python3-numpy, python3-gdal): jacksboro_to_geotiff.py IN.npz OUT.tif"""

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The order-k structure of a small point set through the C++ API: build once for K, query
 // every k <= K. Run: build/examples/order_k_basics
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The library's one call: read a domain, triangulate it optimally, print the result.
 // Run: build/examples/triangulate examples/data/terrain-200.xyz 2 min-weight
 #include <cstdio>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # `import hodt`: the pybind11 module hodt._hodt and the package around it (python/hodt), built
 # into BUILD/python/hodt (PYTHONPATH=BUILD/python imports it from the build tree) and installed
 # where Debian's Python looks: lib/python3/dist-packages under /usr, lib/python3.X/dist-packages

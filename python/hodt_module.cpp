@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The compiled part of `import hodt` (hodt._hodt): numpy arrays in and out of the library's one
 // entry point (hodt::triangulate), its measure registry, the readers, OrderK and the regions.
 // The Python package (python/hodt/__init__.py) wraps it: the result class, the exceptions,

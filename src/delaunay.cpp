@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Thin wrapper over CGAL's Delaunay_triangulation_2: the only place its types appear besides
 // order_k.cpp. Exposes the triangulation as plain arrays.
 #include "hodt/delaunay.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /// \file domain.cpp
 /// Validation of input domains (point sets, polygons, planar straight-line graphs).
 ///

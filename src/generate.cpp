@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Seeded random inputs. See generate.hpp.
 //
 // Simple polygons: space partitioning (Auer & Held 1996), on integer coordinates with exact

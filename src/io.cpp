@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /// \file io.cpp
 /// Readers for the input formats of the command-line contract: Triangle's .poly and .node,
 /// and point lists (.xyz, .txt, .csv).

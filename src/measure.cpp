@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The decomposable measures of the command-line contract ("Measures"): each is a triangle cost,
 // a combine operator and a sense (Silveira & van Kreveld, Section 3: value(T) = combine of
 // mu(t) over the triangles t of T). measure_value recomputes a triangulation's value.

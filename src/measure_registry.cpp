@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one table of the contract's measures ("Measures"): name, solver family, sense, whether it
 // needs z, whether its values are whole numbers, and the line `hodt triangulate --help` shows.
 // Every part of hodt that needs a measure's properties reads them here (no name comparisons).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The order-k structure's entry points and queries (OrderK); the builds are in src/order_k/.
 #include "hodt/order_k.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The fixed-edge partition of a point set (Silveira & van Kreveld, Section 6).
 //
 // Fixed order-k edges are Delaunay edges (a non-Delaunay edge is crossed by a Delaunay one,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hodt::triangulate: the choices between the solvers, made once for every caller (the command
 // line, the Python module, your program).
 //  - A simple polygon: with no order limit and a decomposable measure, Klincsek's O(n^3) DP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Triangulations: triangle orders by a local walk over the Delaunay triangulation, and the
 // exact check that a list of triangles triangulates a domain.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_compile_options(${HODT_WARNINGS})
 find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

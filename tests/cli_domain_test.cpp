@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Command-line tests of `hodt triangulate` on point sets (fixed-edge regions) and on polygons
 // with points and segments inside (Theorem 5): the binary against the library, the validity
 // of the joined result, independence from the thread count, exit 3 with the lowest order.

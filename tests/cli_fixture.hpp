@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The fixture of the command-line tests: runs the built binary (HODT_CLI_PATH) in a scratch
 // directory, with helpers for files of tests/data (HODT_TEST_DATA_DIR), JSON output and the

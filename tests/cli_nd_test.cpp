@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Command-line tests of the non-decomposable measures (`hodt triangulate --measure
 // min-max-degree | min-local-minima | min-max-area-ratio | max-convex-edges`) and of
 // `hodt complete`: the binary against the library on files of tests/data, and every bad input

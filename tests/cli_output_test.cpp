@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of how the `hodt` command line writes its output files: through symbolic links, into
 // FIFOs and devices in place, keeping the permission bits of a file it replaces, never over an
 // input, and all the files of a command or none of them.

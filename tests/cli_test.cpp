@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the `hodt` command line against the contract (docs/cli.md): runs the
 // built binary (HODT_CLI_PATH) on files of tests/data (HODT_TEST_DATA_DIR) and checks exit
 // codes, the one-line error messages, that -o files appear whole or not at all, and the JSON.

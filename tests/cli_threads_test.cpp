@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // --threads on every command that builds the order-k structure (edges, triangles, analyze,
 // order; triangulate and experiment have their own tests): the output is the same byte for
 // byte for every thread count, 0 (all cores) included, and the option takes decimal digits

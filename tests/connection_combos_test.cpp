@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The enumeration of Theorem 5's combinations of connections (src/solve/connections.hpp):
 // every combination once, one component's pick changing by one per step, validity from the
 // incremental crossing counters equal to a direct pairwise check, and each step's work

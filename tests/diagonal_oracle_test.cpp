@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the diagonal oracle of the polygon DPs (src/solve/chord_graph.hpp, DiagonalOracle):
 // every answer against a brute-force O(n) segment test written here (exact predicates), on
 // random simple polygons, polygons made of Delaunay triangles (the constructor from a Delaunay

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // solve_domain_nondecomposable (min-max-degree and min-local-minima on point sets and on
 // polygons with points inside) against the independent brute force of
 // tests/reference/domain_brute_force (every triangulation of the domain) and the independent

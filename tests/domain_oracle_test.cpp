@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // solve_domain (point sets; polygons with points and segments inside) against the independent
 // brute force of tests/reference/domain_brute_force, for every decomposable measure of the
 // contract and k = 0..4, on seeded random point sets (n = 4..9), integer-grid point sets

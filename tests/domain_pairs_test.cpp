@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Pair measures (Theorem 4: min-max-area-ratio, max-convex-edges, a user PairMeasure) on point
 // sets and on polygons with points inside (solve_domain_pairs, through
 // solve_domain_nondecomposable for the built-ins), against the independent brute force of

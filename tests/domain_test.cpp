@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of hodt::Domain: validation of point sets, polygons and segment domains, the culprits
 // and source lines named by the errors, and the sweep against brute force on degenerate inputs.
 

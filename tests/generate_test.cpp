@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The seeded point generators: random_disk_points (uniform in the unit disk) and the square's
 // random_points it sits beside.
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # CTest install_consumer: `cmake --install` of this build tree into a fresh prefix, then
 # tests/consumer (its own CMake project: find_package(hodt), hodt::hodt) configured, built and
 # run against it; its output must be the optimal order-1 TIN of a 5 x 5 grid, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the input readers: every format variant of the contract, and every bad input with
 // the exact file and line of its error (the files of tests/data, listed in its README.md).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the brute-force order-k reference itself, on cases worked out by hand.
 
 #include <gtest/gtest.h>

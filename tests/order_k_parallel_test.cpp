@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hodt::OrderK built on several threads against the one-thread build: the structure must be
 // identical (same edges in the same order, useful orders, fixed edges for every k, third points
 // with their orders in the same order), whatever the number of chunks the points are split

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The restricted OrderK of a simple polygon (OrderK::for_polygon, polygon_order_k) against the
 // full OrderK of its vertex set: every stored edge is the root edge or a diagonal (checked by a
 // brute-force O(n) segment test written here, not the oracle of the library) and has exactly

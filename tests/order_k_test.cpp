@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hodt::OrderK against the brute-force reference (tests/reference/brute_force.hpp), on seeded
 // random point sets with many degeneracies (integer grids, points on lines, cocircular
 // points), plus structural properties of the library's answers.

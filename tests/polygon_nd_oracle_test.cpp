@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The non-decomposable polygon solvers (include/hodt/nondecomposable.hpp: min-local-minima,
 // min-max-degree, pair measures, complete_polygon) against the independent brute force of
 // tests/reference/polygon_nd_reference (every triangulation of BrutePolygon evaluated from the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The polygon solvers (solve_polygon for k = 0..4, solve_polygon_unrestricted for k = inf)
 // against the independent brute force of tests/reference/polygon_brute_force, on seeded random
 // simple polygons with n <= 10 and on integer-grid polygons (cocircular and collinear

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the polygon brute-force reference (on polygons worked out by hand) and of the
 // seeded generators (simplicity, orientation, shape, determinism).
 

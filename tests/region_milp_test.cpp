@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The MILP region solver (src/solve/region_milp) against independent answers:
 //  - a whole small domain taken as one region (a point set: its hull walk with every inner
 //    point an isolated component; a polygon with points and segments: its boundary and the

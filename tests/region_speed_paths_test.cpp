@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the fast paths of the region phase (small_walk_dp.cpp, regions.cpp) against the
 // general code they shortcut:
 // - the direct small-walk DP (solve_small_walk) against the walk-graph DP (build_walk_graph +

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the fixed-edge partition (hodt::FixedEdgePartition; Silveira & van Kreveld,
 // Section 6): hand-made cases whose fixed edges are worked out by hand, k = 1 regions are
 // triangles and quadrilaterals on random sets (as the paper recalls), invariants on every

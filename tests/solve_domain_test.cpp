@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Properties of solve_domain on inputs too large for the brute force (tests/domain_oracle_test
 // covers n <= 9 against it): the joined result is a valid triangulation of the whole hull with
 // every point a vertex, every order <= k, the value recomputed from the triangles, never worse

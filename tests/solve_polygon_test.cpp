@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the polygon solvers (solve_polygon.hpp) and the decomposable measures (measure.hpp):
 // the order-k DP of Theorem 1 against Klincsek's unrestricted DP (k >= n - 3) and against the
 // exhaustive reference (small n), invariants on every result, monotonicity in k, hand-made

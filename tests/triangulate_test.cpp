@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hodt::triangulate (the library's entry point) and the measure registry: on every kind of
 // domain and every measure by name the entry point gives what the solver of that domain gives
 // when called directly (the same triangles, orders and value), its result is a valid order-k

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of triangulation.hpp: triangle orders against a scan of every point, and
 // validate_triangulation on valid and broken triangulations of point sets and polygons.
 #include "hodt/triangulation.hpp"

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Writes polygon-60.poly: a simple polygon of 60 vertices shaped like a lake outline (a fixed
 seed, so the file is reproducible): vertices at increasing angles around a centre, radius a few
 slow waves plus noise, in metres rounded to 0.1 m. Unlike the polygons of `hodt generate polygon`

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Writes terrain-200.xyz: 200 points of a terrain-like surface (a fixed seed, so the file is
 reproducible): x, y uniform in [0, 1000] m rounded to 0.1 m, z = two hills, a valley and a
 gentle slope, in metres (0.1 m). Run: python3 make_terrain.py > terrain-200.xyz"""

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file delaunay.hpp
 /// The Delaunay triangulation of a point set, exposed as plain arrays. The only place CGAL's

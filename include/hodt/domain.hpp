@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file domain.hpp
 /// The input as the library sees it: points (x, y, optional z), the outer boundary cycle if

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file generate.hpp
 /// Seeded random inputs: point sets, simple polygons, terrains and integer-grid polygons (for

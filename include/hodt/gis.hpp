@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file gis.hpp
 /// Terrain outputs: a TIN as GIS vector layers (GeoPackage, GeoJSON, Shapefile, FlatGeobuf,

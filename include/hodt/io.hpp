@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file io.hpp
 /// Readers for the input formats of the command-line contract, chosen by extension:

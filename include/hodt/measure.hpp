@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file measure.hpp
 /// What to optimise. A decomposable measure is a triangle cost, a combine operator (sum, max,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file nondecomposable.hpp
 /// Measures that do not decompose over triangles (Silveira & van Kreveld, Section 4) and the

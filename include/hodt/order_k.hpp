@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file order_k.hpp
 /// The order-k Delaunay structure of a point set (Silveira & van Kreveld, Section 2, Lemmas

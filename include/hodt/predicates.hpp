@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file predicates.hpp
 /// Exact geometric predicates (CGAL's filtered kernel underneath). Every geometric decision in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file regions.hpp
 /// The partition of a point set's convex hull by its fixed order-k edges (Silveira & van

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file select.hpp
 /// Choosing the vertices of a terrain by error (`--max-error`, `--max-points`): greedy

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file solve_domain.hpp
 /// Optimal order-k triangulations of domains that are not simple polygons (Silveira & van

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file solve_polygon.hpp
 /// Optimal order-k triangulations of simple polygons (Silveira & van Kreveld, Section 3,

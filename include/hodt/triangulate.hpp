@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file triangulate.hpp
 /// The library's one entry point: an optimal order-k triangulation of any domain (a simple

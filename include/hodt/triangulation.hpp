@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file triangulation.hpp
 /// A triangulation of a domain: its triangles (counter-clockwise, input indices), the order of

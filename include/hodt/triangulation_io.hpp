@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file triangulation_io.hpp
 /// Triangulation files: reading a triangulation (the JSON written by `hodt triangulate`, its

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """hodt: optimal higher-order Delaunay triangulations (Silveira & van Kreveld) on numpy arrays.
 
     import hodt

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The exceptions of hodt (raised by the compiled part too)."""
 
 

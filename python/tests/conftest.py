@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Shared fixtures: the `hodt` program (HODT_CLI, set by ctest) and the project's data."""
 import json
 import os

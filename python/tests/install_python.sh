@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # CTest python_install: `cmake --install` of this build tree into a fresh prefix, then
 # `import hodt` from there with Debian's interpreter (lib/python3.X/dist-packages under any
 # prefix but /usr), and a DESTDIR install with --prefix /usr (lib/python3/dist-packages).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The Python API: arrays in and out, errors, callbacks, threads, user measures."""
 import os
 import signal

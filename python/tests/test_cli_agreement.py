@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """hodt.triangulate and hodt.OrderK give what the command line gives, on tests/data and the
 demo inputs, for every measure."""
 import pathlib

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The face flood of cdt_faces.hpp (what CGAL 5.6 later made mark_domain_in_triangulation.h).
 #include "cdt_faces.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: the library's constrained Delaunay triangulation (CGAL, exact predicates, no
 // constructions), with the input index on each vertex and an int label on each face, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: the input check every solver that is given an OrderK makes.
 #include <algorithm>

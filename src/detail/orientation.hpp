@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: the library's one filtered orientation predicate, inline for the hot loops (the
 // region walks, the diagonal oracle, the segment sweep of Domain). Exact: it returns

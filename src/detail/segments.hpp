@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: the library's exact segment and angle tests (orientation.hpp's filtered predicate,
 // on_segment for the collinear cases): whether two closed segments meet, whether two edges of

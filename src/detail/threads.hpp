@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: running parallel work on a given number of threads.
 #include <tbb/global_control.h>

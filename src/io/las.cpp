@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // LAS 1.0-1.4 (ASPRS), read by hodt itself (Debian 12 has no LAS library): the public header,
 // the variable-length records (the OGC WKT of the CRS, record 2112 of LASF_Projection, also as an
 // extended record in 1.4), and point formats 0-10 with scale and offset. Compressed LAS (.laz,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TIN meshes without GDAL: PLY (binary little-endian, double x y z, a face property `order`),
 // OBJ, STL (binary, single precision relative to an origin named in its 80-byte header), QGIS's
 // 2DM and a LandXML 1.2 TIN surface; a .prj beside the meshes when the CRS is known.

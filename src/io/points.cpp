@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The merge of points with equal x and y (`--duplicates`), shared by every point input.
 #include <algorithm>
 #include <numeric>

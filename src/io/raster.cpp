@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Rasters through GDAL: one point per cell centre (the full geotransform), z the cell value of
 // one band, nodata and NaN cells skipped; a window (--srcwin) and a stride. The only file that
 // reads rasters; GDAL stays here and in the other GIS files of src/io.

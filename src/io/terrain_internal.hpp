@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal to the library: the point inputs before validation (rasters, LAS, point lists), the
 // merge of duplicate points, and the readers of the terrain formats.

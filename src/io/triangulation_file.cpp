@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Readers of triangulation files (JSON, Triangle's .ele) and of diagonals files; see
 // triangulation_io.hpp for the formats.
 #include "hodt/triangulation_io.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Writers of triangulation files: the contract's JSON object, OFF, Triangle's .ele and .node
 // (docs/cli.md, "Output"). Numbers are written in their shortest round-trip form.
 #include <tbb/parallel_for.h>

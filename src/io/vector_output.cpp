@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GIS vector outputs through GDAL's OGR (GeoPackage, GeoJSON, Shapefile, FlatGeobuf), written
 // into GDAL's in-memory file system and handed back as bytes (the caller writes the files whole
 // or not at all), and the coordinate systems through OSR.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Memory plumbing of the builds: blocks mapped from the system (Blocks), a worker's results
 // (ChunkOut) and pooled lists of pending partners (CandLists). Internal to src/order_k/.

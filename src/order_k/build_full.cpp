@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The full build of the order-k structure (OrderK's constructor): the Hilbert order, the
 // Delaunay triangulation and its arrays, the pencils of every point (sequential or in chunks
 // with a repair pass, see impl.hpp), the Delaunay edge flags and the crossing walks of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Restricted build for a simple polygon (OrderK::for_polygon).
 //
 // What is evaluated. The polygon solvers (Equation (1) and the DPs of Section 4, all through

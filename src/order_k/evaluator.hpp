@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The Evaluator: the pencils of one point after another, with their counts, empty triangles,
 // sweep order and partners (the closure). Internal to src/order_k/; the hot path.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The internal order of the points: CGAL's Hilbert order (in parallel), and the power-of-two
 // scaling to unit size. Included by build_full.cpp only.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The order-k structure's internal state (OrderK's implementation), shared by the files of
 // src/order_k/: the build's types, the arrays the queries read, and the exact predicates on

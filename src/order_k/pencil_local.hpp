@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The fast path of a pencil: a point's neighbourhood gathered once (Local) and each pencil's
 // keys computed there two at a time (scan_layer, GCC vector extensions) with a certificate of

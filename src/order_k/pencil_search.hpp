@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // One pencil (a, b), Lemmas 1-2: its two sides, the graph search that evaluates it
 // (search_pencil) and the exact counts over it (PencilCounter). Internal to src/order_k/.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Phase counters of the OrderK build (see phases.hpp): time stamp counter readings charged to
 // the phase running on each thread, summed over threads in global atomics.
 #include "phases.hpp"

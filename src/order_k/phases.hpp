@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Phase counters of the OrderK build (include/hodt/detail/order_k_phases.hpp): with
 // HODT_PHASE_COUNTERS defined, HODT_PHASE(p) charges the time until the end of its scope to

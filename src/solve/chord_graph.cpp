@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Internal: the chord graph of the order-k polygon DPs and the diagonal oracle (see
 // chord_graph.hpp).
 //

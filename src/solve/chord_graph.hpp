@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: the candidate sub-polygons of a simple polygon for the order-k dynamic programs
 // (Silveira & van Kreveld, Sections 3 and 4), shared by every measure.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The combinations of connections of Theorem 5 (Silveira & van Kreveld, Section 5), enumerated
 // as the paper does: one candidate edge per component, consecutive combinations differing in

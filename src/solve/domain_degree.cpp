@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // min-max-degree on a domain's regions (domain_regions.hpp: solve_regions_degree; Silveira &
 // van Kreveld, Theorem 2 per walk, Section 6 for the regions). A region's walks are solved by
 // the occurrence-degree DP of walk_dp.hpp, which bounds each vertex's degree from below within

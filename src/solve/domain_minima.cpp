@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // min-local-minima on a domain's regions (domain_regions.hpp: solve_regions_minima; Silveira &
 // van Kreveld, Theorem 3 per walk, Section 6 for the regions). A shared vertex is a minimum iff
 // it is one in every region around it. The regions that can give it a lower neighbour (an

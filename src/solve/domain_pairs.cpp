@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Pair measures on a domain's regions (domain_regions.hpp: solve_regions_pairs; Silveira & van
 // Kreveld, Theorem 4 per walk, Section 6 for the regions). A pair term belongs to an interior
 // edge and its two triangles; an edge between two regions (or a region and itself) has its

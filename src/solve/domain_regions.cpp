@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The region phase of solve_domain (domain_regions.hpp): Silveira & van Kreveld, Section 5,
 // Theorem 5, for a region with components, and Section 6 for the regions of a point set.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: the region phase of solve_domain (Silveira & van Kreveld, Section 5, Theorem 5, and
 // Section 6). A domain that is not a simple polygon is cut into regions (the faces of its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Optimal triangulation of a simple polygon with no order limit: Klincsek's O(n^3) dynamic
 // program (Equation (1) of Silveira & van Kreveld over all triangles). A reference for the
 // order-k DP (k >= n - 3) and a baseline for benchmarks.

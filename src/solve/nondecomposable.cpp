@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Non-decomposable measures over order-k triangulations of a simple polygon (Silveira & van
 // Kreveld, Section 4) and the lowest-order completion of a set of diagonals. Every DP runs over
 // the chord graph of chord_graph.hpp (the candidate sub-polygons and their order-<=k

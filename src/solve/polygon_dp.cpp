@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Optimal order-k triangulations of a simple polygon (Silveira & van Kreveld, Section 3,
 // Theorem 1): Klincsek's Equation (1),
 //     L[i, j] = best over i < q < j of  mu(p_i, p_q, p_j) (+) L[i, q] (+) L[q, j],

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The order-k structure of a simple polygon's own pairs (OrderK::for_polygon, see "Restricted
 // build" in order_k.cpp for why it is all the polygon solvers read), with the exact diagonal
 // test of the polygon DPs (DiagonalOracle: a walk in a triangulation of the polygon).

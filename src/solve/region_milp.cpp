@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A region solved exactly as a 0/1 program over its empty order-<=k triangles (see
 // region_milp.hpp for the formulation and the tolerances). COIN-OR CBC (branch and bound) over
 // CLP (the relaxations), through OSI; nothing of them leaves this file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: a region (an outer boundary walk and the components strictly inside it, as the
 // Theorem 5 enumeration takes it) solved exactly as a 0/1 program over its empty order-<=k

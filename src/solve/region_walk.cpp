@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The geometry of a region's boundary walk (region_walk.hpp). The face walk sorts each
 // vertex's neighbours counter-clockwise by exact angle comparisons (half-plane, then
 // orientation) and turns to the first edge clockwise at every vertex. The chord test of a short

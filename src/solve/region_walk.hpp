@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: the geometry of a region's boundary walk (Silveira & van Kreveld, Section 5): the
 // exact angle and orientation tests on walk occurrences, the face walk of a planar graph, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The decomposable walk solver of the region phase (domain_regions.hpp: DecomposableWalks):
 // Equation (1) on each walk. Most regions of a point set are triangles, quadrilaterals and
 // short walks, so these are solved directly: a triangle is itself, a quadrilateral one of its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The entry points of solve_domain.hpp: the checks, a simple polygon's exact solvers, and the
 // region phase (domain_regions.hpp) with the measure family's walk solver and bound loop. When
 // no order-k triangulation exists, the lowest order that has one is found on OrderKs of

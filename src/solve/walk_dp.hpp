@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: the non-decomposable DPs of Theorems 2 and 3 over the chord graph of a boundary
 // walk (a simple polygon's boundary, or a weakly simple region of solve_domain where a vertex

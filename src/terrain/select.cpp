@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Greedy insertion (Garland & Heckbert 1995, as hmm and pydelatin do): the vertices of a
 // terrain TIN chosen by vertical error, on CGAL's Delaunay triangulation (exact predicates).
 #include "hodt/select.hpp"

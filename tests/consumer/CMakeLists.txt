@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A project of its own that uses an installed hodt (the test install_consumer builds and runs
 # it against `cmake --install` of the build tree).
 cmake_minimum_required(VERSION 3.20)

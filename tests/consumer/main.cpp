@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Uses an installed hodt through its public headers: the optimal order-1 triangulation of least
 // total edge length of a 5 x 5 integer grid (cocircular cells), printed as "triangles value".
 #include <cstdio>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer harnesses (HODT_FUZZ=ON, clang): one program fuzz_NAME per NAME.cpp here, linked
 # with libFuzzer; the library is instrumented by the top-level HODT_FUZZ flags.
 # tests/fuzz/run.sh runs them (make fuzz, .ci/run). A new input surface is a NAME.cpp here and

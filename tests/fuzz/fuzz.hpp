@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file fuzz.hpp
 /// What the libFuzzer harnesses of tests/fuzz share. A harness feeds its bytes to one input

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz harness: the whole pipeline on small inputs, read -> OrderK -> solve -> validate, through
 // hodt::triangulate as `hodt triangulate` runs it. Bytes: the format ('p' .poly, anything else
 // a point list), k (the byte mod 6; 5: no order limit), the measure (the byte indexes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz harness: the diagonals file of `hodt complete --diagonals`, read from disk for a fixed
 // simple polygon (an L of 8 vertices), then completed to the lowest-order triangulation that
 // contains them; a completion that does not validate or lacks a diagonal is a finding.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz harness: Triangle's .ele as read by `hodt order --triangulation`
 // (triangulation_harness.hpp).
 #include "triangulation_harness.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz harness: hodt's LAS reader on bytes in memory, with each class and returns filter. An
 // InputError is the right answer to a bad file and must name it; anything else (another
 // exception, a crash, a sanitizer report, a point that is not finite) is a finding.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz harness: read_domain of a .node file (Triangle's format), from memory.
 #include <sstream>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz harness: read_domain of a .poly file that announces 0 vertices and so takes them from
 // the .node file beside it (Triangle's convention), both read from disk. The input is the .node
 // text, a line "%%", then the .poly text; without that line it is a .poly alone (no .node).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz harness: read_domain of a point list, from memory. .xyz, .txt and .csv are one format
 // and one reader (white space or commas, `#` comments, an optional header line); the seed
 // corpus holds files of all three.

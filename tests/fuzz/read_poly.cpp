@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz harness: read_domain of a .poly file (Triangle's format), from memory. A .poly that
 // announces 0 vertices finds no .node here (read_node_poly.cpp gives it one).
 #include <sstream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz harness: hodt's raster reader on a file in GDAL's in-memory file system, with the band,
 // window and stride options taken from the input's first bytes (the rest is the file: GDAL's
 // drivers guess the format, AAIGrid and GTiff seeds). An InputError is the right answer to a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz harness: read_domain("-", format) of standard input. The first byte names the format
 // ('p' poly, 'n' node, 'c' csv, 't' txt, anything else xyz), the rest is standard input.
 #include <sys/mman.h>

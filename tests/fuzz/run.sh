@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs the libFuzzer harnesses listed in tests/fuzz/harnesses (built by `-DHODT_FUZZ=ON`, clang)
 # on their seed corpora, one after the other.
 #   tests/fuzz/run.sh BUILD --runs ci|N [NAME...]   a fixed number of executions each (seed 1)

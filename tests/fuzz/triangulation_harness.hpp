@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file triangulation_harness.hpp
 /// The triangulation readers (read_json.cpp, read_ele.cpp): the bytes as the file of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Brute-force reference for the order-k structure. See brute_force.hpp.
 //
 // Method:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file brute_force.hpp
 /// Brute-force reference for the order-k structure (tests only).

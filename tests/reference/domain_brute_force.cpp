@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Brute-force reference for optimal triangulations of point sets and of polygons with points
 // and segments inside. See domain_brute_force.hpp.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Brute-force reference for optimal polygon triangulations. See polygon_brute_force.hpp.
 //
 // Method:

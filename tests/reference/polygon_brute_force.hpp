@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file polygon_brute_force.hpp
 /// Brute-force reference for optimal (order-k) triangulations of simple polygons (tests only).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file polygon_nd_reference.hpp
 /// Brute-force reference for the non-decomposable measures of the contract (Silveira & van

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The terrain command line: a raster through --max-error to every TIN format, each read back
 // (GDAL for the vector layers, small readers here for PLY, OBJ, STL, 2DM and LandXML), and the
 // bad inputs of the terrain options, each exit 2 with one line and nothing written.

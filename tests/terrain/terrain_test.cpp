@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Terrain inputs and the selection by error, against independent computations: rasters made
 // here with GDAL read into exactly the expected points, LAS files written here in every version
 // and point format, duplicates merged by each rule, and the greedy selection checked against a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// \file order_k_phases.hpp
 /// Phase counters of the OrderK build, for the benchmarks' verbose mode
