@@ -19,7 +19,9 @@ double time_cgal_delaunay(const std::vector<Point2>& points);
 namespace hodt::bench {
 
 /// Process CPU seconds (all threads) since `t` (a std::clock() value).
-inline double seconds_since(std::clock_t t) { return double(std::clock() - t) / CLOCKS_PER_SEC; }
+inline double seconds_since(std::clock_t t) {
+  return double(std::clock() - t) / CLOCKS_PER_SEC;
+}
 
 /// Peak resident set of the process so far, in MB.
 inline double peak_mb() {

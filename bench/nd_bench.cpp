@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
     measures.clear();
     std::istringstream in(argv[4]);
     for (std::string m; std::getline(in, m, ',');) measures.push_back(m);
-    if (measures.empty() || measures[0] != "min-weight") measures.insert(measures.begin(), "min-weight");
+    if (measures.empty() || measures[0] != "min-weight")
+      measures.insert(measures.begin(), "min-weight");
   }
   auto verts = hodt::random_delaunay_polygon(n, seed);
   auto z = hodt::terrain_elevations(verts, seed);

@@ -31,8 +31,9 @@ namespace {
 void print_phases(double total) {
   const auto ph = hodt::detail::order_k_phases();
   if (!ph.enabled) {
-    std::fprintf(stderr, "phase counters: not compiled in (configure with "
-                         "-DHODT_PHASE_COUNTERS=ON)\n");
+    std::fprintf(stderr,
+                 "phase counters: not compiled in (configure with "
+                 "-DHODT_PHASE_COUNTERS=ON)\n");
     return;
   }
   // The counters read the time stamp counter: wall time, which on a loaded machine includes the
@@ -54,16 +55,16 @@ void print_phases(double total) {
   }
   double pencil_s = 0;
   for (const auto& [name, s] : ph.seconds)
-    if (name == "gather" || name == "key scan" || name == "certificate" ||
-        name == "graph search" || name == "post-processing" || name == "closure")
+    if (name == "gather" || name == "key scan" || name == "certificate" || name == "graph search" ||
+        name == "post-processing" || name == "closure")
       pencil_s += s;
   if (pencils > 0)
-    std::fprintf(stderr,
-                 "pencils per point: %.2f; CPU us per pencil (gather, key scan, certificate, "
-                 "graph search, post-processing, closure): %.3f\n",
-                 static_cast<double>(pencils) /
-                     static_cast<double>(std::max<std::uint64_t>(points, 1)),
-                 1e6 * pencil_s * cpu / static_cast<double>(pencils));
+    std::fprintf(
+        stderr,
+        "pencils per point: %.2f; CPU us per pencil (gather, key scan, certificate, "
+        "graph search, post-processing, closure): %.3f\n",
+        static_cast<double>(pencils) / static_cast<double>(std::max<std::uint64_t>(points, 1)),
+        1e6 * pencil_s * cpu / static_cast<double>(pencils));
 }
 }  // namespace
 
@@ -104,8 +105,9 @@ int main(int argc, char** argv) {
                 tk / td, ok.edge_count() / dn, useful / dn, ok.stats().triangles / dn,
                 ru.ru_maxrss / 1024.0);
   else
-    std::printf("| %ld | %d | %u | %.3f | %.3f | %.3f | %.1f | %.1f | %.2f | %.2f | %.2f | %.0f |\n",
-                n, k, threads, td, tk, tw, tw / td, tk / td, ok.edge_count() / dn, useful / dn,
-                ok.stats().triangles / dn, ru.ru_maxrss / 1024.0);
+    std::printf(
+        "| %ld | %d | %u | %.3f | %.3f | %.3f | %.1f | %.1f | %.2f | %.2f | %.2f | %.0f |\n", n, k,
+        threads, td, tk, tw, tw / td, tk / td, ok.edge_count() / dn, useful / dn,
+        ok.stats().triangles / dn, ru.ru_maxrss / 1024.0);
   return 0;
 }

@@ -4,7 +4,8 @@
 //   hodt_bench_points N K [SEED] [THREADS]
 // prints one Markdown row:
 //   | n | k | Delaunay s | OrderK s | regions s (CPU) | regions s (wall) | (OrderK + regions) /
-//     Delaunay | regions | largest region (Delaunay triangles) | most components | found | peak MB |
+//     Delaunay | regions | largest region (Delaunay triangles) | most components | found | peak MB
+//     |
 // CPU times are process CPU seconds (std::clock: all threads); the regions are solved with
 // THREADS threads (default 1, so CPU and wall agree); the Delaunay time is CGAL's on the same
 // points, in the same run; the ratio uses CPU seconds.
@@ -67,7 +68,8 @@ int main(int argc, char** argv) {
       const auto regs = part.regions(k);
       best_regions = std::min(best_regions, seconds_since(t));
       t = std::clock();
-      const auto again = hodt::solve_domain(d, ok, k, hodt::decomposable_measure("min-weight"), opt);
+      const auto again =
+          hodt::solve_domain(d, ok, k, hodt::decomposable_measure("min-weight"), opt);
       best_solve = std::min(best_solve, seconds_since(t));
       if (again.result.value != r.result.value) std::fprintf(stderr, "value differs\n");
       if (i == 0 && std::getenv("HODT_BENCH_HISTOGRAM")) {  // boundary lengths (components)
@@ -82,7 +84,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "with components: %zu\n", with_components);
       }
     }
-    std::fprintf(stderr, "breakdown n=%zu k=%d: partition ctor %.3f s, regions(k) %.3f s, solve_domain %.3f s, value %.17g\n",
+    std::fprintf(stderr,
+                 "breakdown n=%zu k=%d: partition ctor %.3f s, regions(k) %.3f s, solve_domain "
+                 "%.3f s, value %.17g\n",
                  n, k, best_ctor, best_regions, best_solve, r.result.value);
   }
   std::printf("| %zu | %d | %.3f | %.3f | %.3f | %.3f | %.1f | %zu | %zu | %zu | %s | %.0f |\n", n,

@@ -85,11 +85,12 @@ int main(int argc, char** argv) {
     const std::string name =
         labelled ? measure + (restricted ? " (restricted)" : " (full)") : measure;
     if (!klincsek) {
-      std::printf("| %zu | %d | %s | %.3f | %.3f | %.3f | %.1f | %s | %.0f |\n", n, k,
-                  name.c_str(), td, tk, tdp, (tk + tdp) / td,
-                  r.found ? std::to_string(r.value).c_str() : "none", peak_mb());
+      std::printf("| %zu | %d | %s | %.3f | %.3f | %.3f | %.1f | %s | %.0f |\n", n, k, name.c_str(),
+                  td, tk, tdp, (tk + tdp) / td, r.found ? std::to_string(r.value).c_str() : "none",
+                  peak_mb());
       if (std::getenv("HODT_BENCH_VERBOSE"))
-        std::fprintf(stderr, "  %s: %zu edges (%.2f per point), %zu triangles, %.0f MB, rounds %zu\n",
+        std::fprintf(stderr,
+                     "  %s: %zu edges (%.2f per point), %zu triangles, %.0f MB, rounds %zu\n",
                      restricted ? "restricted" : "full", ok.edge_count(),
                      double(ok.edge_count()) / double(n), ok.stats().triangles,
                      double(ok.stats().bytes) / 1048576.0, ok.stats().rounds);

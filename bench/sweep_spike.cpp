@@ -90,8 +90,8 @@ struct Stats {
 
 class Sweeper {
  public:
-  Sweeper(const std::vector<Point2>& P, const hodt::DelaunayTriangulation& dt, int K,
-          int h0, bool instrument, bool count)
+  Sweeper(const std::vector<Point2>& P, const hodt::DelaunayTriangulation& dt, int K, int h0,
+          bool instrument, bool count)
       : P_(P),
         adjb_(dt.adjacency_begin.data()),
         adj_(dt.adjacency.data()),
@@ -264,7 +264,8 @@ class Sweeper {
   void report(int a, int p, int q, int m, std::vector<Tri>& out, bool only_min) {
     // ccw order: orientation(a, p, q) = sign cross(p', q')
     int b = id_[p], c = id_[q];
-    if (orient(a, b, c) < 0) std::swap(b, c);  // (collinear never reaches here: no positive crossing)
+    if (orient(a, b, c) < 0)
+      std::swap(b, c);   // (collinear never reaches here: no positive crossing)
     int pb = p, pc = q;  // local indices of b, c
     if (b != id_[p]) std::swap(pb, pc);
     auto side = [&](int u, int w) {  // orientation(a, u, w) from the inverted coordinates
@@ -303,7 +304,8 @@ class Sweeper {
     bool ok = true;
     ord_.resize(M - 1);
     for (int j = 1; j < M; ++j) ord_[j - 1] = {R2_[j], j};
-    std::sort(ord_.begin(), ord_.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::sort(ord_.begin(), ord_.end(),
+              [](const auto& x, const auto& y) { return x.first > y.first; });
     // Initial list at u = (1, 0): top K + 1 by IX among IX > 0.
     int sz = 0;
     for (int j = 1; j < M; ++j) {
@@ -328,8 +330,7 @@ class Sweeper {
       }
       for (int i = 0; i + 1 < sz; ++i)
         if (IX_[L_[i]] - IX_[L_[i + 1]] <= 8 * kEps * (S_[L_[i]] + S_[L_[i + 1]])) ++st.d_start;
-      if (sz == cap && nxt > 0 && IX_[L_[sz - 1]] - nxt <= 16 * kEps * S_[L_[sz - 1]])
-        ++st.d_start;
+      if (sz == cap && nxt > 0 && IX_[L_[sz - 1]] - nxt <= 16 * kEps * S_[L_[sz - 1]]) ++st.d_start;
     }
     for (int i = 0; i < sz; ++i) {
       if (L_[i] >= outer) ok = false;
@@ -647,28 +648,33 @@ std::vector<int> morton_order(const std::vector<Point2>& P) {
   return order;
 }
 
-double cpu_now() { return double(std::clock()) / CLOCKS_PER_SEC; }
+double cpu_now() {
+  return double(std::clock()) / CLOCKS_PER_SEC;
+}
 
 void print_stats(const Stats& s, double sweep_s) {
   const double n = static_cast<double>(s.points);
-  std::printf("  per point: %.3f us sweep; sweeps %.4f, grows %.4f, fallbacks %llu, local pts %.1f\n",
-              1e6 * sweep_s / n, s.sweeps / n, s.grows / n,
-              static_cast<unsigned long long>(s.fallbacks), s.local_pts / n);
-  std::printf("  events/pt: swap %.2f, overtake %.2f, exit %.2f, entry %.2f; scans/pt %.2f, "
-              "scanned pts/pt %.1f (pruned %.1f); triangles found/pt %.2f, non-empty rejected/pt %.2f\n",
-              s.ev_swap / n, s.ev_over / n, s.ev_exit / n, s.ev_entry / n, s.scans / n,
-              s.scanned / n, s.pruned / n, s.tris / n, s.nonempty / n);
-  std::printf("  deferrals (total): next-event dependent %llu, next-event independent %llu, "
-              "past/future %llu, collinear (a,p,q) %llu, start %llu, emptiness orient %llu\n",
-              (unsigned long long)s.d_next_dep, (unsigned long long)s.d_next_indep,
-              (unsigned long long)s.d_past, (unsigned long long)s.d_collinear,
-              (unsigned long long)s.d_start, (unsigned long long)s.d_orient);
+  std::printf(
+      "  per point: %.3f us sweep; sweeps %.4f, grows %.4f, fallbacks %llu, local pts %.1f\n",
+      1e6 * sweep_s / n, s.sweeps / n, s.grows / n, static_cast<unsigned long long>(s.fallbacks),
+      s.local_pts / n);
+  std::printf(
+      "  events/pt: swap %.2f, overtake %.2f, exit %.2f, entry %.2f; scans/pt %.2f, "
+      "scanned pts/pt %.1f (pruned %.1f); triangles found/pt %.2f, non-empty rejected/pt %.2f\n",
+      s.ev_swap / n, s.ev_over / n, s.ev_exit / n, s.ev_entry / n, s.scans / n, s.scanned / n,
+      s.pruned / n, s.tris / n, s.nonempty / n);
+  std::printf(
+      "  deferrals (total): next-event dependent %llu, next-event independent %llu, "
+      "past/future %llu, collinear (a,p,q) %llu, start %llu, emptiness orient %llu\n",
+      (unsigned long long)s.d_next_dep, (unsigned long long)s.d_next_indep,
+      (unsigned long long)s.d_past, (unsigned long long)s.d_collinear,
+      (unsigned long long)s.d_start, (unsigned long long)s.d_orient);
   if (s.c_total) {
     const double t = static_cast<double>(s.c_total);
-    std::printf("  cycles/pt %.0f: gather+invert %.1f%%, init list %.1f%%, events %.1f%%, "
-                "entry scans %.1f%%\n",
-                t / n, 100 * s.c_gather / t, 100 * s.c_init / t, 100 * s.c_events / t,
-                100 * s.c_scan / t);
+    std::printf(
+        "  cycles/pt %.0f: gather+invert %.1f%%, init list %.1f%%, events %.1f%%, "
+        "entry scans %.1f%%\n",
+        t / n, 100 * s.c_gather / t, 100 * s.c_init / t, 100 * s.c_events / t, 100 * s.c_scan / t);
   }
 }
 
@@ -717,9 +723,10 @@ int main(int argc, char** argv) {
   for (int a = 0; a < static_cast<int>(n); ++a) sw.run(a, tris, !check);
   const double t_sweep = cpu_now() - c2;
 
-  std::printf("n %ld K %d seed %llu h0 %d: CGAL Delaunay %.3f s, hodt::delaunay %.3f s, "
-              "sweep %.3f s (%.2f x CGAL)\n",
-              n, K, (unsigned long long)seed, h0, t_cgal, t_dt, t_sweep, t_sweep / t_cgal);
+  std::printf(
+      "n %ld K %d seed %llu h0 %d: CGAL Delaunay %.3f s, hodt::delaunay %.3f s, "
+      "sweep %.3f s (%.2f x CGAL)\n",
+      n, K, (unsigned long long)seed, h0, t_cgal, t_dt, t_sweep, t_sweep / t_cgal);
   print_stats(sw.st, t_sweep);
 
   if (!check) {
@@ -752,19 +759,21 @@ int main(int argc, char** argv) {
       const double g0 = cpu_now();
       for (int a = 0; a < static_cast<int>(n); ++a) sg.run(a, t3, true);
       const double t_init = cpu_now() - g0;
-      std::printf("  without entry scans (replayed): %.3f s = %.3f us/pt (%.2f x CGAL)%s; "
-                  "gather + order + initial list only: %.3f s = %.3f us/pt (%.2f x CGAL)\n",
-                  t_replay, 1e6 * t_replay / n, t_replay / t_cgal, same ? "" : " [DIFFERENT]",
-                  t_init, 1e6 * t_init / n, t_init / t_cgal);
+      std::printf(
+          "  without entry scans (replayed): %.3f s = %.3f us/pt (%.2f x CGAL)%s; "
+          "gather + order + initial list only: %.3f s = %.3f us/pt (%.2f x CGAL)\n",
+          t_replay, 1e6 * t_replay / n, t_replay / t_cgal, same ? "" : " [DIFFERENT]", t_init,
+          1e6 * t_init / n, t_init / t_cgal);
     }
     if (run_orderk) {
       const double c3 = cpu_now();
       hodt::OrderK ok(input, K, 1);
       const double t_ok = cpu_now() - c3;
-      std::printf("  OrderK build %.3f s (%.2f x CGAL); sweep / OrderK = %.3f; OrderK "
-                  "triangles/pt %.2f, sweep triangles/pt %.2f\n",
-                  t_ok, t_ok / t_cgal, t_sweep / t_ok, double(ok.stats().triangles) / n,
-                  double(tris.size()) / n);
+      std::printf(
+          "  OrderK build %.3f s (%.2f x CGAL); sweep / OrderK = %.3f; OrderK "
+          "triangles/pt %.2f, sweep triangles/pt %.2f\n",
+          t_ok, t_ok / t_cgal, t_sweep / t_ok, double(ok.stats().triangles) / n,
+          double(tris.size()) / n);
     }
     return 0;
   }
@@ -796,16 +805,16 @@ int main(int argc, char** argv) {
                       std::back_inserter(only_mine));
   std::set_difference(ref.begin(), ref.end(), uniq.begin(), uniq.end(),
                       std::back_inserter(only_ref));
-  std::printf("  check: sweep %zu triangles (%zu not found exactly 3 times), OrderK %zu; only "
-              "sweep %zu, only OrderK %zu -> %s (OrderK build %.3f s)\n",
-              uniq.size(), not_thrice, ref.size(), only_mine.size(), only_ref.size(),
-              only_mine.empty() && only_ref.empty() && not_thrice == 0 ? "MATCH" : "MISMATCH",
-              t_ok);
+  std::printf(
+      "  check: sweep %zu triangles (%zu not found exactly 3 times), OrderK %zu; only "
+      "sweep %zu, only OrderK %zu -> %s (OrderK build %.3f s)\n",
+      uniq.size(), not_thrice, ref.size(), only_mine.size(), only_ref.size(),
+      only_mine.empty() && only_ref.empty() && not_thrice == 0 ? "MATCH" : "MISMATCH", t_ok);
   for (std::size_t i = 0; i < std::min<std::size_t>(5, only_mine.size()); ++i)
     std::printf("    only sweep: %d %d %d order %d\n", only_mine[i].a, only_mine[i].b,
                 only_mine[i].c, only_mine[i].order);
   for (std::size_t i = 0; i < std::min<std::size_t>(5, only_ref.size()); ++i)
-    std::printf("    only OrderK: %d %d %d order %d\n", only_ref[i].a, only_ref[i].b,
-                only_ref[i].c, only_ref[i].order);
+    std::printf("    only OrderK: %d %d %d order %d\n", only_ref[i].a, only_ref[i].b, only_ref[i].c,
+                only_ref[i].order);
   return only_mine.empty() && only_ref.empty() && not_thrice == 0 ? 0 : 1;
 }

@@ -5,10 +5,10 @@
 //       points; prints "chosen N select S delaunay D ratio S/D" (CPU seconds).
 //   hodt_bench_terrain las N OUT.las    writes a LAS 1.4 file of N points (format 6), then
 //       times reading it with hodt's reader (the points, before the Domain's validation).
-#include <ctime>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <fstream>
 #include <random>

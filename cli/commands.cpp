@@ -22,9 +22,9 @@
 #include "hodt/order_k.hpp"
 #include "hodt/regions.hpp"
 #include "hodt/triangulation.hpp"
+#include "hodt/triangulation_io.hpp"
 #include "output.hpp"
 #include "subcommands.hpp"
-#include "hodt/triangulation_io.hpp"
 
 namespace hodt::cli {
 
@@ -251,8 +251,8 @@ std::string regions_svg(const std::vector<Point2>& points, const DelaunayTriangu
   s << "<g stroke=\"#1b2a49\" stroke-width=\"" << stroke
     << "\" stroke-linecap=\"round\" fill=\"none\">\n";
   for (auto [a, b] : fixed_edges)
-    s << "<line x1=\"" << px(a) << "\" y1=\"" << py(a) << "\" x2=\"" << px(b) << "\" y2=\""
-      << py(b) << "\"/>\n";
+    s << "<line x1=\"" << px(a) << "\" y1=\"" << py(a) << "\" x2=\"" << px(b) << "\" y2=\"" << py(b)
+      << "\"/>\n";
   s << "</g>\n";
   // The largest region's boundary and components in red.
   const Region& big = regions[largest];
@@ -352,8 +352,8 @@ struct AnalyzeCmd {
     const KArg karg = parse_k(k);
     if (format != "json" && format != "svg" && format != "gpkg")
       throw UsageError("--format: unknown format '" + format + "' (expected json, svg or gpkg)");
-    if (format == "gpkg" && (common.output.empty() || common.output == "-" ||
-                             !writes_regular_file(common.output)))
+    if (format == "gpkg" &&
+        (common.output.empty() || common.output == "-" || !writes_regular_file(common.output)))
       throw UsageError("--format gpkg is written to a file: it needs -o OUT (a regular file)");
     if (format == "gpkg" && !have_gdal())
       throw UsageError("--format gpkg: this hodt was built without GDAL");
@@ -383,15 +383,15 @@ struct AnalyzeCmd {
       std::size_t big_components = 0;
       for (const auto& r : list)
         if (r.size == big) big_components = std::max(big_components, r.components.size());
-      const std::string title =
-          std::to_string(domain.size()) + " points, k = " + karg.text() + ": " +
-          std::to_string(fixed_edges.size()) + " fixed edges, " + std::to_string(f.count) +
-          " regions; the largest (shaded): " + std::to_string(big) + " triangles, " +
-          std::to_string(big_components) + " component" + (big_components == 1 ? "" : "s") +
-          " inside";
-      write_output(regions_svg(domain.points(), partition.delaunay(), fixed_edges, list,
-                               tri_region, title),
-                   common.output);
+      const std::string title = std::to_string(domain.size()) + " points, k = " + karg.text() +
+                                ": " + std::to_string(fixed_edges.size()) + " fixed edges, " +
+                                std::to_string(f.count) +
+                                " regions; the largest (shaded): " + std::to_string(big) +
+                                " triangles, " + std::to_string(big_components) + " component" +
+                                (big_components == 1 ? "" : "s") + " inside";
+      write_output(
+          regions_svg(domain.points(), partition.delaunay(), fixed_edges, list, tri_region, title),
+          common.output);
       return;
     }
     std::vector<Region> list;

@@ -143,10 +143,12 @@ ReadOptions read_options(const Common& c) {
     throw UsageError("--returns: expected all, first or last, got '" + c.returns + "'");
   if (!c.keep_class.empty()) {
     std::string s = c.keep_class + ",";
-    for (std::size_t at = 0, comma; (comma = s.find(',', at)) != std::string::npos; at = comma + 1) {
+    for (std::size_t at = 0, comma; (comma = s.find(',', at)) != std::string::npos;
+         at = comma + 1) {
       const std::string f = s.substr(at, comma - at);
-      const bool digits = !f.empty() && f.size() <= 3 &&
-                          std::all_of(f.begin(), f.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+      const bool digits =
+          !f.empty() && f.size() <= 3 &&
+          std::all_of(f.begin(), f.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
       if (!digits || std::stoi(f) > 255)
         throw UsageError("--keep-class: '" + f + "' is not an ASPRS class (0 to 255)");
       o.keep_class.push_back(std::stoi(f));

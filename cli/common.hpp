@@ -5,8 +5,8 @@
 /// input and output options, and loading the input domain.
 
 #include <CLI/CLI.hpp>
-#include <stdexcept>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 

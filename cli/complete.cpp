@@ -28,8 +28,8 @@ struct CompleteCmd {
   std::string format = "json";
 
   void add(CLI::App& app) {
-    auto* sub = app.add_subcommand(
-        "complete", "The lowest-order triangulation containing given diagonals");
+    auto* sub =
+        app.add_subcommand("complete", "The lowest-order triangulation containing given diagonals");
     sub->group("Commands");
     add_input(sub, common);
     sub->add_option("--diagonals", diagonals,
@@ -72,10 +72,9 @@ struct CompleteCmd {
              std::to_string(df.line[static_cast<std::size_t>(i)]);
     };
     if (r.status == CompletionResult::Status::Crossing)
-      throw NoTriangulationError("no triangulation of " + common.input +
-                                 " contains the diagonals of " + diagonals + ": " +
-                                 pair_text(r.culprit[0]) + " and " + pair_text(r.culprit[1]) +
-                                 " cross");
+      throw NoTriangulationError(
+          "no triangulation of " + common.input + " contains the diagonals of " + diagonals + ": " +
+          pair_text(r.culprit[0]) + " and " + pair_text(r.culprit[1]) + " cross");
     if (r.status == CompletionResult::Status::NotDiagonal)
       throw NoTriangulationError("no triangulation of " + common.input +
                                  " contains the diagonals of " + diagonals + ": " +
@@ -85,16 +84,21 @@ struct CompleteCmd {
 #if defined(HODT_ENABLE_ASSERTS) || !defined(NDEBUG)
     validate_triangulation(domain, r.triangulation.triangles);
 #endif
-    TriangulateInfo info{Json(r.order), std::to_string(r.order), "min-max-order",
+    TriangulateInfo info{Json(r.order),
+                         std::to_string(r.order),
+                         "min-max-order",
                          static_cast<double>(r.order),
-                         std::filesystem::path(common.input).filename().string(), {}, {}, {},
+                         std::filesystem::path(common.input).filename().string(),
+                         {},
+                         {},
+                         {},
                          std::nullopt};
     info.title = "Lowest-order completion (order " + std::to_string(r.order) + ") of " +
                  info.input_name + " with " + std::to_string(df.pairs.size()) + " diagonals";
     info.given = df.pairs;
     write_triangulation(format, common, domain, r.triangulation, info,
-                        "hodt complete " + common.input + " --diagonals " + diagonals +
-                            ": order " + std::to_string(r.order));
+                        "hodt complete " + common.input + " --diagonals " + diagonals + ": order " +
+                            std::to_string(r.order));
   }
 };
 

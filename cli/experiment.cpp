@@ -8,11 +8,11 @@
 // Point sets run in parallel (oneTBB); every point set's seed comes from --seed, n and the run
 // index alone and the figures are summed in run order, so the output does not depend on the
 // number of threads.
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -246,7 +246,7 @@ std::string plot_svg(const std::vector<std::string>& domains, const std::vector<
       {"average region size (Delaunay triangles)", &Figures::avg_size},
       {"maximum region size (Delaunay triangles)", &Figures::max_size},
   };
-  const double pw = 420, ph = 300;  // panel size
+  const double pw = 420, ph = 300;                  // panel size
   const double ml = 56, mr = 26, mt = 34, mb = 40;  // plot margins inside a panel
   const double legend = domains.size() > 1 ? 48 : 28;
   const double W = 2 * pw, Hh = 2 * ph + 40 + legend;
@@ -325,9 +325,9 @@ std::string plot_svg(const std::vector<std::string>& domains, const std::vector<
   if (domains.size() > 1) {  // a second row: solid for the first domain, dashed for the second
     for (std::size_t d = 0; d < domains.size(); ++d) {
       const double x = 16 + 130 * static_cast<double>(d), y = ly + 20;
-      s << "<line x1=\"" << x << "\" y1=\"" << y - 4 << "\" x2=\"" << x + 24 << "\" y2=\""
-        << y - 4 << "\" stroke=\"#222\" stroke-width=\"2\""
-        << (d > 0 ? " stroke-dasharray=\"6 4\"" : "") << "/>\n"
+      s << "<line x1=\"" << x << "\" y1=\"" << y - 4 << "\" x2=\"" << x + 24 << "\" y2=\"" << y - 4
+        << "\" stroke=\"#222\" stroke-width=\"2\"" << (d > 0 ? " stroke-dasharray=\"6 4\"" : "")
+        << "/>\n"
         << "<text x=\"" << x + 30 << "\" y=\"" << y << "\">unit " << domains[d] << "</text>\n";
     }
   }
@@ -359,8 +359,7 @@ struct ExperimentCmd {
     sub->add_option("--domain", domain,
                     "Where the points are: square, disk or both, square,disk (default square)")
         ->type_name("D,...");
-    sub->add_option("--threads", threads, "Worker threads (default: all cores)")
-        ->type_name("T");
+    sub->add_option("--threads", threads, "Worker threads (default: all cores)")->type_name("T");
     sub->add_option("--csv", csv, "Also write the figures as CSV to FILE")->type_name("FILE");
     sub->add_option("--svg", svg, "Also write a plot of the figures against k to FILE")
         ->type_name("FILE");
@@ -400,8 +399,7 @@ struct ExperimentCmd {
     if (!parse_uint(seed, s))
       throw UsageError("--seed: expected a non-negative integer, got '" + seed + "'");
     int t = tbb::info::default_concurrency();
-    if (!threads.empty())
-      t = static_cast<int>(parse_positive("--threads", threads, kMaxThreads));
+    if (!threads.empty()) t = static_cast<int>(parse_positive("--threads", threads, kMaxThreads));
     const auto domains = parse_domains(domain);
     const bool plain = domains.size() == 1 && domains[0] == "square";  // today's output
     const int kmax = orders.back();
@@ -465,8 +463,8 @@ struct ExperimentCmd {
       });
     });
     progress.finish();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
-                            .count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const double cpu = cpu_seconds() - cpu0;
 
     // Means over the runs, summed in run order.
@@ -523,8 +521,10 @@ struct ExperimentCmd {
         md += "\n";
       }
     };
-    const std::string over = " (average / maximum over the regions of a point set, each averaged "
-                             "over " + std::to_string(r) + " run" + (r == 1 ? "" : "s") + ")";
+    const std::string over =
+        " (average / maximum over the regions of a point set, each averaged "
+        "over " +
+        std::to_string(r) + " run" + (r == 1 ? "" : "s") + ")";
     for (std::size_t d = 0; d < domains.size(); ++d) {
       const std::string where = plain ? "" : ", points uniform in the unit " + domains[d];
       if (d > 0) md += "\n";

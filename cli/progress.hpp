@@ -62,8 +62,9 @@ class StageProgress {
     if (bar_ && done < all && now - last_ < std::chrono::milliseconds(100)) return;
     last_ = now;
     bar_ = true;
-    std::cerr << "\r" << stage_ << " [" << bar_text(static_cast<double>(done) / static_cast<double>(all))
-              << "] " << done << "/" << all << std::flush;
+    std::cerr << "\r" << stage_ << " ["
+              << bar_text(static_cast<double>(done) / static_cast<double>(all)) << "] " << done
+              << "/" << all << std::flush;
   }
 
  private:

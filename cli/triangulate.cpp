@@ -2,6 +2,8 @@
 // hodt triangulate: parse the options, hodt::triangulate (which chooses the solver: see
 // src/triangulate.cpp), write the result as JSON, OFF, Triangle's .ele/.node or SVG.
 
+#include "hodt/triangulate.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -13,11 +15,10 @@
 
 #include "common.hpp"
 #include "hodt/error.hpp"
+#include "hodt/gis.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/nondecomposable.hpp"
-#include "hodt/gis.hpp"
 #include "hodt/select.hpp"
-#include "hodt/triangulate.hpp"
 #include "hodt/triangulation.hpp"
 #include "output.hpp"
 #include "progress.hpp"
@@ -30,8 +31,8 @@ namespace {
 
 const MeasureInfo& find_measure_option(const std::string& name) {
   if (const MeasureInfo* m = find_measure(name)) return *m;
-  throw UsageError("--measure: unknown measure '" + name + "' (expected one of: " +
-                   measure_names_joined() + ")");
+  throw UsageError("--measure: unknown measure '" + name +
+                   "' (expected one of: " + measure_names_joined() + ")");
 }
 
 RegionSolver parse_region_solver(const std::string& s) {
@@ -43,7 +44,8 @@ RegionSolver parse_region_solver(const std::string& s) {
 
 /// --time-limit: a finite non-negative number of seconds (0: none).
 double parse_time_limit(const std::string& s) {
-  const std::string msg = "--time-limit: expected a non-negative number of seconds, got '" + s + "'";
+  const std::string msg =
+      "--time-limit: expected a non-negative number of seconds, got '" + s + "'";
   if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) throw UsageError(msg);
   char* end = nullptr;
   errno = 0;
@@ -222,8 +224,7 @@ struct TriangulateCmd {
     opt.region_solver = rs;
     opt.time_limit = seconds;
     if (progress.on()) opt.progress = progress.callback();
-    const TriangulateResult r =
-        triangulate(domain, karg.inf ? kNoLimit : karg.value, m.name, opt);
+    const TriangulateResult r = triangulate(domain, karg.inf ? kNoLimit : karg.value, m.name, opt);
     progress.end();
     if (r.status == TriangulateStatus::TooManyComponents) {
       std::string walk;
@@ -243,8 +244,10 @@ struct TriangulateCmd {
                                  " exists; the lowest order with one is " + lowest);
     }
     if (r.status == TriangulateStatus::Stopped)
-      throw UsageError("--time-limit " + time_limit + " reached before a triangulation of every "
-                       "region of " + common.input + " was found; raise --time-limit");
+      throw UsageError("--time-limit " + time_limit +
+                       " reached before a triangulation of every "
+                       "region of " +
+                       common.input + " was found; raise --time-limit");
     if (r.status != TriangulateStatus::Found)
       throw InternalError("hodt triangulate: the run ended without a result");
     if (!r.optimal && m.kind == MeasureKind::Decomposable) {
@@ -252,8 +255,7 @@ struct TriangulateCmd {
                 << exact_number(r.value) << " is not proven optimal; the optimum is at "
                 << (r.bound_is_upper ? "most " : "least ") << exact_number(*r.bound) << "\n";
     } else if (!r.optimal) {
-      const std::string what =
-          domain.is_point_set() ? "point sets" : "polygons with points inside";
+      const std::string what = domain.is_point_set() ? "point sets" : "polygons with points inside";
       const bool vertices = m.kind == MeasureKind::MaxDegree || m.kind == MeasureKind::LocalMinima;
       std::cerr << "hodt: note: " << m.name << " on " << what << ": the value "
                 << exact_number(r.value) << " is not proven optimal; the optimum is at "
@@ -267,8 +269,14 @@ struct TriangulateCmd {
                        ", is beyond the range of doubles: the coordinates are too large for this "
                        "measure");
 
-    TriangulateInfo info{karg.json(), karg.text(), m.name, r.value,
-                         std::filesystem::path(common.input).filename().string(), {}, {}, {},
+    TriangulateInfo info{karg.json(),
+                         karg.text(),
+                         m.name,
+                         r.value,
+                         std::filesystem::path(common.input).filename().string(),
+                         {},
+                         {},
+                         {},
                          r.bound};
     info.bound_is_upper = r.bound_is_upper;
     if (m.needs_z) info.marked = local_minima(domain, r.triangulation);
@@ -281,8 +289,8 @@ struct TriangulateCmd {
     info.extra = std::move(extra);
     progress.begin("write");
     write_triangulation(format, common, domain, r.triangulation, info,
-                        "hodt triangulate " + common.input + " --k " + karg.text() +
-                            " --measure " + m.name + ": value " + exact_number(r.value));
+                        "hodt triangulate " + common.input + " --k " + karg.text() + " --measure " +
+                            m.name + ": value " + exact_number(r.value));
     progress.end();
   }
 };

@@ -1,21 +1,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "triangulation_output.hpp"
-#include "output.hpp"
-#include "hodt/measure.hpp"
-#include "hodt/gis.hpp"
-#include "hodt/nondecomposable.hpp"
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <utility>
 #include <vector>
+
+#include "hodt/gis.hpp"
+#include "hodt/measure.hpp"
+#include "hodt/nondecomposable.hpp"
+#include "output.hpp"
 
 namespace hodt::cli {
 
@@ -115,10 +116,11 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
   };
 
   const std::string title =
-      !info.title.empty() ? info.title :
-      (info.k_text == "inf" ? std::string("Optimal triangulation (no order limit) of ")
-                            : "Optimal order-" + info.k_text + " triangulation of ") +
-      info.input_name + " for " + info.measure;
+      !info.title.empty()
+          ? info.title
+          : (info.k_text == "inf" ? std::string("Optimal triangulation (no order limit) of ")
+                                  : "Optimal order-" + info.k_text + " triangulation of ") +
+                info.input_name + " for " + info.measure;
   const std::string subtitle = std::to_string(n) + " vertices, " +
                                std::to_string(t.triangles.size()) + " triangles, highest order " +
                                std::to_string(max_order);
@@ -194,14 +196,16 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
     std::vector<std::pair<int, int>> all;
     for (const auto& tri : t.triangles)
       for (int e = 0; e < 3; ++e) {
-        const int a = tri[static_cast<std::size_t>(e)], b = tri[static_cast<std::size_t>((e + 1) % 3)];
+        const int a = tri[static_cast<std::size_t>(e)],
+                  b = tri[static_cast<std::size_t>((e + 1) % 3)];
         all.emplace_back(std::min(a, b), std::max(a, b));
       }
     std::sort(all.begin(), all.end());
     s << "<path class=\"domain-boundary\" fill=\"none\" stroke=\"#111\" stroke-width=\""
       << boundary_w << "\" stroke-linecap=\"round\" d=\"";
     for (std::size_t i = 0; i < all.size(); ++i) {
-      const bool once = (i == 0 || all[i - 1] != all[i]) && (i + 1 == all.size() || all[i + 1] != all[i]);
+      const bool once =
+          (i == 0 || all[i - 1] != all[i]) && (i + 1 == all.size() || all[i + 1] != all[i]);
       if (once && !std::binary_search(boundary.begin(), boundary.end(), all[i]))
         s << 'M' << xy(all[i].first) << 'L' << xy(all[i].second);
     }
@@ -271,8 +275,7 @@ std::string triangulation_svg(const Domain& d, const Triangulation& t,
     << "  \u00b7  " << xml_escape(info.measure) << " = " << xml_escape(short_number(info.value));
   if (info.lower_bound)
     s << " (not proven optimal: optimum " << (info.bound_is_upper ? "\u2264 " : "\u2265 ")
-      << xml_escape(short_number(*info.lower_bound))
-      << ")";
+      << xml_escape(short_number(*info.lower_bound)) << ")";
   s << "</text>\n";
   s << "</g>\n</svg>\n";
   return s.str();

@@ -20,13 +20,13 @@ namespace hodt::cli {
 
 /// What is written besides the triangulation itself.
 struct TriangulateInfo {
-  Json k;                  ///< the --k value (an integer or "inf")
-  std::string k_text;      ///< the same as text
-  std::string measure;     ///< the measure's name
-  double value = 0;        ///< the measure's value of the triangulation
-  std::string input_name;  ///< the input file as given (for the SVG's title)
-  std::vector<int> marked; ///< vertices the SVG marks as local minima (terrain measures)
-  std::string title;       ///< the SVG's title when not the default "Optimal order-k ..."
+  Json k;                   ///< the --k value (an integer or "inf")
+  std::string k_text;       ///< the same as text
+  std::string measure;      ///< the measure's name
+  double value = 0;         ///< the measure's value of the triangulation
+  std::string input_name;   ///< the input file as given (for the SVG's title)
+  std::vector<int> marked;  ///< vertices the SVG marks as local minima (terrain measures)
+  std::string title;        ///< the SVG's title when not the default "Optimal order-k ..."
   std::vector<std::array<int, 2>> given;  ///< edges the SVG draws as given (hodt complete)
   /// When the solver could not prove `value` optimal: the bound it proved on the optimum
   /// (JSON "optimal":false and "lower_bound", or "upper_bound" when `bound_is_upper`; the SVG
@@ -44,7 +44,6 @@ struct TriangulateInfo {
 /// the triangle edges thin, the domain boundary heavy, vertex dots and index labels when there
 /// are few vertices, a title, and a legend with the order shades, k, the measure and its value.
 std::string triangulation_svg(const Domain& d, const Triangulation& t, const TriangulateInfo& info);
-
 
 /// Checks --format (json, off, ele or svg) against -o before any work is done: ele writes two
 /// files and needs -o OUT, whose .node sibling must be another file. \throws UsageError

@@ -8,8 +8,8 @@
 
 int main() {
   // A small non-convex polygon on integer coordinates (either orientation is accepted).
-  const hodt::Domain polygon = hodt::Domain::polygon(
-      {{6, 1}, {3, 1}, {5, 6}, {0, 5}, {0, 4}, {1, 2}, {2, 1}, {3, 0}});
+  const hodt::Domain polygon =
+      hodt::Domain::polygon({{6, 1}, {3, 1}, {5, 6}, {0, 5}, {0, 4}, {1, 2}, {2, 1}, {3, 0}});
 
   hodt::Measure squared;
   squared.name = "min-sum-squared-edges";

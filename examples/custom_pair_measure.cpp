@@ -12,7 +12,9 @@
 #include "hodt/nondecomposable.hpp"
 
 namespace {
-double dist(const hodt::Point2& p, const hodt::Point2& q) { return std::hypot(p.x - q.x, p.y - q.y); }
+double dist(const hodt::Point2& p, const hodt::Point2& q) {
+  return std::hypot(p.x - q.x, p.y - q.y);
+}
 /// True when the angle at o of the triangle (o, u, v) is obtuse (exact for these integers).
 bool obtuse(const hodt::Point2& o, const hodt::Point2& u, const hodt::Point2& v) {
   return (u.x - o.x) * (v.x - o.x) + (u.y - o.y) * (v.y - o.y) < 0;
@@ -25,7 +27,7 @@ int main() {
 
   hodt::PairMeasure perimeter;
   perimeter.name = "min-max-quad-perimeter";
-  perimeter.combine = hodt::Combine::Max;  // the largest over the interior edges ...
+  perimeter.combine = hodt::Combine::Max;   // the largest over the interior edges ...
   perimeter.sense = hodt::Sense::Minimize;  // ... as small as possible
   perimeter.no_edge_value = 0;
   // QuadView: triangles (a, b, c) and (b, a, d), counter-clockwise, sharing the edge a-b.
@@ -39,8 +41,7 @@ int main() {
   obtuse_pairs.combine = hodt::Combine::Sum;  // a count: 1 per edge with the property
   obtuse_pairs.sense = hodt::Sense::Minimize;
   obtuse_pairs.cost = [](const hodt::QuadView& q) {
-    return obtuse(q.p(q.c), q.p(q.a), q.p(q.b)) && obtuse(q.p(q.d), q.p(q.a), q.p(q.b)) ? 1.0
-                                                                                      : 0.0;
+    return obtuse(q.p(q.c), q.p(q.a), q.p(q.b)) && obtuse(q.p(q.d), q.p(q.a), q.p(q.b)) ? 1.0 : 0.0;
   };
 
   const hodt::OrderK ok(polygon.points(), /*max_k=*/3);
@@ -48,8 +49,8 @@ int main() {
     for (int k = 0; k <= 3; ++k) {
       const hodt::SolveResult r = hodt::solve_polygon_pairs(polygon, ok, k, *m);
       if (!r.found) {
-        std::printf("%s, k = %d: no order-%d triangulation (lowest order %d)\n", m->name.c_str(),
-                    k, k, *r.lowest_order);
+        std::printf("%s, k = %d: no order-%d triangulation (lowest order %d)\n", m->name.c_str(), k,
+                    k, *r.lowest_order);
         continue;
       }
       std::printf("%s, k = %d: value %.4f, max order %d\n", m->name.c_str(), k, r.value,

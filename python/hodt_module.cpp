@@ -285,8 +285,8 @@ py::dict result_dict(hodt::TriangulateResult&& r) {
 // measure is a name, or (kind, name, combine, sense, needs_z, needs_order, no_edge_value, cost)
 // with kind "triangle" or "pair".
 py::dict triangulate_py(const hodt::Domain& domain, int k, const py::object& measure,
-                        unsigned threads, const py::object& progress,
-                        std::size_t max_components, bool find_lowest_order) {
+                        unsigned threads, const py::object& progress, std::size_t max_components,
+                        bool find_lowest_order) {
   Guard guard;
   hodt::TriangulateOptions opt;
   opt.threads = threads;
@@ -339,7 +339,9 @@ py::dict triangulate_py(const hodt::Domain& domain, int k, const py::object& mea
   return result_dict(std::move(r));
 }
 
-py::tuple point_tuple(const hodt::Point2& p) { return py::make_tuple(p.x, p.y); }
+py::tuple point_tuple(const hodt::Point2& p) {
+  return py::make_tuple(p.x, p.y);
+}
 
 }  // namespace
 
@@ -414,8 +416,8 @@ Domain.polygon(vertices, z=None): a simple polygon given by its vertices in orde
       .def("__repr__", [](const hodt::Domain& d) {
         return "hodt.Domain(" + std::to_string(d.size()) + " points" +
                (d.has_z() ? " with z" : "") +
-               (d.is_point_set() ? ", a point set" : ", boundary of " +
-                                                         std::to_string(d.boundary().size())) +
+               (d.is_point_set() ? ", a point set"
+                                 : ", boundary of " + std::to_string(d.boundary().size())) +
                ")";
       });
 
@@ -502,17 +504,18 @@ needs_order), boundary_edge (3 bools: edge i joins corner i and corner (i + 1) %
       .def_readonly("b", &hodt::TriangleView::b)
       .def_readonly("c", &hodt::TriangleView::c)
       .def_readonly("order", &hodt::TriangleView::order)
-      .def_property_readonly("corners",
-                             [](const hodt::TriangleView& t) { return py::make_tuple(t.a, t.b, t.c); })
+      .def_property_readonly(
+          "corners", [](const hodt::TriangleView& t) { return py::make_tuple(t.a, t.b, t.c); })
       .def_property_readonly("boundary_edge",
                              [](const hodt::TriangleView& t) {
                                return py::make_tuple(t.boundary_edge[0], t.boundary_edge[1],
                                                      t.boundary_edge[2]);
                              })
-      .def("p", [](const hodt::TriangleView& t, int i) {
-        if (i < 0 || i > 2) throw py::index_error("corner 0, 1 or 2");
-        return point_tuple(t.p(i));
-      })
+      .def("p",
+           [](const hodt::TriangleView& t, int i) {
+             if (i < 0 || i > 2) throw py::index_error("corner 0, 1 or 2");
+             return point_tuple(t.p(i));
+           })
       .def("z", [](const hodt::TriangleView& t, int i) {
         if (i < 0 || i > 2) throw py::index_error("corner 0, 1 or 2");
         if (t.z->empty()) throw py::value_error("the domain has no z");
@@ -526,11 +529,12 @@ Two triangles sharing the interior edge a-b, as a user pair measure sees them: (
       .def_readonly("b", &hodt::QuadView::b)
       .def_readonly("c", &hodt::QuadView::c)
       .def_readonly("d", &hodt::QuadView::d)
-      .def("p", [](const hodt::QuadView& q, int v) {
-        if (v < 0 || static_cast<std::size_t>(v) >= q.points->size())
-          throw py::index_error("vertex index out of range");
-        return point_tuple(q.p(v));
-      })
+      .def("p",
+           [](const hodt::QuadView& q, int v) {
+             if (v < 0 || static_cast<std::size_t>(v) >= q.points->size())
+               throw py::index_error("vertex index out of range");
+             return point_tuple(q.p(v));
+           })
       .def("z", [](const hodt::QuadView& q, int v) {
         if (q.z->empty()) throw py::value_error("the domain has no z");
         if (v < 0 || static_cast<std::size_t>(v) >= q.z->size())
@@ -548,8 +552,8 @@ Two triangles sharing the interior edge a-b, as a user pair measure sees them: (
     // A query's k: up to max_k as given; beyond n - 3 every order is n - 3's (as the CLI).
     int query_k(int k) const {
       if (k < 0 || k > requested)
-        throw py::value_error("k = " + std::to_string(k) + ": expected 0 <= k <= max_k = " +
-                              std::to_string(requested));
+        throw py::value_error("k = " + std::to_string(k) +
+                              ": expected 0 <= k <= max_k = " + std::to_string(requested));
       return std::min(k, ok.max_k());
     }
   };
@@ -613,7 +617,7 @@ Queries take k with 0 <= k <= max_k (beyond n - 3, every k gives n - 3's answer)
               py::gil_scoped_release nogil;
               std::lock_guard<std::mutex> lock(o.mutex);
               if (!o.partition) o.partition = std::make_unique<hodt::FixedEdgePartition>(o.ok);
-            // (the partition's max_k is ok's: k was clamped to it)
+              // (the partition's max_k is ok's: k was clamped to it)
               regions = o.partition->regions(k);
             }
             py::list out;

@@ -9,13 +9,13 @@
 // conv(S' on L) and conv(S'' on L), two segments on opposite rays from s: only s. So the two
 // sub-chains f -> s and s -> l meet only at s and their concatenation is simple.
 //
-// Delaunay polygons: peel the Delaunay triangulation (see generate.hpp). The region R (a set of Delaunay
-// triangles) starts as all of them, a triangulated disk (the convex hull). Removing a triangle
-// of R with exactly one edge on the boundary of R and its third vertex w not on it keeps R a
-// disk with a simple boundary cycle (the boundary edge is replaced by the path through w), and
-// it keeps every point a vertex of R while moving w to the boundary. When every point is on
-// the boundary the boundary cycle is the polygon; the triangles left are an order-0
-// triangulation of it.
+// Delaunay polygons: peel the Delaunay triangulation (see generate.hpp). The region R (a set of
+// Delaunay triangles) starts as all of them, a triangulated disk (the convex hull). Removing a
+// triangle of R with exactly one edge on the boundary of R and its third vertex w not on it keeps R
+// a disk with a simple boundary cycle (the boundary edge is replaced by the path through w), and it
+// keeps every point a vertex of R while moving w to the boundary. When every point is on the
+// boundary the boundary cycle is the polygon; the triangles left are an order-0 triangulation of
+// it.
 
 #include "hodt/generate.hpp"
 
@@ -24,8 +24,8 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
-#include <set>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -211,8 +211,7 @@ std::optional<std::vector<int>> space_partition_polygon(const std::vector<IPoint
     const IPoint& q = pts[out[low]];
     if (p.x < q.x || (p.x == q.x && p.y < q.y)) low = i;
   }
-  const i128 turn =
-      cross3(pts[out[(low + n - 1) % n]], pts[out[low]], pts[out[(low + 1) % n]]);
+  const i128 turn = cross3(pts[out[(low + n - 1) % n]], pts[out[low]], pts[out[(low + 1) % n]]);
   if (turn < 0) std::reverse(out.begin(), out.end());
   if (turn == 0) return std::nullopt;  // (impossible for a simple polygon; defensive)
   return out;
@@ -462,7 +461,8 @@ std::vector<Point2> random_grid_polygon(std::size_t n, std::size_t grid, std::ui
       for (std::uint64_t c = 0; c < cells; ++c) all[c] = c;
       for (std::size_t i = 0; i < n; ++i) {  // partial Fisher-Yates
         std::swap(all[i], all[i + below(rng, cells - i)]);
-        p.push_back({static_cast<std::int64_t>(all[i] % grid), static_cast<std::int64_t>(all[i] / grid)});
+        p.push_back(
+            {static_cast<std::int64_t>(all[i] % grid), static_cast<std::int64_t>(all[i] / grid)});
       }
     } else {
       std::unordered_set<std::uint64_t> used;

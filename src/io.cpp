@@ -295,7 +295,8 @@ std::optional<Domain> parse_xyz_pieces(std::string_view text, const std::string&
   tbb::parallel_for(std::size_t{0}, m, [&](std::size_t i) {
     const XyzPiece& pc = pieces[i];
     std::copy(pc.pts.begin(), pc.pts.end(), pts.begin() + static_cast<std::ptrdiff_t>(first[i]));
-    std::copy(pc.z.begin(), pc.z.end(), z.begin() + static_cast<std::ptrdiff_t>(pc.z.empty() ? 0 : first[i]));
+    std::copy(pc.z.begin(), pc.z.end(),
+              z.begin() + static_cast<std::ptrdiff_t>(pc.z.empty() ? 0 : first[i]));
     for (std::size_t j = 0; j < pc.line.size(); ++j)
       src.vertex_line[first[i] + j] = line_base[i] + pc.line[j];
   });
@@ -751,8 +752,8 @@ Domain read_domain(const std::string& path, const std::string& format_name,
     // Binary formats, read by the terrain readers (with the read under way's options if any).
     const ReadOptions defaults;
     ReadInfo info;
-    Domain d = read_domain(path, format_name, t_options ? *t_options : defaults,
-                           t_info ? *t_info : info);
+    Domain d =
+        read_domain(path, format_name, t_options ? *t_options : defaults, t_info ? *t_info : info);
     files.assign(1, path);
     return d;
   }

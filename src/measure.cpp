@@ -17,7 +17,9 @@ namespace hodt {
 
 namespace {
 
-double dist(const Point2& p, const Point2& q) { return std::hypot(p.x - q.x, p.y - q.y); }
+double dist(const Point2& p, const Point2& q) {
+  return std::hypot(p.x - q.x, p.y - q.y);
+}
 
 /// Lengths of edge i (corner i to corner i + 1).
 std::array<double, 3> edge_lengths(const TriangleView& t) {
@@ -137,27 +139,39 @@ std::vector<std::string> decomposable_measure_names() {
 
 double identity(Combine c) {
   switch (c) {
-    case Combine::Sum: return 0.0;
-    case Combine::Max: return -std::numeric_limits<double>::infinity();
-    case Combine::Min: return std::numeric_limits<double>::infinity();
+    case Combine::Sum:
+      return 0.0;
+    case Combine::Max:
+      return -std::numeric_limits<double>::infinity();
+    case Combine::Min:
+      return std::numeric_limits<double>::infinity();
   }
   return 0.0;
 }
 
 double combine(Combine c, double a, double b) {
   switch (c) {
-    case Combine::Sum: return a + b;
-    case Combine::Max: return std::max(a, b);
-    case Combine::Min: return std::min(a, b);
+    case Combine::Sum:
+      return a + b;
+    case Combine::Max:
+      return std::max(a, b);
+    case Combine::Min:
+      return std::min(a, b);
   }
   return a;
 }
 
-bool better(Sense s, double a, double b) { return s == Sense::Minimize ? a < b : a > b; }
+bool better(Sense s, double a, double b) {
+  return s == Sense::Minimize ? a < b : a > b;
+}
 
-bool better(const Measure& m, double a, double b) { return better(m.sense, a, b); }
+bool better(const Measure& m, double a, double b) {
+  return better(m.sense, a, b);
+}
 
-double combine(const Measure& m, double a, double b) { return combine(m.combine, a, b); }
+double combine(const Measure& m, double a, double b) {
+  return combine(m.combine, a, b);
+}
 
 double measure_value(const Measure& m, const Domain& domain, const Triangulation& t) {
   if (m.needs_z && !domain.has_z())

@@ -62,16 +62,20 @@ std::string measure_names_joined() {
 
 const MeasureInfo& measure_info(std::string_view name) {
   if (const MeasureInfo* m = find_measure(name)) return *m;
-  throw InputError("unknown measure '" + std::string(name) + "' (valid: " +
-                   measure_names_joined() + ")");
+  throw InputError("unknown measure '" + std::string(name) + "' (valid: " + measure_names_joined() +
+                   ")");
 }
 
 double measure_value(const MeasureInfo& m, const Domain& domain, const Triangulation& t) {
   switch (m.kind) {
-    case MeasureKind::Decomposable: return measure_value(*m.decomposable, domain, t);
-    case MeasureKind::MaxDegree: return max_vertex_degree(domain, t);
-    case MeasureKind::LocalMinima: return static_cast<double>(local_minima(domain, t).size());
-    case MeasureKind::Pair: return pair_measure_value(*m.pair, domain, t);
+    case MeasureKind::Decomposable:
+      return measure_value(*m.decomposable, domain, t);
+    case MeasureKind::MaxDegree:
+      return max_vertex_degree(domain, t);
+    case MeasureKind::LocalMinima:
+      return static_cast<double>(local_minima(domain, t).size());
+    case MeasureKind::Pair:
+      return pair_measure_value(*m.pair, domain, t);
   }
   throw InternalError("measure_value: unknown measure kind");
 }

@@ -52,12 +52,12 @@ OrderK::OrderK(const std::vector<Point2>& points, int max_k, unsigned threads)
 OrderK::OrderK(std::unique_ptr<detail::OrderKImpl> impl) : impl_(std::move(impl)) {}
 
 OrderK OrderK::for_polygon(const std::vector<Point2>& points, const std::vector<int>& boundary,
-                           std::function<bool(int, int)> is_diagonal, int max_k,
-                           unsigned threads,
+                           std::function<bool(int, int)> is_diagonal, int max_k, unsigned threads,
                            std::function<void(const DelaunayTriangulation&)> on_delaunay) {
   const std::size_t n = points.size();
   if (n < 3) throw InputError("OrderK::for_polygon: fewer than 3 points");
-  if (boundary.size() < 3) throw InputError("OrderK::for_polygon: the boundary has fewer than 3 vertices");
+  if (boundary.size() < 3)
+    throw InputError("OrderK::for_polygon: the boundary has fewer than 3 vertices");
   if (!is_diagonal) throw InputError("OrderK::for_polygon: no diagonal test");
   auto impl = std::make_unique<detail::OrderKImpl>();
   impl->poly = std::make_unique<detail::PolygonRestriction>(*impl);
@@ -83,8 +83,12 @@ OrderK OrderK::for_polygon(const std::vector<Point2>& points, const std::vector<
   return OrderK(std::move(impl));
 }
 
-bool OrderK::restricted() const noexcept { return impl_->restricted; }
-const std::vector<int>& OrderK::polygon_boundary() const noexcept { return impl_->polygon_boundary; }
+bool OrderK::restricted() const noexcept {
+  return impl_->restricted;
+}
+const std::vector<int>& OrderK::polygon_boundary() const noexcept {
+  return impl_->polygon_boundary;
+}
 
 namespace {
 [[noreturn]] void restricted_error(const char* what) {
@@ -98,17 +102,29 @@ OrderK::~OrderK() = default;
 OrderK::OrderK(OrderK&&) noexcept = default;
 OrderK& OrderK::operator=(OrderK&&) noexcept = default;
 
-int OrderK::max_k() const noexcept { return impl_->max_k; }
-std::size_t OrderK::size() const noexcept { return static_cast<std::size_t>(impl_->n); }
-const std::vector<Point2>& OrderK::points() const noexcept { return impl_->input_points; }
-std::size_t OrderK::edge_count() const noexcept { return impl_->from.size(); }
+int OrderK::max_k() const noexcept {
+  return impl_->max_k;
+}
+std::size_t OrderK::size() const noexcept {
+  return static_cast<std::size_t>(impl_->n);
+}
+const std::vector<Point2>& OrderK::points() const noexcept {
+  return impl_->input_points;
+}
+std::size_t OrderK::edge_count() const noexcept {
+  return impl_->from.size();
+}
 const OrderKStats& OrderK::stats() const noexcept {
   OrderKImpl& I = *impl_;
   std::call_once(I.triangles_counted, [&I] { I.stats.triangles = I.count_triangles(); });
   return I.stats;
 }
-const DelaunayTriangulation& OrderK::delaunay() const noexcept { return impl_->delaunay_out; }
-const std::vector<int>& OrderK::delaunay_twins() const noexcept { return impl_->dt_twin; }
+const DelaunayTriangulation& OrderK::delaunay() const noexcept {
+  return impl_->delaunay_out;
+}
+const std::vector<int>& OrderK::delaunay_twins() const noexcept {
+  return impl_->dt_twin;
+}
 const std::vector<std::uint32_t>& OrderK::delaunay_edges() const noexcept {
   return impl_->dt_edge;
 }
@@ -208,4 +224,3 @@ std::optional<int> OrderK::triangle_order(int a, int b, int c) const {
 }
 
 }  // namespace hodt
-

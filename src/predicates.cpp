@@ -10,8 +10,12 @@ namespace hodt {
 
 namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-inline K::Point_2 cg(const Point2& p) { return {p.x, p.y}; }
-inline Sign to_sign(int s) { return s > 0 ? Sign::Positive : (s < 0 ? Sign::Negative : Sign::Zero); }
+inline K::Point_2 cg(const Point2& p) {
+  return {p.x, p.y};
+}
+inline Sign to_sign(int s) {
+  return s > 0 ? Sign::Positive : (s < 0 ? Sign::Negative : Sign::Zero);
+}
 }  // namespace
 
 Sign orientation(const Point2& a, const Point2& b, const Point2& c) {
@@ -31,8 +35,8 @@ double twice_signed_area(const Point2& a, const Point2& b, const Point2& c, int 
   const double s = std::ldexp(1.0, e);
   const double l = ((b.x - a.x) * s) * ((c.y - a.y) * s), r = ((b.y - a.y) * s) * ((c.x - a.x) * s);
   const double det = l - r, sum = std::abs(l) + std::abs(r);
-  // |det - exact| <= 4 eps sum without underflow or overflow (as in src/detail/orientation.hpp); kept
-  // when that is at most 2^-40 |det|, i.e. when 2^-40 |det| >= 2^-51 sum.
+  // |det - exact| <= 4 eps sum without underflow or overflow (as in src/detail/orientation.hpp);
+  // kept when that is at most 2^-40 |det|, i.e. when 2^-40 |det| >= 2^-51 sum.
   if (sum >= 0x1p-960 && sum <= 0x1p960 && std::abs(det) * 0x1p-40 >= 0x1p-51 * sum) return det;
   // Exactly, from the input doubles (each converts exactly to a rational).
   const mpq_class ax(a.x), ay(a.y), bx(b.x), by(b.y), cx(c.x), cy(c.y);

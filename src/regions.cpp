@@ -36,7 +36,9 @@ namespace hodt {
 
 namespace {
 
-inline int next_in_triangle(int h) { return h - h % 3 + (h % 3 + 1) % 3; }
+inline int next_in_triangle(int h) {
+  return h - h % 3 + (h % 3 + 1) % 3;
+}
 
 // Leftmost-then-lowest (lexicographic) order of points (exact: comparisons of the input doubles
 // only); "lowest-leftmost" below means first in this order.
@@ -68,7 +70,8 @@ struct UnionFind {
       if (a == b) return;
       if (a > b) std::swap(a, b);
       int root = b;
-      if (std::atomic_ref<int>(parent[b]).compare_exchange_strong(root, a, std::memory_order_relaxed))
+      if (std::atomic_ref<int>(parent[b]).compare_exchange_strong(root, a,
+                                                                  std::memory_order_relaxed))
         return;
     }
   }
@@ -117,14 +120,16 @@ void region_lists(int regions, std::vector<int>& begin, std::vector<int>& items,
 }  // namespace
 
 struct FixedEdgePartition::Labels {
-  std::vector<char> fixed;    // per half-edge
-  std::vector<int> region;    // per triangle, 0..regions-1 (by first triangle)
+  std::vector<char> fixed;  // per half-edge
+  std::vector<int> region;  // per triangle, 0..regions-1 (by first triangle)
   int regions = 0;
   std::vector<int> component;  // per vertex, 0..components-1 (by first vertex)
   int components = 0;
 };
 
-FixedEdgePartition::FixedEdgePartition(const OrderK& ok) : ok_(&ok) { init(); }
+FixedEdgePartition::FixedEdgePartition(const OrderK& ok) : ok_(&ok) {
+  init();
+}
 
 FixedEdgePartition::FixedEdgePartition(const OrderK& ok, DelaunayTriangulation dt)
     : ok_(&ok), own_dt_(true), dt_(std::move(dt)) {
@@ -145,11 +150,11 @@ void FixedEdgePartition::init() {
     for (int v : t)
       if (v < 0 || v >= n)
         throw InputError("FixedEdgePartition: triangle vertex " + std::to_string(v) +
-                                    " out of range");
+                         " out of range");
     if (!trusted && orientation(P[t[0]], P[t[1]], P[t[2]]) != Sign::Positive)
       throw InputError("FixedEdgePartition: triangle (" + std::to_string(t[0]) + ", " +
-                                  std::to_string(t[1]) + ", " + std::to_string(t[2]) +
-                                  ") is not counter-clockwise");
+                       std::to_string(t[1]) + ", " + std::to_string(t[2]) +
+                       ") is not counter-clockwise");
   }
   if (trusted && ok.delaunay_twins().size() == static_cast<std::size_t>(H)) {
     return;  // a full build has both arrays already (twins() and edges() read them)
@@ -169,8 +174,8 @@ void FixedEdgePartition::init() {
         int count = 0;  // half-edges a -> b
         for (int i = out.begin[a]; i < out.begin[a + 1]; ++i) count += out_to[i] == b;
         if (count != 1)
-          throw InputError("FixedEdgePartition: half-edge " + std::to_string(a) +
-                                      "->" + std::to_string(b) + " in two triangles");
+          throw InputError("FixedEdgePartition: half-edge " + std::to_string(a) + "->" +
+                           std::to_string(b) + " in two triangles");
       }
       if (twin_[h] >= 0) continue;
       for (int i = out.begin[b]; i < out.begin[b + 1]; ++i)
@@ -191,7 +196,7 @@ void FixedEdgePartition::init() {
     const auto e = ok.find_edge(a, b);
     if (!e)
       throw InputError("FixedEdgePartition: Delaunay edge " + std::to_string(a) + "-" +
-                                  std::to_string(b) + " is not an edge of the OrderK");
+                       std::to_string(b) + " is not an edge of the OrderK");
     HODT_ASSERT(*e <= UINT32_MAX);
     ok_edge_[h] = static_cast<std::uint32_t>(*e);
     if (g >= 0) ok_edge_[g] = ok_edge_[h];
@@ -210,7 +215,9 @@ void FixedEdgePartition::init() {
         "FixedEdgePartition: a fixed edge is missing from the triangulation (not Delaunay?)");
 }
 
-int FixedEdgePartition::max_k() const noexcept { return ok_->max_k(); }
+int FixedEdgePartition::max_k() const noexcept {
+  return ok_->max_k();
+}
 
 const std::vector<int>& FixedEdgePartition::twins() const noexcept {
   return twin_.empty() ? ok_->delaunay_twins() : twin_;
@@ -419,34 +426,35 @@ std::vector<Region> FixedEdgePartition::regions(int k, std::vector<int>* triangl
 
   std::vector<Region> sorted(static_cast<std::size_t>(L.regions));
   std::vector<int> rank(static_cast<std::size_t>(L.regions));
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, keyed.size(), 1 << 10),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      const int r = keyed[i].r;
-      rank[r] = static_cast<int>(i);
-      Region& R = sorted[i];
-      R.size = static_cast<std::size_t>(by_region.begin[r + 1] - by_region.begin[r]);
-      R.boundary.assign(walks.begin() + walk_begin[r], walks.begin() + walk_begin[r + 1]);
-      // Components strictly inside: every other component met, by lowest-leftmost vertex.
-      const auto first = inner.begin() + inner_begin[r], last = inner.begin() + inner_begin[r + 1];
-      if (first == last) continue;
-      std::sort(first, last, [&](int a, int b) {
-        return point_less(P[comp_lowest[slot[a]]], P[comp_lowest[slot[b]]]);
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, keyed.size(), 1 << 10),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+          const int r = keyed[i].r;
+          rank[r] = static_cast<int>(i);
+          Region& R = sorted[i];
+          R.size = static_cast<std::size_t>(by_region.begin[r + 1] - by_region.begin[r]);
+          R.boundary.assign(walks.begin() + walk_begin[r], walks.begin() + walk_begin[r + 1]);
+          // Components strictly inside: every other component met, by lowest-leftmost vertex.
+          const auto first = inner.begin() + inner_begin[r],
+                     last = inner.begin() + inner_begin[r + 1];
+          if (first == last) continue;
+          std::sort(first, last, [&](int a, int b) {
+            return point_less(P[comp_lowest[slot[a]]], P[comp_lowest[slot[b]]]);
+          });
+          R.components.reserve(static_cast<std::size_t>(last - first));
+          for (auto it = first; it != last; ++it) {
+            RegionComponent rc;
+            rc.vertices = comp_vertices[slot[*it]];
+            rc.edges = comp_edges[slot[*it]];
+            R.components.push_back(std::move(rc));
+          }
+        }
       });
-      R.components.reserve(static_cast<std::size_t>(last - first));
-      for (auto it = first; it != last; ++it) {
-        RegionComponent rc;
-        rc.vertices = comp_vertices[slot[*it]];
-        rc.edges = comp_edges[slot[*it]];
-        R.components.push_back(std::move(rc));
-      }
-    }
-  });
   if (triangle_region != nullptr) {
     triangle_region->resize(tri.size());
-    tbb::parallel_for(std::size_t{0}, tri.size(), [&](std::size_t t) {
-      (*triangle_region)[t] = rank[L.region[t]];
-    });
+    tbb::parallel_for(std::size_t{0}, tri.size(),
+                      [&](std::size_t t) { (*triangle_region)[t] = rank[L.region[t]]; });
   }
   return sorted;
 }

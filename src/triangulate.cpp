@@ -22,8 +22,8 @@
 #include "hodt/error.hpp"
 #include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
-#include "hodt/solve_polygon.hpp"
 #include "hodt/solve_domain.hpp"
+#include "hodt/solve_polygon.hpp"
 
 namespace hodt {
 
@@ -84,19 +84,25 @@ class Run {
     }
     if (k_ != kNoLimit && r.triangulation.max_order > k_)
       throw InternalError("the solver's triangulation has order " +
-                          std::to_string(r.triangulation.max_order) + " > k = " +
-                          std::to_string(k_));
+                          std::to_string(r.triangulation.max_order) +
+                          " > k = " + std::to_string(k_));
     double v = 0;
     switch (m_.kind) {
-      case MeasureKind::Decomposable: v = measure_value(*m_.decomposable, d_, r.triangulation); break;
-      case MeasureKind::Pair: v = pair_measure_value(*m_.pair, d_, r.triangulation); break;
-      default: v = measure_value(measure_info(m_.name), d_, r.triangulation);
+      case MeasureKind::Decomposable:
+        v = measure_value(*m_.decomposable, d_, r.triangulation);
+        break;
+      case MeasureKind::Pair:
+        v = pair_measure_value(*m_.pair, d_, r.triangulation);
+        break;
+      default:
+        v = measure_value(measure_info(m_.name), d_, r.triangulation);
     }
     // Sums are added in another order by the solver: equal up to rounding.
-    const bool sum = m_.kind == MeasureKind::Decomposable && m_.decomposable->combine == Combine::Sum;
+    const bool sum =
+        m_.kind == MeasureKind::Decomposable && m_.decomposable->combine == Combine::Sum;
     const double tol = sum ? 1e-9 * std::max(1.0, std::fabs(v)) : 0.0;
     const bool both_nan = std::isnan(v) && std::isnan(r.value);  // beyond the doubles: the
-                                                                  // caller reports it
+                                                                 // caller reports it
     if (!(v == r.value || both_nan || std::fabs(v - r.value) <= tol))
       throw InternalError("the solver reports the value " + std::to_string(r.value) +
                           " but its triangulation has " + std::to_string(v));
@@ -105,9 +111,13 @@ class Run {
 #endif
   }
 
-  int n() const { return static_cast<int>(d_.size()); }
+  int n() const {
+    return static_cast<int>(d_.size());
+  }
   /// The order the structure is built for: k, or n - 3 without limit.
-  int build_k() const { return k_ == kNoLimit ? std::max(0, n() - 3) : k_; }
+  int build_k() const {
+    return k_ == kNoLimit ? std::max(0, n() - 3) : k_;
+  }
 
   static void take(TriangulateResult& r, SolveResult&& s) {
     r.status = s.found ? TriangulateStatus::Found : TriangulateStatus::NoTriangulation;
@@ -124,7 +134,8 @@ class Run {
         return solve_polygon_max_degree(d_, ok, kk, o_.find_lowest_order);
       case MeasureKind::LocalMinima:
         return solve_polygon_local_minima(d_, ok, kk, o_.find_lowest_order);
-      case MeasureKind::Pair: return solve_polygon_pairs(d_, ok, kk, *m_.pair, o_.find_lowest_order);
+      case MeasureKind::Pair:
+        return solve_polygon_pairs(d_, ok, kk, *m_.pair, o_.find_lowest_order);
     }
     throw InternalError("triangulate: unknown measure kind");
   }
@@ -153,7 +164,8 @@ class Run {
         o_.region_solver != RegionSolver::Enumerate && d_.size() > kNoLimitMaxPoints)
       throw InputError("no order limit on " + std::to_string(d_.size()) +
                        " points: the exact solve (minimum-weight triangulation is NP-hard) is "
-                       "limited to " + std::to_string(kNoLimitMaxPoints) + " points");
+                       "limited to " +
+                       std::to_string(kNoLimitMaxPoints) + " points");
     if (!(o_.time_limit >= 0) || !std::isfinite(o_.time_limit))
       throw InputError("time_limit must be a finite number of seconds >= 0");
     const int kk = build_k();
@@ -172,8 +184,12 @@ class Run {
       };
     DomainSolveResult ds;
     switch (m_.kind) {
-      case MeasureKind::Decomposable: ds = solve_domain(d_, ok, kk, *m_.decomposable, opt); break;
-      case MeasureKind::Pair: ds = solve_domain_pairs(d_, ok, kk, *m_.pair, opt); break;
+      case MeasureKind::Decomposable:
+        ds = solve_domain(d_, ok, kk, *m_.decomposable, opt);
+        break;
+      case MeasureKind::Pair:
+        ds = solve_domain_pairs(d_, ok, kk, *m_.pair, opt);
+        break;
       case MeasureKind::MaxDegree:
       case MeasureKind::LocalMinima:
         ds = solve_domain_nondecomposable(d_, ok, kk, m_.name, opt);
@@ -221,10 +237,10 @@ TriangulateResult triangulate(const Domain& domain, int k, std::string_view meas
 TriangulateResult triangulate(const Domain& domain, int k, const Measure& measure,
                               const TriangulateOptions& options) {
   if (!measure.cost) throw InputError("measure '" + measure.name + "' has no cost function");
-  return solve(domain, k,
-               {measure.name, MeasureKind::Decomposable, measure.sense, measure.needs_z, &measure,
-                nullptr},
-               options);
+  return solve(
+      domain, k,
+      {measure.name, MeasureKind::Decomposable, measure.sense, measure.needs_z, &measure, nullptr},
+      options);
 }
 
 TriangulateResult triangulate(const Domain& domain, int k, const PairMeasure& measure,

@@ -40,8 +40,8 @@ TEST_F(CliDomain, PointSetAgreesWithTheLibrary) {
   double previous = 1e300;
   for (const char* m : {"min-weight", "max-min-angle", "min-max-edge"})
     for (int k = 0; k <= 4; ++k) {
-      const std::string args = "triangulate " + quote(file) + " --k " + std::to_string(k) +
-                               " --measure " + m;
+      const std::string args =
+          "triangulate " + quote(file) + " --k " + std::to_string(k) + " --measure " + m;
       const json j = run_json(args);
       ASSERT_TRUE(j.is_object()) << args;
       const hodt::DomainSolveResult lib =
@@ -72,8 +72,8 @@ TEST_F(CliDomain, NonDecomposableMeasuresOnATerrainPointSet) {
   std::size_t unproven = 0;
   for (const char* m : {"min-max-degree", "min-local-minima"})
     for (int k = 0; k <= 3; ++k) {
-      const std::string args = "triangulate " + quote(file) + " --k " + std::to_string(k) +
-                               " --measure " + m;
+      const std::string args =
+          "triangulate " + quote(file) + " --k " + std::to_string(k) + " --measure " + m;
       const CliRun r = run(args);
       ASSERT_EQ(r.status, 0) << args << ": " << r.err;
       const json j = json::parse(r.out);
@@ -110,8 +110,8 @@ TEST_F(CliDomain, PairMeasuresOnATerrainPointSetAndAPolygonWithPoints) {
     const hodt::OrderK ok(d.points(), 3);
     for (const std::string m : {"max-convex-edges", "min-max-area-ratio"})
       for (int k = 1; k <= 3; k += 2) {
-        const std::string args = "triangulate " + quote(file) + " --k " + std::to_string(k) +
-                                 " --measure " + m;
+        const std::string args =
+            "triangulate " + quote(file) + " --k " + std::to_string(k) + " --measure " + m;
         const CliRun r = run(args);
         ASSERT_EQ(r.status, 0) << args << ": " << r.err;
         const json j = json::parse(r.out);

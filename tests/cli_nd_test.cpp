@@ -28,7 +28,8 @@ const char* const kNd[] = {"min-max-degree", "min-local-minima", "min-max-area-r
 
 std::vector<std::array<int, 3>> triangles_of(const json& j) {
   std::vector<std::array<int, 3>> t;
-  for (const auto& x : j["triangles"]) t.push_back({x[0].get<int>(), x[1].get<int>(), x[2].get<int>()});
+  for (const auto& x : j["triangles"])
+    t.push_back({x[0].get<int>(), x[1].get<int>(), x[2].get<int>()});
   return t;
 }
 
@@ -58,8 +59,10 @@ TEST_F(CliNd, TriangulateAgreesWithTheLibrary) {
       ASSERT_TRUE(lib.found) << args;  // a Delaunay-made polygon has an order-0 triangulation
       EXPECT_EQ(j["measure"], m);
       EXPECT_EQ(j["value"].get<double>(), lib.value) << args;
-      if (k == "inf") EXPECT_EQ(j["k"], "inf");
-      else EXPECT_EQ(j["k"], kk);
+      if (k == "inf")
+        EXPECT_EQ(j["k"], "inf");
+      else
+        EXPECT_EQ(j["k"], kk);
       // The triangles are a valid order-k triangulation whose value is the one reported.
       hodt::Triangulation t = hodt::make_triangulation(d.points(), triangles_of(j));
       EXPECT_NO_THROW(hodt::validate_triangulation(d, t.triangles)) << args;
@@ -120,7 +123,8 @@ TEST_F(CliNd, NoOrderKTriangulationExitsThree) {
 TEST_F(CliNd, CompleteContainsTheDiagonalsAtTheLowestOrder) {
   const std::string poly = data("cli-no-order0.poly");
   const hodt::Domain d = hodt::read_domain(poly);
-  const json j = run_json("complete " + quote(poly) + " --diagonals " + quote(data("diag-good.txt")));
+  const json j =
+      run_json("complete " + quote(poly) + " --diagonals " + quote(data("diag-good.txt")));
   ASSERT_TRUE(j.is_object());
   const hodt::CompletionResult lib = hodt::complete_polygon(d, {{2, 7}, {3, 7}});
   ASSERT_EQ(lib.status, hodt::CompletionResult::Status::Found);
@@ -163,8 +167,8 @@ TEST_F(CliNd, CompleteImpossibleExitsThree) {
   };
   for (const auto& c : cases) {
     const std::string o = out_path();
-    const CliRun r = run("complete " + quote(poly) + " --diagonals " + quote(data(c.file)) +
-                         " -o " + quote(o));
+    const CliRun r =
+        run("complete " + quote(poly) + " --diagonals " + quote(data(c.file)) + " -o " + quote(o));
     EXPECT_EQ(r.status, 3) << c.file << "\n" << r.err;
     EXPECT_EQ(r.err, c.line);
     EXPECT_EQ(r.out, "");
@@ -203,7 +207,8 @@ TEST_F(CliNd, BadInputsExitTwo) {
        "hodt: error: --measure: 'min-local-minima' needs elevations (z)", "has none"},
       {"triangulate " + quote(data("cli-no-order0.poly")) + " --k 2 --measure max-convex-edges" + o,
        "hodt: error: --measure: 'max-convex-edges' needs elevations (z)", "has none"},
-      {"triangulate " + quote(data("terrain-polygon-40.poly")) + " --k 2 --measure min-max-pits" + o,
+      {"triangulate " + quote(data("terrain-polygon-40.poly")) + " --k 2 --measure min-max-pits" +
+           o,
        "hodt: error: --measure: unknown measure 'min-max-pits'", "min-local-minima"},
   };
   for (const auto& c : cases) {

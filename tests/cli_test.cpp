@@ -6,8 +6,8 @@
 #include <sys/wait.h>
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_fixture.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/generate.hpp"
 #include "hodt/io.hpp"
@@ -24,8 +25,6 @@
 #include "hodt/regions.hpp"
 #include "hodt/solve_polygon.hpp"
 #include "hodt/triangulation.hpp"
-
-#include "cli_fixture.hpp"
 
 using namespace hodt_cli_test;
 
@@ -373,8 +372,8 @@ TEST_F(Cli, AgreesWithTheLibraryAndKeepsHullEdgesFixed) {
     json without_regions = a;  // the regions are checked in AnalyzeRegionsAgreeWithTheLibrary
     without_regions.erase("regions");
     EXPECT_EQ(without_regions.dump(),
-              json::parse("{\"k\":" + e["k"].dump() + ",\"points\":30,\"useful_edges\":" +
-                          std::to_string(e["edges"].size()) +
+              json::parse("{\"k\":" + e["k"].dump() +
+                          ",\"points\":30,\"useful_edges\":" + std::to_string(e["edges"].size()) +
                           ",\"triangles\":" + std::to_string(tris.size()) +
                           ",\"fixed_edges\":" + std::to_string(fixed.size()) + "}")
                   .dump());
@@ -902,8 +901,8 @@ TEST_F(Cli, TriangulateBadInputs) {
   const std::string line = expect_error(run("triangulate " + poly + " --k 1 --measure nope"),
                                         "hodt: error: --measure: ", "nope");
   for (const auto& name : hodt::decomposable_measure_names()) EXPECT_TRUE(Contains(line, name));
-  for (const char* name : {"min-max-degree", "min-local-minima", "min-max-area-ratio",
-                           "max-convex-edges"})
+  for (const char* name :
+       {"min-max-degree", "min-local-minima", "min-max-area-ratio", "max-convex-edges"})
     EXPECT_TRUE(Contains(line, name));
 }
 
@@ -930,11 +929,13 @@ TEST_F(Cli, TriangulateInfOnPointSetsAndPolygonsWithPoints) {
   }
   // Few edges are fixed at k = n - 3: a larger point set is one region with many components,
   // refused by the enumeration, solved by the 0/1 program (auto, the default).
-  expect_error(run("triangulate " + quote(data("cli-random-30.csv")) +
-                   " --k inf --measure min-weight --region-solver enumerate -o " + quote(out_path())),
-               "hodt: error: a region of ", "more than --max-components 6");
+  expect_error(
+      run("triangulate " + quote(data("cli-random-30.csv")) +
+          " --k inf --measure min-weight --region-solver enumerate -o " + quote(out_path())),
+      "hodt: error: a region of ", "more than --max-components 6");
   EXPECT_FALSE(fs::exists(out_path()));
-  const std::string args = "triangulate " + quote(data("cli-random-30.csv")) + " --measure min-weight";
+  const std::string args =
+      "triangulate " + quote(data("cli-random-30.csv")) + " --measure min-weight";
   json a = run_json(args + " --k inf"), b = run_json(args + " --k 27 --region-solver milp");
   EXPECT_EQ(a["k"], "inf");
   EXPECT_EQ(a.count("optimal"), 0u);
@@ -1111,8 +1112,8 @@ TEST_F(Cli, AnalyzeRegionsAgreeWithTheLibrary) {
     const auto at = plain.out.find(",\"regions\":{\"count\":");
     ASSERT_NE(at, std::string::npos) << plain.out;
     std::size_t last = at;
-    for (const char* key : {"\"avg_size\":", "\"max_size\":", "\"avg_components\":",
-                            "\"max_components\":"}) {
+    for (const char* key :
+         {"\"avg_size\":", "\"max_size\":", "\"avg_components\":", "\"max_components\":"}) {
       const auto p = plain.out.find(key, last);
       EXPECT_NE(p, std::string::npos) << key;
       last = p;
@@ -1153,10 +1154,10 @@ TEST_F(Cli, AnalyzeRegionsOfHandMadeSets) {
   EXPECT_DOUBLE_EQ(j["regions"]["avg_components"].get<double>(), 2.0);
   // A polygon input: the regions (like every figure of analyze) are those of its vertex set.
   for (const std::string k : {"0", "2", "3", "6", "inf"}) {
-    const CliRun xyz = run("analyze " + quote(data("regions-nested.xyz")) + " --k " + k +
-                           " --regions");
-    const CliRun poly = run("analyze " + quote(data("regions-nested.poly")) + " --k " + k +
-                            " --regions");
+    const CliRun xyz =
+        run("analyze " + quote(data("regions-nested.xyz")) + " --k " + k + " --regions");
+    const CliRun poly =
+        run("analyze " + quote(data("regions-nested.poly")) + " --k " + k + " --regions");
     EXPECT_EQ(poly.status, 0) << poly.err;
     EXPECT_EQ(poly.out, xyz.out) << k;
   }
@@ -1180,10 +1181,10 @@ TEST_F(Cli, AnalyzeSvg) {
     for (std::size_t p = 0; (p = svg.find(what, p)) != std::string::npos; ++p) ++c;
     return c;
   };
-  EXPECT_EQ(count("<line"), 10u);     // the 10 fixed edges (no component inside)
-  EXPECT_EQ(count("<circle"), 6u);    // the points
-  EXPECT_EQ(count("<polygon"), 1u);   // the largest region's boundary
-  EXPECT_EQ(count("<path"), 1u);      // its triangles, shaded
+  EXPECT_EQ(count("<line"), 10u);    // the 10 fixed edges (no component inside)
+  EXPECT_EQ(count("<circle"), 6u);   // the points
+  EXPECT_EQ(count("<polygon"), 1u);  // the largest region's boundary
+  EXPECT_EQ(count("<path"), 1u);     // its triangles, shaded
   EXPECT_TRUE(Contains(svg,
                        "6 points, k = 2: 10 fixed edges, 5 regions; the largest (shaded): 2 "
                        "triangles, 0 components inside"));
@@ -1191,9 +1192,9 @@ TEST_F(Cli, AnalyzeSvg) {
   const CliRun h = run("analyze " + quote(data("regions-hexagon.xyz")) + " --k 4 --format svg");
   EXPECT_EQ(h.status, 0);
   EXPECT_TRUE(Contains(h.out, "the largest (shaded): 6 triangles, 1 component inside"));
-  expect_error(run("analyze " + quote(data("cli-kite.xyz")) + " --k 2 --format png -o " +
-                   quote(out_path())),
-               "hodt: error: --format: ", "bad format");
+  expect_error(
+      run("analyze " + quote(data("cli-kite.xyz")) + " --k 2 --format png -o " + quote(out_path())),
+      "hodt: error: --format: ", "bad format");
   // A larger set reads too (no points drawn above 20000, thin lines).
   const CliRun g = run("generate points --n 3000 --seed 4 -o " + quote(out_path("p.xyz")));
   ASSERT_EQ(g.status, 0);
@@ -1304,8 +1305,9 @@ TEST_F(Cli, ExperimentAgreesWithTheLibrary) {
       const auto& a = runs[0][j];
       const auto& b = runs[1][j];
       EXPECT_EQ(std::stod(cells[3]), (a.avg_components + b.avg_components) / 2) << rows[i];
-      EXPECT_EQ(std::stod(cells[4]),
-                (static_cast<double>(a.max_components) + static_cast<double>(b.max_components)) / 2);
+      EXPECT_EQ(
+          std::stod(cells[4]),
+          (static_cast<double>(a.max_components) + static_cast<double>(b.max_components)) / 2);
       EXPECT_EQ(std::stod(cells[5]), (a.avg_size + b.avg_size) / 2) << rows[i];
       EXPECT_EQ(std::stod(cells[6]),
                 (static_cast<double>(a.max_size) + static_cast<double>(b.max_size)) / 2);
@@ -1319,8 +1321,8 @@ TEST_F(Cli, ExperimentInADiskAgreesWithTheLibrary) {
   const std::string csv = out_path("e.csv"), csv_square = out_path("s.csv");
   const std::string svg = out_path("e.svg");
   const std::string args = "experiment --n 70,110 --k 1,3,6 --runs 3 --seed 13";
-  const CliRun r = run(args + " --domain square,disk --threads 2 --csv " + quote(csv) +
-                       " --svg " + quote(svg));
+  const CliRun r =
+      run(args + " --domain square,disk --threads 2 --csv " + quote(csv) + " --svg " + quote(svg));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = lines_of(slurp(csv));
   ASSERT_EQ(rows.size(), 13u);

@@ -16,11 +16,10 @@ TEST_F(CliThreads, OutputDoesNotDependOnTheThreadCount) {
   const std::string pts = out_path("points.xyz");
   ASSERT_EQ(run("generate points --n 3000 --seed 7 -o " + quote(pts)).status, 0);
   for (const std::string& input : {pts, data("grid5.xyz"), data("terrain-150.xyz")}) {
-    for (const std::string cmd :
-         {"edges --k 3 --fixed", "triangles --k 2", "analyze --k 5 --regions",
-          "edges --k 1 --format svg"}) {
-      const std::string base = cmd.substr(0, cmd.find(' ')) + " " + quote(input) +
-                               cmd.substr(cmd.find(' '));
+    for (const std::string cmd : {"edges --k 3 --fixed", "triangles --k 2",
+                                  "analyze --k 5 --regions", "edges --k 1 --format svg"}) {
+      const std::string base =
+          cmd.substr(0, cmd.find(' ')) + " " + quote(input) + cmd.substr(cmd.find(' '));
       const CliRun one = run(base + " --threads 1");
       ASSERT_EQ(one.status, 0) << base << "\n" << one.err;
       EXPECT_FALSE(one.out.empty()) << base;
@@ -37,8 +36,8 @@ TEST_F(CliThreads, OutputDoesNotDependOnTheThreadCount) {
                 " --k 1 --measure min-weight -o " + quote(tri))
                 .status,
             0);
-  const std::string order = "order " + quote(data("terrain-150.xyz")) + " --triangulation " +
-                            quote(tri);
+  const std::string order =
+      "order " + quote(data("terrain-150.xyz")) + " --triangulation " + quote(tri);
   const CliRun one = run(order + " --threads 1");
   ASSERT_EQ(one.status, 0) << one.err;
   EXPECT_EQ(run(order + " --threads 2").out, one.out);
@@ -46,8 +45,8 @@ TEST_F(CliThreads, OutputDoesNotDependOnTheThreadCount) {
 }
 
 TEST_F(CliThreads, ThreadsTakesDecimalDigitsOnly) {
-  for (const std::string& cmd : {std::string("edges --k 1"), std::string("triangles --k 1"),
-                                 std::string("analyze --k 1")}) {
+  for (const std::string& cmd :
+       {std::string("edges --k 1"), std::string("triangles --k 1"), std::string("analyze --k 1")}) {
     const std::string base = cmd.substr(0, cmd.find(' ')) + " " + quote(data("cli-kite.xyz")) +
                              cmd.substr(cmd.find(' ')) + " -o " + quote(out_path());
     for (const std::string value : {"-1", "1.5", "x", "0x10", "''", "99999999999999999999"}) {

@@ -58,11 +58,12 @@ TEST(ConnectionCombosTest, GrayOrderVisitsEveryCombinationOnceWithExactValidity)
     const double p = (t % 4) * 0.15;
     const Relation rel = random_relation(rng, h, 4, p);
     std::size_t calls = 0;
-    ConnectionCombos combos(rel.radix, [&](std::size_t i, std::size_t a, std::size_t j, std::size_t b) {
-      EXPECT_NE(i, j);
-      ++calls;
-      return rel.cross(i, a, j, b);
-    });
+    ConnectionCombos combos(rel.radix,
+                            [&](std::size_t i, std::size_t a, std::size_t j, std::size_t b) {
+                              EXPECT_NE(i, j);
+                              ++calls;
+                              return rel.cross(i, a, j, b);
+                            });
     std::size_t total = 1, sum = 0;
     for (std::size_t r : rel.radix) {
       total *= r;
@@ -94,7 +95,8 @@ TEST(ConnectionCombosTest, GrayOrderVisitsEveryCombinationOnceWithExactValidity)
           }
         EXPECT_EQ(moved, 1u);
         const std::size_t work = combos.updates() - last_updates;
-        EXPECT_EQ(work, combos.crossings(which, prev[which]) + combos.crossings(which, pick[which]));
+        EXPECT_EQ(work,
+                  combos.crossings(which, prev[which]) + combos.crossings(which, pick[which]));
         max_step_work = std::max(max_step_work, work);
       }
       prev = pick;
@@ -113,11 +115,13 @@ TEST(ConnectionCombosTest, GrayOrderVisitsEveryCombinationOnceWithExactValidity)
 }
 
 TEST(ConnectionCombosTest, SingleCandidatesAndNoComponents) {
-  ConnectionCombos none({}, [](std::size_t, std::size_t, std::size_t, std::size_t) { return true; });
+  ConnectionCombos none({},
+                        [](std::size_t, std::size_t, std::size_t, std::size_t) { return true; });
   EXPECT_TRUE(none.valid());
   EXPECT_FALSE(none.next());
   // Two single candidates that cross: one combination, invalid.
-  ConnectionCombos two({1, 1}, [](std::size_t, std::size_t, std::size_t, std::size_t) { return true; });
+  ConnectionCombos two({1, 1},
+                       [](std::size_t, std::size_t, std::size_t, std::size_t) { return true; });
   EXPECT_FALSE(two.valid());
   EXPECT_FALSE(two.next());
   // Three components of two candidates; candidate 0 of each crosses everything of the others:

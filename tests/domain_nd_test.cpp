@@ -45,7 +45,8 @@ std::string code(const std::vector<Point2>& p, const std::vector<double>& z,
   std::ostringstream s;
   s.precision(17);
   s << "points {";
-  for (std::size_t i = 0; i < p.size(); ++i) s << (i ? ", " : "") << "{" << p[i].x << ", " << p[i].y << "}";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    s << (i ? ", " : "") << "{" << p[i].x << ", " << p[i].y << "}";
   s << "} z {";
   for (std::size_t i = 0; i < z.size(); ++i) s << (i ? ", " : "") << z[i];
   s << "} boundary {";
@@ -82,7 +83,8 @@ void compare(const std::vector<Point2>& p, const std::vector<double>& z,
       }
       hodt::DomainSolveOptions options;
       options.threads = 1;
-      const hodt::DomainSolveResult r = hodt::solve_domain_nondecomposable(domain, ok, k, measure, options);
+      const hodt::DomainSolveResult r =
+          hodt::solve_domain_nondecomposable(domain, ok, k, measure, options);
       ++tally.cases;
       tally.multi_region += r.regions > 1;
       ASSERT_EQ(r.status == hodt::DomainSolveResult::Status::Found, any);
@@ -120,10 +122,10 @@ std::vector<double> elevations(std::size_t n, std::uint64_t seed) {
 }
 
 void report(const char* what, const Tally& t) {
-  std::printf("[domain nd] %s: %zu cases, %zu found, %zu proven optimal (%zu degree, %zu minima), "
-              "%zu in several regions, %zu not optimal\n",
-              what, t.cases, t.found, t.proven, t.proven_degree, t.proven_minima, t.multi_region,
-              t.gap);
+  std::printf(
+      "[domain nd] %s: %zu cases, %zu found, %zu proven optimal (%zu degree, %zu minima), "
+      "%zu in several regions, %zu not optimal\n",
+      what, t.cases, t.found, t.proven, t.proven_degree, t.proven_minima, t.multi_region, t.gap);
 }
 
 TEST(DomainNdTest, RandomPointSets) {

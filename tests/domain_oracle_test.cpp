@@ -39,13 +39,13 @@
 #include "hodt/generate.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
-#include "hodt/solve_polygon.hpp"
 #include "hodt/solve_domain.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "hodt/triangulation.hpp"
-#include "test_util.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/domain_brute_force.hpp"
 #include "reference/polygon_brute_force.hpp"
+#include "test_util.hpp"
 
 namespace {
 
@@ -95,7 +95,9 @@ struct Input {
   std::vector<Seg> segments;  // interior segments (polygon only)
 };
 
-std::string code_of(const Input& in) { return domain_as_code(in.points, in.boundary, in.segments); }
+std::string code_of(const Input& in) {
+  return domain_as_code(in.points, in.boundary, in.segments);
+}
 
 hodt::Domain make_domain(const Input& in) {
   if (in.boundary.empty()) return hodt::Domain::point_set(in.points);
@@ -131,7 +133,8 @@ std::optional<Input> polygon_with_points(const std::string& label, const std::ve
   for (int i = 0; i < n; ++i) comp[static_cast<std::size_t>(i)] = i;
   for (int a = h; a < n && in.segments.size() < segments; ++a)
     for (int b = a + 1; b < n && in.segments.size() < segments; ++b) {
-      if (comp[static_cast<std::size_t>(a)] == comp[static_cast<std::size_t>(b)]) continue;  // no cycle
+      if (comp[static_cast<std::size_t>(a)] == comp[static_cast<std::size_t>(b)])
+        continue;  // no cycle
       bool ok = true;
       for (int c = 0; c < n && ok; ++c)
         if (c != a && c != b && hodt::reference::exact_on_segment(P(a), P(b), P(c))) ok = false;
@@ -185,7 +188,8 @@ bool all_collinear(const std::vector<Point2>& p) {
 struct Coverage {
   std::size_t inputs = 0, cases = 0, found = 0, not_found = 0, lowest_compared = 0;
   std::size_t interior_cases = 0;  // cases whose domain has a point that is no boundary vertex
-  std::size_t segment_cases = 0, tree_cases = 0, ties = 0, multi_optimal = 0, max_n = 0, max_triangulations = 0;
+  std::size_t segment_cases = 0, tree_cases = 0, ties = 0, multi_optimal = 0, max_n = 0,
+              max_triangulations = 0;
   std::size_t multi_region = 0, max_regions = 0, max_components = 0;  // as solve_domain reports
 };
 
@@ -214,7 +218,8 @@ std::string describe(const DomainOptimum& r) {
     s << "none, lowest order " << r.lowest_order;
   } else {
     s << "value " << r.value << ", triangles";
-    for (const auto& t : r.triangulation) s << " (" << t.a << "," << t.b << "," << t.c << ")o" << t.order;
+    for (const auto& t : r.triangulation)
+      s << " (" << t.a << "," << t.b << "," << t.c << ")o" << t.order;
     s << " (" << r.optimal_count << " optimal of " << r.order_k_count << " order-k)";
   }
   return s.str();
@@ -224,13 +229,15 @@ std::string describe(const DomainOptimum& r) {
 void compare_domain(const Input& in, std::vector<Failure>& fails, Coverage& cov) {
   const std::size_t n = in.points.size();
   auto fail = [&](const std::string& what) {
-    fails.push_back({n, in.label + " n=" + std::to_string(n) + ": " + what + "\n  input: " + code_of(in)});
+    fails.push_back(
+        {n, in.label + " n=" + std::to_string(n) + ": " + what + "\n  input: " + code_of(in)});
   };
   const BruteDomain brute(in.points, in.boundary, in.segments);
   ++cov.inputs;
   cov.max_n = std::max(cov.max_n, n);
   cov.max_triangulations = std::max(cov.max_triangulations, brute.triangulations().size());
-  const bool interior = in.boundary.empty() ? brute.outer_edges().size() < n : in.boundary.size() < n;
+  const bool interior =
+      in.boundary.empty() ? brute.outer_edges().size() < n : in.boundary.size() < n;
 
   hodt::Domain domain;
   try {
@@ -306,16 +313,22 @@ void compare_domain(const Input& in, std::vector<Failure>& fails, Coverage& cov)
             const auto& bt = brute.triangulations()[*idx];
             const double v = brute.value(rm, bt);
             if (key_of(r.triangulation.triangles) != key_of(want.triangulation)) ++cov.ties;
-            if (brute.max_order(*idx) > k) why = "returned triangulation has order " + std::to_string(brute.max_order(*idx));
-            else if (!close(v, want.value)) why = "returned triangulation is not optimal (its value " + std::to_string(v) + ")";
-            else if (!close(v, r.value)) why = "value is not the returned triangulation's";
-            else if (r.triangulation.orders.size() != r.triangulation.triangles.size()) why = "orders missing";
-            else if (r.triangulation.max_order != brute.max_order(*idx)) why = "max_order differs";
+            if (brute.max_order(*idx) > k)
+              why = "returned triangulation has order " + std::to_string(brute.max_order(*idx));
+            else if (!close(v, want.value))
+              why = "returned triangulation is not optimal (its value " + std::to_string(v) + ")";
+            else if (!close(v, r.value))
+              why = "value is not the returned triangulation's";
+            else if (r.triangulation.orders.size() != r.triangulation.triangles.size())
+              why = "orders missing";
+            else if (r.triangulation.max_order != brute.max_order(*idx))
+              why = "max_order differs";
             for (std::size_t i = 0; why.empty() && i < r.triangulation.triangles.size(); ++i) {
               const auto& t = r.triangulation.triangles[i];
               if (hodt::reference::exact_orientation(in.points[static_cast<std::size_t>(t[0])],
                                                      in.points[static_cast<std::size_t>(t[1])],
-                                                     in.points[static_cast<std::size_t>(t[2])]) <= 0)
+                                                     in.points[static_cast<std::size_t>(t[2])]) <=
+                  0)
                 why = "triangle not counter-clockwise";
               std::array<int, 3> b = t;
               std::sort(b.begin(), b.end());
@@ -347,19 +360,22 @@ void compare_domain(const Input& in, std::vector<Failure>& fails, Coverage& cov)
 }
 
 void report(const char* what, std::vector<Failure>& fails, const Coverage& cov, double seconds) {
-  std::printf("%s: %zu inputs (max n %zu, up to %zu triangulations), %zu (domain, measure, k) "
-              "cases: %zu found, %zu not found (%zu lowest orders compared), %zu with interior "
-              "points, %zu with a segment (%zu with a tree of 2), %zu with several optima, %zu optimal "
-              "ties taken; solve_domain: %zu cases with several regions, at most %zu regions and %zu "
-              "components; %zu disagreements; %.1f s\n",
-              what, cov.inputs, cov.max_n, cov.max_triangulations, cov.cases, cov.found, cov.not_found,
-              cov.lowest_compared, cov.interior_cases, cov.segment_cases, cov.tree_cases, cov.multi_optimal,
-              cov.ties, cov.multi_region, cov.max_regions, cov.max_components, fails.size(), seconds);
+  std::printf(
+      "%s: %zu inputs (max n %zu, up to %zu triangulations), %zu (domain, measure, k) "
+      "cases: %zu found, %zu not found (%zu lowest orders compared), %zu with interior "
+      "points, %zu with a segment (%zu with a tree of 2), %zu with several optima, %zu optimal "
+      "ties taken; solve_domain: %zu cases with several regions, at most %zu regions and %zu "
+      "components; %zu disagreements; %.1f s\n",
+      what, cov.inputs, cov.max_n, cov.max_triangulations, cov.cases, cov.found, cov.not_found,
+      cov.lowest_compared, cov.interior_cases, cov.segment_cases, cov.tree_cases, cov.multi_optimal,
+      cov.ties, cov.multi_region, cov.max_regions, cov.max_components, fails.size(), seconds);
   if (fails.empty()) return;
-  std::stable_sort(fails.begin(), fails.end(), [](const Failure& a, const Failure& b) { return a.n < b.n; });
+  std::stable_sort(fails.begin(), fails.end(),
+                   [](const Failure& a, const Failure& b) { return a.n < b.n; });
   std::ostringstream s;
   s << fails.size() << " disagreements; the smallest domains first:\n";
-  for (std::size_t i = 0; i < std::min<std::size_t>(fails.size(), 12); ++i) s << fails[i].text << "\n";
+  for (std::size_t i = 0; i < std::min<std::size_t>(fails.size(), 12); ++i)
+    s << fails[i].text << "\n";
   ADD_FAILURE() << s.str();
 }
 
@@ -483,7 +499,8 @@ TEST(DomainReferenceTest, AgreesWithOtherReferences) {
   for (std::uint64_t seed = 0; seed < 60; ++seed) {
     // Point sets: the number of order-k triangulations of brute_order_k, for every k.
     const std::size_t n = 4 + seed % 5;  // 4..8
-    const auto p = seed % 2 ? hodt::random_points(n, 300 + seed) : grid_points(n, 3 + seed % 2, seed);
+    const auto p =
+        seed % 2 ? hodt::random_points(n, 300 + seed) : grid_points(n, 3 + seed % 2, seed);
     if (all_collinear(p)) continue;
     const BruteDomain b(p);
     const auto all = hodt::reference::brute_order_k_all(p, static_cast<int>(n) - 3);
@@ -503,7 +520,8 @@ TEST(DomainReferenceTest, AgreesWithOtherReferences) {
     std::set<Key> a, c;
     for (const auto& t : bd.triangulations()) a.insert(key_of(t));
     for (const auto& t : bp.triangulations()) c.insert(key_of(t));
-    EXPECT_TRUE(a == c) << a.size() << " vs " << c.size() << " " << hodt::reference::polygon_as_code(poly);
+    EXPECT_TRUE(a == c) << a.size() << " vs " << c.size() << " "
+                        << hodt::reference::polygon_as_code(poly);
     EXPECT_EQ(bd.lowest_order(), bp.lowest_order());
     ++checked;
   }
@@ -543,7 +561,8 @@ TEST(DomainReferenceTest, SegmentsFilterTriangulations) {
   std::size_t checked = 0;
   for (std::uint64_t seed = 0; seed < 40; ++seed) {
     const auto poly = hodt::random_grid_polygon(4 + seed % 3, 4, 40 + seed);
-    const auto in = polygon_with_points("", poly, half_grid_pool(4, seed), 2 + seed % 2, 1 + seed % 2);
+    const auto in =
+        polygon_with_points("", poly, half_grid_pool(4, seed), 2 + seed % 2, 1 + seed % 2);
     if (!in) continue;
     const BruteDomain with(in->points, in->boundary, in->segments);
     const BruteDomain without(in->points, in->boundary);
@@ -577,7 +596,9 @@ TEST(DomainCompareTest, RandomPointSets) {
   for (std::uint64_t seed = 0; seed < 600; ++seed) {
     const std::size_t n = 4 + seed % 6;  // 4..9
     Input in{"random_points(" + std::to_string(n) + ", " + std::to_string(5000 + seed) + ")",
-             hodt::random_points(n, 5000 + seed), {}, {}};
+             hodt::random_points(n, 5000 + seed),
+             {},
+             {}};
     compare_domain(in, fails, cov);
   }
   report("random point sets", fails, cov, timer.seconds());
@@ -596,8 +617,11 @@ TEST(DomainCompareTest, GridPointSets) {
     const std::size_t n = std::min<std::size_t>(4 + (seed / 2) % 6, g * g);
     auto p = grid_points(n, g, seed);
     if (all_collinear(p)) continue;
-    Input in{"grid_points(" + std::to_string(n) + ", " + std::to_string(g) + ", " + std::to_string(seed) + ")",
-             std::move(p), {}, {}};
+    Input in{"grid_points(" + std::to_string(n) + ", " + std::to_string(g) + ", " +
+                 std::to_string(seed) + ")",
+             std::move(p),
+             {},
+             {}};
     compare_domain(in, fails, cov);
   }
   report("grid point sets", fails, cov, timer.seconds());
@@ -611,17 +635,18 @@ TEST(DomainCompareTest, CirclePointSets) {
   std::vector<Failure> fails;
   Coverage cov;
   // The 12 integer points of the circle of radius 5 about the origin.
-  const std::vector<Point2> circle = {{5, 0},   {4, 3},   {3, 4},   {0, 5},  {-3, 4}, {-4, 3},
-                                      {-5, 0},  {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
+  const std::vector<Point2> circle = {{5, 0},  {4, 3},   {3, 4},   {0, 5},  {-3, 4}, {-4, 3},
+                                      {-5, 0}, {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
   const std::vector<Point2> inner = {{0, 0}, {1, 1}, {-2, 1}, {1, -3}};
   for (std::uint64_t seed = 0; seed < 150; ++seed) {
     std::mt19937_64 rng(seed);
     std::vector<Point2> c = circle;
     for (std::size_t i = c.size(); i > 1; --i) std::swap(c[i - 1], c[rng() % i]);
-    const std::size_t on = 4 + seed % 5;      // 4..8 on the circle
+    const std::size_t on = 4 + seed % 5;          // 4..8 on the circle
     const std::size_t in_count = (seed / 5) % 3;  // 0..2 inside
     std::vector<Point2> p(c.begin(), c.begin() + static_cast<long>(on));
-    for (std::size_t i = 0; i < in_count && p.size() < 9; ++i) p.push_back(inner[(seed + i) % inner.size()]);
+    for (std::size_t i = 0; i < in_count && p.size() < 9; ++i)
+      p.push_back(inner[(seed + i) % inner.size()]);
     Input in{"circle points (seed " + std::to_string(seed) + ")", p, {}, {}};
     compare_domain(in, fails, cov);
   }
@@ -636,9 +661,10 @@ TEST(DomainCompareTest, PointSetsWithFewFixedEdges) {
   Timer timer;
   std::vector<Failure> fails;
   Coverage cov;
-  const std::vector<Point2> circle = {{5, 0},   {4, 3},   {3, 4},   {0, 5},  {-3, 4}, {-4, 3},
-                                      {-5, 0},  {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
-  const std::vector<Point2> inner = {{0, 0}, {2, 2}, {-2, 2}, {2, -2}, {-2, -2}, {0, 3}, {3, 0}, {-3, 0}};
+  const std::vector<Point2> circle = {{5, 0},  {4, 3},   {3, 4},   {0, 5},  {-3, 4}, {-4, 3},
+                                      {-5, 0}, {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
+  const std::vector<Point2> inner = {{0, 0},   {2, 2}, {-2, 2}, {2, -2},
+                                     {-2, -2}, {0, 3}, {3, 0},  {-3, 0}};
   for (std::uint64_t seed = 0; seed < 160; ++seed) {
     std::vector<Point2> p;
     std::string label;
@@ -648,9 +674,11 @@ TEST(DomainCompareTest, PointSetsWithFewFixedEdges) {
       p = {{0, 0}, {1, 0}, {0.5, 1}};
       for (const auto& q : hodt::random_points(64, 12000 + seed)) {
         if (p.size() >= 3 + m) break;
-        if (hodt::reference::exact_point_in_polygon({{0, 0}, {1, 0}, {0.5, 1}}, q) == 1) p.push_back(q);
+        if (hodt::reference::exact_point_in_polygon({{0, 0}, {1, 0}, {0.5, 1}}, q) == 1)
+          p.push_back(q);
       }
-      label = "triangle + " + std::to_string(p.size() - 3) + " of random_points(64, " + std::to_string(12000 + seed) + ")";
+      label = "triangle + " + std::to_string(p.size() - 3) + " of random_points(64, " +
+              std::to_string(12000 + seed) + ")";
     } else {
       std::vector<Point2> c = circle, in = inner;
       for (std::size_t i = c.size(); i > 1; --i) std::swap(c[i - 1], c[rng() % i]);
@@ -672,12 +700,12 @@ TEST(DomainCompareTest, RandomPolygonsWithPoints) {
   std::vector<Failure> fails;
   Coverage cov;
   for (std::uint64_t seed = 0; seed < 500; ++seed) {
-    const std::size_t h = 4 + seed % 4;          // 4..7 polygon vertices
-    const std::size_t m = 1 + (seed / 4) % 3;    // 1..3 points inside
+    const std::size_t h = 4 + seed % 4;        // 4..7 polygon vertices
+    const std::size_t m = 1 + (seed / 4) % 3;  // 1..3 points inside
     const auto poly = hodt::random_simple_polygon(h, 2000 + seed);
     const auto in = polygon_with_points("random_simple_polygon(" + std::to_string(h) + ", " +
-                                            std::to_string(2000 + seed) + ") + " + std::to_string(m) +
-                                            " points",
+                                            std::to_string(2000 + seed) + ") + " +
+                                            std::to_string(m) + " points",
                                         poly, hodt::random_points(64, 9000 + seed), m, 0);
     if (in) compare_domain(*in, fails, cov);
   }
@@ -697,9 +725,9 @@ TEST(DomainCompareTest, GridPolygonsWithPoints) {
     const std::size_t h = std::min<std::size_t>(4 + (seed / 3) % 4, g * g);
     const std::size_t m = 1 + (seed / 12) % 3;
     const auto poly = hodt::random_grid_polygon(h, g, seed);
-    const auto in = polygon_with_points("random_grid_polygon(" + std::to_string(h) + ", " + std::to_string(g) +
-                                            ", " + std::to_string(seed) + ") + " + std::to_string(m) +
-                                            " half-grid points",
+    const auto in = polygon_with_points("random_grid_polygon(" + std::to_string(h) + ", " +
+                                            std::to_string(g) + ", " + std::to_string(seed) +
+                                            ") + " + std::to_string(m) + " half-grid points",
                                         poly, half_grid_pool(g, 77 + seed), m, 0);
     if (in) compare_domain(*in, fails, cov);
   }
@@ -715,20 +743,22 @@ TEST(DomainCompareTest, PolygonsWithSegments) {
   Coverage cov;
   for (std::uint64_t seed = 0; seed < 240; ++seed) {
     const std::size_t h = 4 + seed % 4;
-    const std::size_t m = 2 + (seed / 4) % 2;          // 2 or 3 points inside
+    const std::size_t m = 2 + (seed / 4) % 2;           // 2 or 3 points inside
     const std::size_t segs = 1 + (seed / 8) % (m - 1);  // 1 segment, or a path of 2 on 3 points
-    const std::string tail = " + " + std::to_string(m) + " points, " + std::to_string(segs) + " segments";
+    const std::string tail =
+        " + " + std::to_string(m) + " points, " + std::to_string(segs) + " segments";
     std::optional<Input> in;
     if (seed % 2) {
-      in = polygon_with_points("random_simple_polygon(" + std::to_string(h) + ", " + std::to_string(3000 + seed) +
-                                   ")" + tail,
-                               hodt::random_simple_polygon(h, 3000 + seed), hodt::random_points(64, 8000 + seed),
-                               m, segs);
+      in = polygon_with_points("random_simple_polygon(" + std::to_string(h) + ", " +
+                                   std::to_string(3000 + seed) + ")" + tail,
+                               hodt::random_simple_polygon(h, 3000 + seed),
+                               hodt::random_points(64, 8000 + seed), m, segs);
     } else {
       const std::size_t g = 4 + seed % 3;
-      in = polygon_with_points("random_grid_polygon(" + std::to_string(h) + ", " + std::to_string(g) + ", " +
-                                   std::to_string(seed) + ")" + tail,
-                               hodt::random_grid_polygon(h, g, seed), half_grid_pool(g, 55 + seed), m, segs);
+      in = polygon_with_points("random_grid_polygon(" + std::to_string(h) + ", " +
+                                   std::to_string(g) + ", " + std::to_string(seed) + ")" + tail,
+                               hodt::random_grid_polygon(h, g, seed), half_grid_pool(g, 55 + seed),
+                               m, segs);
     }
     if (in) compare_domain(*in, fails, cov);
   }
@@ -747,11 +777,20 @@ TEST(DomainCompareTest, HandMadeDomains) {
       {"square with centre", {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 1}}, {}, {}},
       {"cocircular square", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {}, {}},
       {"collinear hull", {{0, 0}, {1, 0}, {2, 0}, {1, 1}}, {}, {}},
-      {"3x3 grid", {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {2, 1}, {0, 2}, {1, 2}, {2, 2}}, {}, {}},
+      {"3x3 grid",
+       {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {2, 1}, {0, 2}, {1, 2}, {2, 2}},
+       {},
+       {}},
       {"square polygon with centre", {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 1}}, {0, 1, 2, 3}, {}},
-      {"square polygon, off-centre point", {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 2}}, {0, 1, 2, 3}, {}},
+      {"square polygon, off-centre point",
+       {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 2}},
+       {0, 1, 2, 3},
+       {}},
       {"dart with a point", {{0, 0}, {2, 1}, {4, 0}, {2, 4}, {1.5, 2}}, {0, 1, 2, 3}, {}},
-      {"square with a segment", {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 2}, {3, 2.5}}, {0, 1, 2, 3}, {{4, 5}}},
+      {"square with a segment",
+       {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 2}, {3, 2.5}},
+       {0, 1, 2, 3},
+       {{4, 5}}},
       {"square with a path of two segments",
        {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 1}, {2, 3}, {3, 1}},
        {0, 1, 2, 3},

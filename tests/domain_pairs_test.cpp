@@ -71,7 +71,8 @@ double value_here(const std::string& name, const std::vector<Point2>& p,
   if (name == "max-convex-edges") return hodt::reference::ref_convex_edges(p, z, t);
   if (name == "min-total-jump") {
     double s = 0;
-    for (const auto& q : quads) s += std::fabs(z[static_cast<std::size_t>(q.c)] - z[static_cast<std::size_t>(q.d)]);
+    for (const auto& q : quads)
+      s += std::fabs(z[static_cast<std::size_t>(q.c)] - z[static_cast<std::size_t>(q.d)]);
     return s;
   }
   double worst = 1;
@@ -108,7 +109,8 @@ void compare(const std::vector<Point2>& p, const std::vector<double>& z,
     domain = hodt::Domain::point_set(p, z);
   } else {
     std::vector<std::pair<int, int>> s;
-    for (std::size_t i = 0; i < boundary.size(); ++i) s.emplace_back(boundary[i], boundary[(i + 1) % boundary.size()]);
+    for (std::size_t i = 0; i < boundary.size(); ++i)
+      s.emplace_back(boundary[i], boundary[(i + 1) % boundary.size()]);
     for (const auto& e : segs) s.emplace_back(e[0], e[1]);
     domain = hodt::Domain::from_segments(p, z, s, {});
   }
@@ -117,7 +119,8 @@ void compare(const std::vector<Point2>& p, const std::vector<double>& z,
   const std::vector<std::string> names{"min-max-area-ratio", "max-convex-edges", "min-total-jump"};
   std::vector<std::vector<double>> values(names.size());
   for (std::size_t mi = 0; mi < names.size(); ++mi)
-    for (const auto& t : brute.triangulations()) values[mi].push_back(value_here(names[mi], p, z, t));
+    for (const auto& t : brute.triangulations())
+      values[mi].push_back(value_here(names[mi], p, z, t));
   for (std::size_t mi = 0; mi < names.size(); ++mi) {
     const std::string& name = names[mi];
     const bool maximise = name == "max-convex-edges";
@@ -139,8 +142,9 @@ void compare(const std::vector<Point2>& p, const std::vector<double>& z,
       hodt::DomainSolveOptions options;
       options.threads = 1;
       const hodt::DomainSolveResult r =
-          name == "min-total-jump" ? hodt::solve_domain_pairs(domain, ok, k, jump_measure(), options)
-                                   : hodt::solve_domain_nondecomposable(domain, ok, k, name, options);
+          name == "min-total-jump"
+              ? hodt::solve_domain_pairs(domain, ok, k, jump_measure(), options)
+              : hodt::solve_domain_nondecomposable(domain, ok, k, name, options);
       ++tally.cases;
       tally.multi_region += r.regions > 1;
       ASSERT_EQ(r.status == hodt::DomainSolveResult::Status::Found, any);
@@ -154,7 +158,8 @@ void compare(const std::vector<Point2>& p, const std::vector<double>& z,
       EXPECT_LE(brute.max_order(*idx), kk);
       EXPECT_EQ(t.max_order, brute.max_order(*idx));
       const double v = values[mi][*idx];
-      EXPECT_LE(std::fabs(v - r.result.value), tol(v)) << "the reported value is not the triangulation's";
+      EXPECT_LE(std::fabs(v - r.result.value), tol(v))
+          << "the reported value is not the triangulation's";
       if (maximise) {
         EXPECT_GE(r.lower_bound, opt) << "the bound is below the optimum";
         EXPECT_LE(v, opt);
@@ -187,12 +192,13 @@ std::vector<double> small_elevations(std::size_t n, std::uint64_t seed) {
 }
 
 void report(const char* what, const Tally& t) {
-  std::printf("[domain pairs] %s: %zu cases, %zu found, %zu proven optimal (ratio %zu/%zu, "
-              "convex %zu/%zu, jump %zu/%zu), %zu in several regions, %zu not optimal (worst "
-              "gaps: ratio %.3g relative, convex %g, jump %g)\n",
-              what, t.cases, t.found, t.proven, t.per_proven[0], t.per_found[0], t.per_proven[1],
-              t.per_found[1], t.per_proven[2], t.per_found[2], t.multi_region, t.not_optimal,
-              t.worst_gap[0], t.worst_gap[1], t.worst_gap[2]);
+  std::printf(
+      "[domain pairs] %s: %zu cases, %zu found, %zu proven optimal (ratio %zu/%zu, "
+      "convex %zu/%zu, jump %zu/%zu), %zu in several regions, %zu not optimal (worst "
+      "gaps: ratio %.3g relative, convex %g, jump %g)\n",
+      what, t.cases, t.found, t.proven, t.per_proven[0], t.per_found[0], t.per_proven[1],
+      t.per_found[1], t.per_proven[2], t.per_found[2], t.multi_region, t.not_optimal,
+      t.worst_gap[0], t.worst_gap[1], t.worst_gap[2]);
 }
 
 TEST(DomainPairsTest, RandomPointSets) {
@@ -248,7 +254,9 @@ TEST(DomainPairsTest, PolygonsWithPointsInside) {
       bool clear = true;
       for (int v = 0; v < static_cast<int>(n); ++v)
         if (v != in[0] && v != in[1] &&
-            hodt::reference::exact_on_segment(p[static_cast<std::size_t>(in[0])], p[static_cast<std::size_t>(in[1])], p[static_cast<std::size_t>(v)]))
+            hodt::reference::exact_on_segment(p[static_cast<std::size_t>(in[0])],
+                                              p[static_cast<std::size_t>(in[1])],
+                                              p[static_cast<std::size_t>(v)]))
           clear = false;
       if (clear) segs.push_back({in[0], in[1]});
     }
@@ -284,7 +292,8 @@ TEST(DomainPairsTest, SimplePolygonsAndOneTriangle) {
   // Errors: no z for max-convex-edges, no cost.
   const hodt::Domain noz = hodt::Domain::point_set(hodt::random_points(8, 1));
   const hodt::OrderK nok(noz.points(), 2);
-  EXPECT_THROW(hodt::solve_domain_nondecomposable(noz, nok, 2, "max-convex-edges"), hodt::InputError);
+  EXPECT_THROW(hodt::solve_domain_nondecomposable(noz, nok, 2, "max-convex-edges"),
+               hodt::InputError);
   hodt::PairMeasure none;
   none.name = "nothing";
   EXPECT_THROW(hodt::solve_domain_pairs(noz, nok, 2, none), hodt::InputError);

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "hodt/error.hpp"
-#include "test_util.hpp"
 #include "hodt/predicates.hpp"
+#include "test_util.hpp"
 
 namespace {
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The seeded point generators: random_disk_points (uniform in the unit disk) and the square's
 // random_points it sits beside.
+#include "hodt/generate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,8 +13,6 @@
 #include <set>
 #include <utility>
 #include <vector>
-
-#include "hodt/generate.hpp"
 
 namespace {
 

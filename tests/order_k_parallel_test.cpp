@@ -5,8 +5,6 @@
 // into. Small inputs with 2 and 3 threads have chunks of a few points, so that many pairs cross
 // chunks and the repair pass of the parallel build has work.
 
-#include "hodt/order_k.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +13,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "hodt/order_k.hpp"
 
 namespace {
 

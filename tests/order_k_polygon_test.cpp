@@ -25,8 +25,8 @@
 #include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/predicates.hpp"
-#include "hodt/solve_polygon.hpp"
 #include "hodt/solve_domain.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "test_util.hpp"
 
 namespace {
@@ -42,7 +42,8 @@ class BruteSegments {
  public:
   BruteSegments(const std::vector<Point2>& pts, const std::vector<int>& cycle)
       : pts_(pts), cyc_(cycle), pos_(pts.size(), -1) {
-    for (std::size_t i = 0; i < cycle.size(); ++i) pos_[static_cast<std::size_t>(cycle[i])] = static_cast<int>(i);
+    for (std::size_t i = 0; i < cycle.size(); ++i)
+      pos_[static_cast<std::size_t>(cycle[i])] = static_cast<int>(i);
     // Orientation: the turn at the lowest (then leftmost) vertex, a strictly convex one, by
     // the exact predicate (a signed area in doubles vanishes at extreme scales).
     std::size_t lo = 0;
@@ -189,7 +190,8 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
     offer(root[0], root[1]);
     const hodt::DelaunayTriangulation& dt = full.delaunay();
     for (int v = 0; v + 1 < static_cast<int>(dt.adjacency_begin.size()); ++v)
-      for (int q = dt.adjacency_begin[v]; q < dt.adjacency_begin[v + 1]; ++q) offer(v, dt.adjacency[q]);
+      for (int q = dt.adjacency_begin[v]; q < dt.adjacency_begin[v + 1]; ++q)
+        offer(v, dt.adjacency[q]);
     std::set<std::array<int, 2>> want;
     while (!todo.empty()) {
       const auto [a, b] = todo.back();
@@ -240,7 +242,8 @@ void expect_restriction(const Domain& poly, const OrderK& full, const OrderK& r,
   }
   // Every polygon with n >= 3 is triangulable (every triangle of order <= n - 3): its root
   // edge bounds one, so it is stored.
-  if (K >= static_cast<int>(poly.size()) - 3) ASSERT_TRUE(r.find_edge(root[0], root[1]).has_value());
+  if (K >= static_cast<int>(poly.size()) - 3)
+    ASSERT_TRUE(r.find_edge(root[0], root[1]).has_value());
   // Counts of a k < K: the same filter.
   if (K > 0) {
     const auto low = r.triangles(K - 1);
@@ -304,9 +307,9 @@ void check_polygon(const std::vector<Point2>& vertices, const std::string& name,
 TEST(OrderKPolygonTest, RandomSimplePolygons) {
   for (std::uint64_t seed = 1; seed <= 12; ++seed)
     for (std::size_t n : {5, 9, 17, 30}) {
-      check_polygon(hodt::random_simple_polygon(n, seed),
-                    "random_simple_polygon(" + std::to_string(n) + ", " + std::to_string(seed) + ")",
-                    5);
+      check_polygon(
+          hodt::random_simple_polygon(n, seed),
+          "random_simple_polygon(" + std::to_string(n) + ", " + std::to_string(seed) + ")", 5);
       if (HasFatalFailure()) return;
     }
 }
@@ -314,9 +317,9 @@ TEST(OrderKPolygonTest, RandomSimplePolygons) {
 TEST(OrderKPolygonTest, RandomDelaunayPolygons) {
   for (std::uint64_t seed = 1; seed <= 12; ++seed)
     for (std::size_t n : {6, 13, 25, 40}) {
-      check_polygon(hodt::random_delaunay_polygon(n, seed),
-                    "random_delaunay_polygon(" + std::to_string(n) + ", " + std::to_string(seed) + ")",
-                    5);
+      check_polygon(
+          hodt::random_delaunay_polygon(n, seed),
+          "random_delaunay_polygon(" + std::to_string(n) + ", " + std::to_string(seed) + ")", 5);
       if (HasFatalFailure()) return;
     }
 }
@@ -325,7 +328,8 @@ TEST(OrderKPolygonTest, RandomDelaunayPolygons) {
 // through other vertices.
 TEST(OrderKPolygonTest, IntegerGridPolygons) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed)
-    for (const auto [n, g] : {std::array<std::size_t, 2>{8, 4}, {12, 4}, {16, 4}, {20, 6}, {30, 8}}) {
+    for (const auto [n, g] :
+         {std::array<std::size_t, 2>{8, 4}, {12, 4}, {16, 4}, {20, 6}, {30, 8}}) {
       check_polygon(hodt::random_grid_polygon(n, g, seed),
                     "random_grid_polygon(" + std::to_string(n) + ", " + std::to_string(g) + ", " +
                         std::to_string(seed) + ")",
@@ -356,7 +360,8 @@ TEST(OrderKPolygonTest, ExtremeScalePolygons) {
 // A few hand-made polygons: a convex polygon on a circle (every triangle cocircular), a
 // rectangle of grid points with collinear boundary vertices, a comb.
 TEST(OrderKPolygonTest, HandMadePolygons) {
-  std::vector<Point2> octagon = {{5, 0}, {4, 3}, {0, 5}, {-3, 4}, {-5, 0}, {-4, -3}, {0, -5}, {3, -4}};
+  std::vector<Point2> octagon = {{5, 0},  {4, 3},   {0, 5},  {-3, 4},
+                                 {-5, 0}, {-4, -3}, {0, -5}, {3, -4}};
   check_polygon(octagon, "cocircular octagon", 5);
   if (HasFatalFailure()) return;
   std::vector<Point2> rect;
@@ -440,8 +445,9 @@ TEST(OrderKPolygonTest, ThreadCountIndependence) {
     if (which == 0) ASSERT_GE(one.edge_count(), poly.size() - 2);
     for (unsigned t : {2u, 4u}) {
       const OrderK many = hodt::polygon_order_k(poly, 3, t);
-      expect_identical(one, many, std::string(which == 0 ? "delaunay" : "simple") +
-                                      " polygon, threads=" + std::to_string(t));
+      expect_identical(one, many,
+                       std::string(which == 0 ? "delaunay" : "simple") +
+                           " polygon, threads=" + std::to_string(t));
       if (HasFatalFailure()) return;
     }
   }
@@ -513,8 +519,9 @@ TEST(OrderKPolygonTest, BadInput) {
   const auto all = [](int, int) { return true; };
   EXPECT_TRUE(hodt::solve_polygon(sq, OrderK::for_polygon(pts, {2, 3, 0, 1}, all, 1), 1, mw).found);
   EXPECT_TRUE(hodt::solve_polygon(sq, OrderK::for_polygon(pts, {1, 0, 3, 2}, all, 1), 1, mw).found);
-  hodt::test::input_error(
-      [&] { (void)hodt::solve_polygon(sq, OrderK::for_polygon(pts, {0, 2, 1, 3}, all, 1), 1, mw); });
+  hodt::test::input_error([&] {
+    (void)hodt::solve_polygon(sq, OrderK::for_polygon(pts, {0, 2, 1, 3}, all, 1), 1, mw);
+  });
   // A point set needs the full build (fixed edges, every pair).
   hodt::test::input_error([&] { (void)hodt::solve_domain(set, r, 1, mw); });
   EXPECT_EQ(hodt::solve_domain(sq, r, 1, mw).status, hodt::DomainSolveResult::Status::Found);

@@ -6,7 +6,6 @@
 // On a mismatch the point set is printed as code to paste into a test, with k and the edges /
 // triangles that differ ("missing" = the reference has it and the library does not).
 
-#include "hodt/delaunay.hpp"
 #include "hodt/order_k.hpp"
 
 #include <gtest/gtest.h>
@@ -23,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "hodt/delaunay.hpp"
 #include "reference/brute_force.hpp"
 
 namespace {

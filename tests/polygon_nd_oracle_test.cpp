@@ -14,8 +14,8 @@
 // pair_measure_value, nondecomposable_value) on it equals the reference's. Triangulations may
 // differ when optimal values tie.
 
-#include <gtest/gtest.h>
 #include <gmpxx.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
@@ -41,9 +41,9 @@
 #include "hodt/order_k.hpp"
 #include "hodt/solve_polygon.hpp"
 #include "hodt/triangulation.hpp"
-#include "test_util.hpp"
 #include "reference/polygon_brute_force.hpp"
 #include "reference/polygon_nd_reference.hpp"
+#include "test_util.hpp"
 
 namespace {
 
@@ -102,9 +102,11 @@ TEST(PolygonNdReferenceTest, ConvexQuadrilateralWithHeights) {
   EXPECT_EQ(ref::ref_edges(t02).size(), 5u);
 
   // Optima: min-local-minima 0 (0-2), max-convex-edges 1 (1-3); both k = 0 (cocircular).
-  for (const auto& [name, want] : std::vector<std::pair<std::string, double>>{
-           {"min-local-minima", 0}, {"max-convex-edges", 1}, {"min-max-degree", 3},
-           {"min-max-area-ratio", 1}}) {
+  for (const auto& [name, want] :
+       std::vector<std::pair<std::string, double>>{{"min-local-minima", 0},
+                                                   {"max-convex-edges", 1},
+                                                   {"min-max-degree", 3},
+                                                   {"min-max-area-ratio", 1}}) {
     const auto v = ref::ref_all_values(b, [&, name = name](const RefTriangulation& t) {
       return ref::ref_nd_value(name, p, z, t);
     });
@@ -239,10 +241,9 @@ TEST(PolygonNdReferenceTest, CompletionForcedAndImpossible) {
 TEST(PolygonNdReferenceTest, PairValueCombines) {
   const std::vector<Point2> hex = {{0, 0}, {4, 0}, {6, 2}, {5, 5}, {1, 6}, {-2, 3}};
   const BrutePolygon b(hex);
-  RefPairMeasure one{"count", RefPairCombine::Sum, false, 7,
-                     [](const std::vector<Point2>&, const std::vector<double>&, const RefQuad&) {
-                       return 1.0;
-                     }};
+  RefPairMeasure one{
+      "count", RefPairCombine::Sum, false, 7,
+      [](const std::vector<Point2>&, const std::vector<double>&, const RefQuad&) { return 1.0; }};
   RefPairMeasure idx{"maxidx", RefPairCombine::Max, false, 7,
                      [](const std::vector<Point2>&, const std::vector<double>&, const RefQuad& q) {
                        return double(std::max(q.a, q.b));
@@ -469,9 +470,9 @@ void compare_subject(const Prepared& pr, const Subject& s, const std::vector<dou
     if (!why.empty()) {
       std::ostringstream o;
       o.precision(17);
-      o << pr.in.label << " n=" << n << " measure " << s.name << " k="
-        << (k ? std::to_string(*k) : "inf (passed " + std::to_string(kpass) + ")") << ": " << why
-        << "\n  polygon: " << polygon_as_code(pr.in.p) << "\n  z: " << z_as_code(pr.in.z)
+      o << pr.in.label << " n=" << n << " measure " << s.name
+        << " k=" << (k ? std::to_string(*k) : "inf (passed " + std::to_string(kpass) + ")") << ": "
+        << why << "\n  polygon: " << polygon_as_code(pr.in.p) << "\n  z: " << z_as_code(pr.in.z)
         << "\n  solver:    " << describe(got) << "\n  reference: " << describe(pr.brute, want);
       fails.push_back({static_cast<std::size_t>(n), o.str()});
     }
@@ -480,8 +481,8 @@ void compare_subject(const Prepared& pr, const Subject& s, const std::vector<dou
 
 // ---- custom pair measures: one cost function, seen by the library and by the reference ----
 
-using Cost = std::function<double(const std::vector<Point2>&, const std::vector<double>&, int,
-                                  int, int, int)>;
+using Cost = std::function<double(const std::vector<Point2>&, const std::vector<double>&, int, int,
+                                  int, int)>;
 
 struct Custom {
   hodt::PairMeasure lib;
@@ -523,7 +524,9 @@ bool obtuse(const std::vector<Point2>& p, int a, int b, int c) {
   return false;
 }
 
-double dist(const Point2& u, const Point2& v) { return std::hypot(u.x - v.x, u.y - v.y); }
+double dist(const Point2& u, const Point2& v) {
+  return std::hypot(u.x - v.x, u.y - v.y);
+}
 
 /// Area of a triangle computed from its corners in ascending index order (so the same
 /// triangle always gives the same double).
@@ -543,43 +546,41 @@ const std::vector<Custom>& customs() {
   static const std::vector<Custom> c = {
       // Count of interior edges whose two triangles are both obtuse (maximise).
       make_custom("max-both-obtuse", hodt::Combine::Sum, hodt::Sense::Maximize, false, 0,
-                  [](const std::vector<Point2>& p, const std::vector<double>&, int a, int b,
-                     int cc, int d) { return obtuse(p, a, b, cc) && obtuse(p, b, a, d) ? 1.0 : 0.0; }),
+                  [](const std::vector<Point2>& p, const std::vector<double>&, int a, int b, int cc,
+                     int d) { return obtuse(p, a, b, cc) && obtuse(p, b, a, d) ? 1.0 : 0.0; }),
       // Largest perimeter of the quadrilateral a c b d (minimise).
       make_custom("min-max-quad-perimeter", hodt::Combine::Max, hodt::Sense::Minimize, false, 0,
-                  [](const std::vector<Point2>& p, const std::vector<double>&, int a, int b,
-                     int cc, int d) {
+                  [](const std::vector<Point2>& p, const std::vector<double>&, int a, int b, int cc,
+                     int d) {
                     return (dist(p[a], p[cc]) + dist(p[b], p[d])) +
                            (dist(p[cc], p[b]) + dist(p[d], p[a]));
                   }),
       // Smallest (smaller area / larger area) (maximise); 1 without interior edge.
       make_custom("max-min-area-balance", hodt::Combine::Min, hodt::Sense::Maximize, false, 1,
-                  [](const std::vector<Point2>& p, const std::vector<double>&, int a, int b,
-                     int cc, int d) {
+                  [](const std::vector<Point2>& p, const std::vector<double>&, int a, int b, int cc,
+                     int d) {
                     const double s = canon_area(p, a, b, cc), t = canon_area(p, a, b, d);
                     return std::min(s, t) / std::max(s, t);
                   }),
       // Number of interior edges whose quadrilateral is not strictly convex (minimise).
       make_custom("min-reflex-quads", hodt::Combine::Sum, hodt::Sense::Minimize, false, 0,
-                  [](const std::vector<Point2>& p, const std::vector<double>&, int a, int b,
-                     int cc, int d) {
+                  [](const std::vector<Point2>& p, const std::vector<double>&, int a, int b, int cc,
+                     int d) {
                     const int s = orient_q(p[cc], p[d], p[a]), t = orient_q(p[cc], p[d], p[b]);
                     return s * t < 0 ? 0.0 : 1.0;
                   }),
       // Number of interior edges whose ends are both strictly lower than both far corners:
       // needs z (maximise).
       make_custom("max-valley-edges", hodt::Combine::Sum, hodt::Sense::Maximize, true, 0,
-                  [](const std::vector<Point2>&, const std::vector<double>& z, int a, int b,
-                     int cc, int d) {
-                    return std::max(z[a], z[b]) < std::min(z[cc], z[d]) ? 1.0 : 0.0;
-                  }),
+                  [](const std::vector<Point2>&, const std::vector<double>& z, int a, int b, int cc,
+                     int d) { return std::max(z[a], z[b]) < std::min(z[cc], z[d]) ? 1.0 : 0.0; }),
   };
   return c;
 }
 
 /// All comparisons for one input.
-void compare_input(const Input& in, std::vector<Failure>& fails, Coverage& cov,
-                   std::uint64_t salt, bool with_customs = true) {
+void compare_input(const Input& in, std::vector<Failure>& fails, Coverage& cov, std::uint64_t salt,
+                   bool with_customs = true) {
   const Prepared pr(in);
   cov.max_n = std::max(cov.max_n, in.p.size());
   ++cov.inputs;
@@ -636,12 +637,12 @@ void compare_input(const Input& in, std::vector<Failure>& fails, Coverage& cov,
       direct = [&, name](const hodt::OrderK& ok, int k, bool lo) {
         return hodt::solve_polygon_pairs(dom, ok, k, hodt::pair_measure(name), lo);
       };
-    compare_subject(pr,
-                    {name, exact, maximise, ref_value,
-                     [&](const hodt::OrderK& ok, int k) { return direct(ok, k, true); },
-                     [&](const hodt::OrderK& ok, int k) { return direct(ok, k, false); },
-                     recompute},
-                    values, fails, cov, salt);
+    compare_subject(
+        pr,
+        {name, exact, maximise, ref_value,
+         [&](const hodt::OrderK& ok, int k) { return direct(ok, k, true); },
+         [&](const hodt::OrderK& ok, int k) { return direct(ok, k, false); }, recompute},
+        values, fails, cov, salt);
     compare_subject(pr,
                     {name + " (by name)", exact, maximise, ref_value,
                      [&, name](const hodt::OrderK& ok, int k) {
@@ -661,19 +662,26 @@ void compare_input(const Input& in, std::vector<Failure>& fails, Coverage& cov,
       return ref::ref_pair_value(c.refm, p, z, t);
     };
     const std::vector<double> values = ref::ref_all_values(pr.brute, ref_value);
-    const bool exact = c.lib.combine == hodt::Combine::Sum && c.lib.name != "min-max-quad-perimeter";
-    compare_subject(
-        pr,
-        {c.lib.name, exact, c.refm.maximise, ref_value,
-         [&](const hodt::OrderK& ok, int k) { return hodt::solve_polygon_pairs(dom, ok, k, c.lib); },
-         {},
-         [&](const hodt::Triangulation& t, const RefTriangulation& bt) -> std::string {
-           const double pv = hodt::pair_measure_value(c.lib, dom, t);
-           const double r = ref::ref_pair_value(c.refm, p, z, bt);
-           if (!close(pv, r)) return "pair_measure_value " + std::to_string(pv) + " != " + std::to_string(r);
-           return {};
-         }},
-        values, fails, cov, salt + 2);
+    const bool exact =
+        c.lib.combine == hodt::Combine::Sum && c.lib.name != "min-max-quad-perimeter";
+    compare_subject(pr,
+                    {c.lib.name,
+                     exact,
+                     c.refm.maximise,
+                     ref_value,
+                     [&](const hodt::OrderK& ok, int k) {
+                       return hodt::solve_polygon_pairs(dom, ok, k, c.lib);
+                     },
+                     {},
+                     [&](const hodt::Triangulation& t, const RefTriangulation& bt) -> std::string {
+                       const double pv = hodt::pair_measure_value(c.lib, dom, t);
+                       const double r = ref::ref_pair_value(c.refm, p, z, bt);
+                       if (!close(pv, r))
+                         return "pair_measure_value " + std::to_string(pv) +
+                                " != " + std::to_string(r);
+                       return {};
+                     }},
+                    values, fails, cov, salt + 2);
   }
 
   // Dispatch of a decomposable name through solve_polygon_by_name.
@@ -681,29 +689,34 @@ void compare_input(const Input& in, std::vector<Failure>& fails, Coverage& cov,
     const auto& rm = ref::reference_measure("min-weight");
     const auto values = ref::ref_all_values(
         pr.brute, [&](const RefTriangulation& t) { return pr.brute.value(rm, t); });
-    compare_subject(pr,
-                    {"min-weight (by name)", false, false,
-                     [&](const RefTriangulation& t) { return pr.brute.value(rm, t); },
-                     [&](const hodt::OrderK& ok, int k) {
-                       return hodt::solve_polygon_by_name(dom, ok, k, "min-weight");
-                     },
-                     {},
-                     [](const hodt::Triangulation&, const RefTriangulation&) { return std::string(); }},
-                    values, fails, cov, salt + 3);
+    compare_subject(
+        pr,
+        {"min-weight (by name)",
+         false,
+         false,
+         [&](const RefTriangulation& t) { return pr.brute.value(rm, t); },
+         [&](const hodt::OrderK& ok, int k) {
+           return hodt::solve_polygon_by_name(dom, ok, k, "min-weight");
+         },
+         {},
+         [](const hodt::Triangulation&, const RefTriangulation&) { return std::string(); }},
+        values, fails, cov, salt + 3);
   }
 }
 
 void report(std::vector<Failure>& fails, const Coverage& cov, const char* what) {
-  std::printf("%s: %zu inputs (%zu with tied z), %zu (input, measure, k) cases: %zu found, %zu "
-              "not found, %zu with tied optima, %zu returned another optimum; %zu disagreements\n",
-              what, cov.inputs, cov.z_ties, cov.cases, cov.found, cov.not_found, cov.ties,
-              cov.other_optimum, fails.size());
+  std::printf(
+      "%s: %zu inputs (%zu with tied z), %zu (input, measure, k) cases: %zu found, %zu "
+      "not found, %zu with tied optima, %zu returned another optimum; %zu disagreements\n",
+      what, cov.inputs, cov.z_ties, cov.cases, cov.found, cov.not_found, cov.ties,
+      cov.other_optimum, fails.size());
   if (fails.empty()) return;
   std::stable_sort(fails.begin(), fails.end(),
                    [](const Failure& a, const Failure& b) { return a.n < b.n; });
   std::ostringstream s;
   s << fails.size() << " disagreements; the smallest polygons first:\n";
-  for (std::size_t i = 0; i < std::min<std::size_t>(fails.size(), 12); ++i) s << fails[i].text << "\n";
+  for (std::size_t i = 0; i < std::min<std::size_t>(fails.size(), 12); ++i)
+    s << fails[i].text << "\n";
   ADD_FAILURE() << s.str();
 }
 
@@ -785,8 +798,12 @@ TEST(PolygonNdCompareTest, IntegerGridPolygons) {
     std::vector<double> z;
     std::string zl;
     switch (seed % 4) {
-      case 0: z = tied_z(n, g), zl = " tied z"; break;
-      case 1: z = distinct_z(n, g), zl = " distinct z"; break;
+      case 0:
+        z = tied_z(n, g), zl = " tied z";
+        break;
+      case 1:
+        z = distinct_z(n, g), zl = " distinct z";
+        break;
       case 2:  // lifted to the paraboloid: cocircular points are coplanar
         for (const auto& v : p) z.push_back(v.x * v.x + v.y * v.y);
         zl = " z = x^2 + y^2";
@@ -817,13 +834,16 @@ TEST(PolygonNdCompareTest, LargerPolygonsForBugHunts) {
     std::string label;
     if (seed % 3 == 0) {
       p = hodt::random_simple_polygon(n, 600 + seed);
-      label = "random_simple_polygon(" + std::to_string(n) + ", " + std::to_string(600 + seed) + ")";
+      label =
+          "random_simple_polygon(" + std::to_string(n) + ", " + std::to_string(600 + seed) + ")";
     } else if (seed % 3 == 1) {
       p = hodt::random_grid_polygon(n, 5, 600 + seed);
-      label = "random_grid_polygon(" + std::to_string(n) + ", 5, " + std::to_string(600 + seed) + ")";
+      label =
+          "random_grid_polygon(" + std::to_string(n) + ", 5, " + std::to_string(600 + seed) + ")";
     } else {
       p = hodt::random_delaunay_polygon(n, 600 + seed);
-      label = "random_delaunay_polygon(" + std::to_string(n) + ", " + std::to_string(600 + seed) + ")";
+      label =
+          "random_delaunay_polygon(" + std::to_string(n) + ", " + std::to_string(600 + seed) + ")";
     }
     compare_input({p, seed % 2 ? tied_z(n, g) : distinct_z(n, g), label}, fails, cov, seed);
   }
@@ -902,9 +922,15 @@ TEST(PolygonNdCompareTest, SolverBadInput) {
   const hodt::Domain ps = hodt::Domain::point_set(p, z);
   const auto& ar = hodt::pair_measure("min-max-area-ratio");
   const std::vector<std::function<void(const hodt::Domain&, const hodt::OrderK&, int)>> solvers = {
-      [](const hodt::Domain& dd, const hodt::OrderK& ok, int k) { hodt::solve_polygon_local_minima(dd, ok, k); },
-      [](const hodt::Domain& dd, const hodt::OrderK& ok, int k) { hodt::solve_polygon_max_degree(dd, ok, k); },
-      [&](const hodt::Domain& dd, const hodt::OrderK& ok, int k) { hodt::solve_polygon_pairs(dd, ok, k, ar); },
+      [](const hodt::Domain& dd, const hodt::OrderK& ok, int k) {
+        hodt::solve_polygon_local_minima(dd, ok, k);
+      },
+      [](const hodt::Domain& dd, const hodt::OrderK& ok, int k) {
+        hodt::solve_polygon_max_degree(dd, ok, k);
+      },
+      [&](const hodt::Domain& dd, const hodt::OrderK& ok, int k) {
+        hodt::solve_polygon_pairs(dd, ok, k, ar);
+      },
       [](const hodt::Domain& dd, const hodt::OrderK& ok, int k) {
         hodt::solve_polygon_by_name(dd, ok, k, "min-max-degree");
       },
@@ -921,7 +947,8 @@ TEST(PolygonNdCompareTest, SolverBadInput) {
 TEST(PolygonNdCompareTest, NamesAndSenses) {
   EXPECT_EQ(hodt::nondecomposable_measure_names(), ref::ref_nd_names());
   for (const auto& name : ref::ref_nd_names()) {
-    EXPECT_EQ(hodt::nondecomposable_sense(name) == hodt::Sense::Maximize, ref::ref_nd_maximise(name))
+    EXPECT_EQ(hodt::nondecomposable_sense(name) == hodt::Sense::Maximize,
+              ref::ref_nd_maximise(name))
         << name;
     EXPECT_EQ(hodt::nondecomposable_needs_z(name),
               name == "min-local-minima" || name == "max-convex-edges")
@@ -945,9 +972,9 @@ TEST(PolygonNdCompareTest, LocalMinimaNeverAboveMinWeightsCount) {
   std::size_t checked = 0, strictly = 0;
   for (std::uint64_t seed = 0; seed < scaled(200); ++seed) {
     const std::size_t n = 3 + seed % 8;
-    const auto p = seed % 3 == 0 ? hodt::random_grid_polygon(n, 5, seed)
-                                 : seed % 3 == 1 ? hodt::random_delaunay_polygon(n, seed)
-                                                 : hodt::random_simple_polygon(n, seed);
+    const auto p = seed % 3 == 0   ? hodt::random_grid_polygon(n, 5, seed)
+                   : seed % 3 == 1 ? hodt::random_delaunay_polygon(n, seed)
+                                   : hodt::random_simple_polygon(n, seed);
     const auto z = seed % 2 ? tied_z(n, g) : distinct_z(n, g);
     const hodt::Domain d = hodt::Domain::polygon(p, z);
     const hodt::OrderK ok(p, 4);
@@ -962,7 +989,8 @@ TEST(PolygonNdCompareTest, LocalMinimaNeverAboveMinWeightsCount) {
       if (!mw.found) continue;
       const auto it = index.find(key_of(mw.triangulation.triangles));
       ASSERT_NE(it, index.end()) << polygon_as_code(p) << " k " << k;
-      const double c = static_cast<double>(ref::ref_local_minima(z, b.triangulations()[it->second]).size());
+      const double c =
+          static_cast<double>(ref::ref_local_minima(z, b.triangulations()[it->second]).size());
       EXPECT_LE(lm.value, c) << polygon_as_code(p) << " z " << z_as_code(z) << " k " << k;
       ++checked;
       if (lm.value < c) ++strictly;
@@ -1062,7 +1090,8 @@ void compare_completion(const std::vector<Point2>& p, const std::string& label, 
         if (got.status != S::Found) {
           why = "status is not Found";
         } else if (got.order != want_r.order) {
-          why = "order " + std::to_string(got.order) + " != reference " + std::to_string(want_r.order);
+          why = "order " + std::to_string(got.order) + " != reference " +
+                std::to_string(want_r.order);
         } else if (const auto ti = check_triangulation(pr, got.triangulation, why)) {
           const auto& bt = b.triangulations()[*ti];
           for (const auto& s : set)
@@ -1121,7 +1150,8 @@ TEST(PolygonNdCompareTest, Completion) {
     switch (seed % 3) {
       case 0:
         p = hodt::random_simple_polygon(n, 700 + seed);
-        label = "random_simple_polygon(" + std::to_string(n) + ", " + std::to_string(700 + seed) + ")";
+        label =
+            "random_simple_polygon(" + std::to_string(n) + ", " + std::to_string(700 + seed) + ")";
         if (seed % 2) {
           std::reverse(p.begin(), p.end());
           label += " reversed";
@@ -1129,7 +1159,8 @@ TEST(PolygonNdCompareTest, Completion) {
         break;
       case 1:
         p = hodt::random_delaunay_polygon(n, 700 + seed);
-        label = "random_delaunay_polygon(" + std::to_string(n) + ", " + std::to_string(700 + seed) + ")";
+        label = "random_delaunay_polygon(" + std::to_string(n) + ", " + std::to_string(700 + seed) +
+                ")";
         break;
       default: {
         const std::size_t gr = 3 + seed % 4;
@@ -1141,16 +1172,18 @@ TEST(PolygonNdCompareTest, Completion) {
     }
     compare_completion(p, label, g, 12, fails, cov);
   }
-  std::printf("completion: %zu cases, %zu found (%zu with diagonals, %zu above the lowest order, "
-              "%zu tied), %zu with crossing, %zu with a non-diagonal; %zu disagreements\n",
-              cov.cases, cov.found, cov.nonempty_found, cov.forced_up, cov.ties, cov.crossing,
-              cov.not_diagonal, fails.size());
+  std::printf(
+      "completion: %zu cases, %zu found (%zu with diagonals, %zu above the lowest order, "
+      "%zu tied), %zu with crossing, %zu with a non-diagonal; %zu disagreements\n",
+      cov.cases, cov.found, cov.nonempty_found, cov.forced_up, cov.ties, cov.crossing,
+      cov.not_diagonal, fails.size());
   if (!fails.empty()) {
     std::stable_sort(fails.begin(), fails.end(),
                      [](const Failure& a, const Failure& b) { return a.n < b.n; });
     std::ostringstream s;
     s << fails.size() << " disagreements; the smallest polygons first:\n";
-    for (std::size_t i = 0; i < std::min<std::size_t>(fails.size(), 12); ++i) s << fails[i].text << "\n";
+    for (std::size_t i = 0; i < std::min<std::size_t>(fails.size(), 12); ++i)
+      s << fails[i].text << "\n";
     ADD_FAILURE() << s.str();
   }
   EXPECT_GT(cov.nonempty_found, cov.cases / 4);

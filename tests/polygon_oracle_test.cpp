@@ -15,8 +15,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -29,8 +29,8 @@
 #include "hodt/order_k.hpp"
 #include "hodt/solve_polygon.hpp"
 #include "hodt/triangulation.hpp"
-#include "test_util.hpp"
 #include "reference/polygon_brute_force.hpp"
+#include "test_util.hpp"
 
 namespace {
 
@@ -72,7 +72,8 @@ std::string describe(const BruteResult& r) {
     s << "none, lowest order " << r.lowest_order;
   } else {
     s << "value " << r.value << ", triangles";
-    for (const auto& t : r.triangulation) s << " (" << t.a << "," << t.b << "," << t.c << ")o" << t.order;
+    for (const auto& t : r.triangulation)
+      s << " (" << t.a << "," << t.b << "," << t.c << ")o" << t.order;
   }
   return s.str();
 }
@@ -111,7 +112,8 @@ void compare_polygon(const std::vector<Point2>& p, const std::string& label,
         if (got.found != want.found) {
           why = "found differs";
         } else if (!got.found) {
-          if (!got.lowest_order || *got.lowest_order != want.lowest_order) why = "lowest order differs";
+          if (!got.lowest_order || *got.lowest_order != want.lowest_order)
+            why = "lowest order differs";
         } else if (!close(got.value, want.value)) {
           why = "value differs";
         } else {
@@ -130,9 +132,12 @@ void compare_polygon(const std::vector<Point2>& p, const std::string& label,
                   return key_of(w);
                 }())
               ++cov.ties;  // an equally good triangulation
-            if (k && mo > *k) why = "returned triangulation has order " + std::to_string(mo);
-            else if (!close(v, want.value)) why = "returned triangulation is not optimal (" + std::to_string(v) + ")";
-            else if (!close(v, got.value)) why = "value is not the returned triangulation's";
+            if (k && mo > *k)
+              why = "returned triangulation has order " + std::to_string(mo);
+            else if (!close(v, want.value))
+              why = "returned triangulation is not optimal (" + std::to_string(v) + ")";
+            else if (!close(v, got.value))
+              why = "value is not the returned triangulation's";
             // Orders and orientation, triangle by triangle.
             for (std::size_t i = 0; why.empty() && i < got.triangulation.triangles.size(); ++i) {
               const auto& t = got.triangulation.triangles[i];
@@ -153,8 +158,9 @@ void compare_polygon(const std::vector<Point2>& p, const std::string& label,
       }
       if (!why.empty()) {
         std::ostringstream s;
-        s << label << " n=" << p.size() << " measure " << rm.name << " k="
-          << (k ? std::to_string(*k) : "inf") << ": " << why << "\n  polygon: " << polygon_as_code(p)
+        s << label << " n=" << p.size() << " measure " << rm.name
+          << " k=" << (k ? std::to_string(*k) : "inf") << ": " << why
+          << "\n  polygon: " << polygon_as_code(p)
           << "\n  solver:      " << (error.empty() ? describe(got) : error)
           << "\n  brute force: " << describe(want);
         fails.push_back({p.size(), s.str()});
@@ -164,15 +170,17 @@ void compare_polygon(const std::vector<Point2>& p, const std::string& label,
 }
 
 void report(std::vector<Failure>& fails, const Coverage& cov) {
-  std::printf("compared %zu (polygon, measure, k) cases: %zu with an order-k triangulation, %zu "
-              "without, %zu optimal ties; %zu disagreements\n",
-              cov.cases, cov.found, cov.not_found, cov.ties, fails.size());
+  std::printf(
+      "compared %zu (polygon, measure, k) cases: %zu with an order-k triangulation, %zu "
+      "without, %zu optimal ties; %zu disagreements\n",
+      cov.cases, cov.found, cov.not_found, cov.ties, fails.size());
   if (fails.empty()) return;
   std::stable_sort(fails.begin(), fails.end(),
                    [](const Failure& a, const Failure& b) { return a.n < b.n; });
   std::ostringstream s;
   s << fails.size() << " disagreements; the smallest polygons first:\n";
-  for (std::size_t i = 0; i < std::min<std::size_t>(fails.size(), 12); ++i) s << fails[i].text << "\n";
+  for (std::size_t i = 0; i < std::min<std::size_t>(fails.size(), 12); ++i)
+    s << fails[i].text << "\n";
   ADD_FAILURE() << s.str();
 }
 
@@ -181,9 +189,10 @@ TEST(PolygonCompareTest, RandomSimplePolygons) {
   Coverage cov;
   for (std::uint64_t seed = 0; seed < 600; ++seed) {
     const std::size_t n = 3 + seed % 8;  // 3..10
-    compare_polygon(hodt::random_simple_polygon(n, 1000 + seed),
-                    "random_simple_polygon(" + std::to_string(n) + ", " + std::to_string(1000 + seed) + ")",
-                    fails, cov);
+    compare_polygon(
+        hodt::random_simple_polygon(n, 1000 + seed),
+        "random_simple_polygon(" + std::to_string(n) + ", " + std::to_string(1000 + seed) + ")",
+        fails, cov);
   }
   report(fails, cov);
   EXPECT_EQ(cov.max_n, 10u);
@@ -220,7 +229,8 @@ TEST(PolygonCompareTest, HandMadePolygons) {
       {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {2, 1}, {1, 1}, {0, 1}},  // 3x1 grid ladder
       {{0, 0}, {2, 0}, {2, 2}, {1, 2}, {1, 1}, {0, 1}},                  // L shape
   };
-  for (std::size_t i = 0; i < polys.size(); ++i) compare_polygon(polys[i], "hand-made " + std::to_string(i), fails, cov);
+  for (std::size_t i = 0; i < polys.size(); ++i)
+    compare_polygon(polys[i], "hand-made " + std::to_string(i), fails, cov);
   report(fails, cov);
 }
 

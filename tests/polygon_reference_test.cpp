@@ -100,8 +100,8 @@ TEST(PolygonReferenceTest, ConvexQuadrilateralOrdersAndMeasures) {
   EXPECT_TRUE(b.is_edge_or_diagonal(1, 3));
   EXPECT_TRUE(b.is_edge_or_diagonal(0, 2));
   for (const auto& t : b.triangulations()) {
-    const bool uses13 = (t[0].a == 1 || t[0].b == 1 || t[0].c == 1) &&
-                        (t[0].a == 3 || t[0].b == 3 || t[0].c == 3);
+    const bool uses13 =
+        (t[0].a == 1 || t[0].b == 1 || t[0].c == 1) && (t[0].a == 3 || t[0].b == 3 || t[0].c == 3);
     for (const auto& x : t) EXPECT_EQ(x.order, uses13 ? 0 : 1);
   }
   // min-weight: perimeter 4 sqrt(5) plus the diagonal (2 for 13, 4 for 02).
@@ -308,7 +308,9 @@ TEST(GenerateTest, SimplePolygonsAreSimpleAndCounterClockwise) {
 TEST(GenerateTest, SimplePolygonUsesTheRandomPoints) {
   const auto pts = hodt::random_points(500, 11);
   auto poly = hodt::random_simple_polygon(500, 11);
-  auto key = [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); };
+  auto key = [](const Point2& a, const Point2& b) {
+    return a.x < b.x || (a.x == b.x && a.y < b.y);
+  };
   auto sorted = pts;
   std::sort(sorted.begin(), sorted.end(), key);
   std::sort(poly.begin(), poly.end(), key);
@@ -562,7 +564,8 @@ TEST(GenerateTest, TerrainLooksLikeATerrain) {
   std::vector<std::size_t> ord(t.points.size());
   for (std::size_t i = 0; i < ord.size(); ++i) ord[i] = i;
   std::sort(ord.begin(), ord.end(), [&](std::size_t a, std::size_t b) {
-    const int ca = static_cast<int>(t.points[a].x * 100), cb = static_cast<int>(t.points[b].x * 100);
+    const int ca = static_cast<int>(t.points[a].x * 100),
+              cb = static_cast<int>(t.points[b].x * 100);
     return ca != cb ? ca < cb : t.points[a].y < t.points[b].y;
   });
   near = 0;

@@ -10,6 +10,8 @@
 //    and the walk DP), every measure: the same existence and value (1e-9 relative).
 // Each returned triangulation is checked by validate_triangulation with its value recomputed.
 
+#include "../src/solve/region_milp.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +25,6 @@
 #include <string>
 #include <vector>
 
-#include "../src/solve/region_milp.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
@@ -58,12 +59,14 @@ struct WholeRegion {
   std::vector<Seg> outer;  // sorted domain boundary edges
 };
 
-WholeRegion whole_region(const std::vector<Point2>& pts, std::vector<int> walk, const std::vector<Seg>& segs) {
+WholeRegion whole_region(const std::vector<Point2>& pts, std::vector<int> walk,
+                         const std::vector<Seg>& segs) {
   WholeRegion w;
   // Counter-clockwise (signed area), then rotated to the lowest-leftmost vertex.
   double area = 0;
   for (std::size_t i = 0; i < walk.size(); ++i) {
-    const Point2 &p = pts[static_cast<std::size_t>(walk[i])], &q = pts[static_cast<std::size_t>(walk[(i + 1) % walk.size()])];
+    const Point2 &p = pts[static_cast<std::size_t>(walk[i])],
+                 &q = pts[static_cast<std::size_t>(walk[(i + 1) % walk.size()])];
     area += p.x * q.y - p.y * q.x;
   }
   if (area < 0) std::reverse(walk.begin(), walk.end());
@@ -91,7 +94,8 @@ WholeRegion whole_region(const std::vector<Point2>& pts, std::vector<int> walk, 
   std::map<int, hodt::RegionComponent> comps;
   for (int v = 0; v < n; ++v)
     if (!on_walk[static_cast<std::size_t>(v)]) comps[find(v)].vertices.push_back(v);
-  for (const auto& s : segs) comps[find(s[0])].edges.push_back({std::min(s[0], s[1]), std::max(s[0], s[1])});
+  for (const auto& s : segs)
+    comps[find(s[0])].edges.push_back({std::min(s[0], s[1]), std::max(s[0], s[1])});
   for (auto& [r, c] : comps) {
     std::sort(c.edges.begin(), c.edges.end());
     w.components.push_back(c);
@@ -173,10 +177,15 @@ std::vector<Case> small_cases() {
       const int a = h, b = h + 1;
       bool ok = true;
       for (int v = 0; v < n && ok; ++v)
-        if (v != a && v != b && hodt::reference::exact_on_segment(c.pts[static_cast<std::size_t>(a)], c.pts[static_cast<std::size_t>(b)], c.pts[static_cast<std::size_t>(v)]))
+        if (v != a && v != b &&
+            hodt::reference::exact_on_segment(c.pts[static_cast<std::size_t>(a)],
+                                              c.pts[static_cast<std::size_t>(b)],
+                                              c.pts[static_cast<std::size_t>(v)]))
           ok = false;
       for (int j = 0; j < h && ok; ++j)
-        if (hodt::reference::exact_segments_meet(c.pts[static_cast<std::size_t>(a)], c.pts[static_cast<std::size_t>(b)], poly[static_cast<std::size_t>(j)], poly[static_cast<std::size_t>((j + 1) % h)]))
+        if (hodt::reference::exact_segments_meet(
+                c.pts[static_cast<std::size_t>(a)], c.pts[static_cast<std::size_t>(b)],
+                poly[static_cast<std::size_t>(j)], poly[static_cast<std::size_t>((j + 1) % h)]))
           ok = false;
       if (ok) c.segs.push_back({a, b});
     }
@@ -186,15 +195,17 @@ std::vector<Case> small_cases() {
 }
 
 /// The MILP over the whole domain as one region, for measure m and order k.
-hodt::detail::RegionMilpResult milp_whole(const Case& c, const hodt::OrderK& ok, const hodt::Measure& m, int k,
-                                          const WholeRegion& w, bool branch_always) {
+hodt::detail::RegionMilpResult milp_whole(const Case& c, const hodt::OrderK& ok,
+                                          const hodt::Measure& m, int k, const WholeRegion& w,
+                                          bool branch_always) {
   static const std::vector<double> no_z;
   const auto on_boundary = [&](int a, int b) {
     return std::binary_search(w.outer.begin(), w.outer.end(), Seg{std::min(a, b), std::max(a, b)});
   };
   hodt::detail::RegionMilpOptions o;
   o.branch_always = branch_always;
-  return hodt::detail::solve_region_milp(c.pts, no_z, ok, k, m, on_boundary, w.boundary, w.components, o);
+  return hodt::detail::solve_region_milp(c.pts, no_z, ok, k, m, on_boundary, w.boundary,
+                                         w.components, o);
 }
 
 TEST(RegionMilp, WholeSmallDomainsMatchTheBruteForce) {
@@ -229,7 +240,8 @@ TEST(RegionMilp, WholeSmallDomainsMatchTheBruteForce) {
         }
         ++found;
         EXPECT_TRUE(got.optimal) << what;
-        EXPECT_TRUE(close(got.value, want.value)) << what << "\nmilp " << got.value << " brute " << want.value;
+        EXPECT_TRUE(close(got.value, want.value))
+            << what << "\nmilp " << got.value << " brute " << want.value;
         hodt::Triangulation t;
         t.triangles = got.triangles;
         t.orders = got.orders;
@@ -244,7 +256,8 @@ TEST(RegionMilp, WholeSmallDomainsMatchTheBruteForce) {
   EXPECT_GT(not_found, 20u);
   EXPECT_GT(with_components, 500u);
   EXPECT_GT(branched, 1000u);
-  std::printf("cases %zu found %zu not found %zu branched %zu\n", cases, found, not_found, branched);
+  std::printf("cases %zu found %zu not found %zu branched %zu\n", cases, found, not_found,
+              branched);
 }
 
 /// solve_domain with --region-solver milp (every region by the 0/1 program) and auto with the
@@ -275,14 +288,18 @@ TEST(RegionMilp, SolveDomainMilpMatchesTheBruteForce) {
                                    hodt::reference::domain_as_code(c.pts, c.boundary, c.segs);
           ASSERT_EQ(got.status == hodt::DomainSolveResult::Status::Found, want.found) << what;
           if (!want.found) {
-            if (got.result.lowest_order) EXPECT_EQ(*got.result.lowest_order, want.lowest_order) << what;
+            if (got.result.lowest_order)
+              EXPECT_EQ(*got.result.lowest_order, want.lowest_order) << what;
             continue;
           }
           ++found;
           milp_regions += got.milp_regions;
           EXPECT_TRUE(got.proven_optimal) << what;
-          EXPECT_TRUE(close(got.result.value, want.value)) << what << "\n" << got.result.value << " vs " << want.value;
-          EXPECT_NO_THROW(hodt::validate_triangulation(dom, got.result.triangulation.triangles)) << what;
+          EXPECT_TRUE(close(got.result.value, want.value))
+              << what << "\n"
+              << got.result.value << " vs " << want.value;
+          EXPECT_NO_THROW(hodt::validate_triangulation(dom, got.result.triangulation.triangles))
+              << what;
           EXPECT_LE(got.result.triangulation.max_order, kk) << what;
         }
       }
@@ -307,7 +324,8 @@ TEST(RegionMilp, FixedEdgeRegionsMatchTheEnumeration) {
     std::vector<Seg> hull;
     const auto& hv = ok.delaunay().hull;
     for (std::size_t j = 0; j < hv.size(); ++j)
-      hull.push_back({std::min(hv[j], hv[(j + 1) % hv.size()]), std::max(hv[j], hv[(j + 1) % hv.size()])});
+      hull.push_back(
+          {std::min(hv[j], hv[(j + 1) % hv.size()]), std::max(hv[j], hv[(j + 1) % hv.size()])});
     std::sort(hull.begin(), hull.end());
     const auto on_boundary = [&](int a, int b) {
       return std::binary_search(hull.begin(), hull.end(), Seg{std::min(a, b), std::max(a, b)});
@@ -328,7 +346,8 @@ TEST(RegionMilp, FixedEdgeRegionsMatchTheEnumeration) {
         if (r.components.size() > 1) ++multi;
         max_components = std::max(max_components, r.components.size());
         static const std::vector<double> no_z;
-        const auto got = hodt::detail::solve_region_milp(pts, no_z, ok, k, m, on_boundary, r.boundary, r.components);
+        const auto got = hodt::detail::solve_region_milp(pts, no_z, ok, k, m, on_boundary,
+                                                         r.boundary, r.components);
         if (!got.found) {
           std::ostringstream d;
           d << "region walk";
@@ -355,14 +374,16 @@ TEST(RegionMilp, FixedEdgeRegionsMatchTheEnumeration) {
       for (const int o2 : t.orders) t.max_order = std::max(t.max_order, o2);
       ASSERT_NO_THROW(hodt::validate_triangulation(dom, t.triangles)) << what;
       const double v = hodt::measure_value(m, dom, t);
-      EXPECT_TRUE(close(v, want.result.value)) << what << " milp " << v << " enumeration " << want.result.value;
+      EXPECT_TRUE(close(v, want.result.value))
+          << what << " milp " << v << " enumeration " << want.result.value;
       ++compared;
     }
   }
   EXPECT_GT(regions, 200u);
   EXPECT_GT(multi, 10u);
   EXPECT_GT(compared, 80u);
-  std::printf("regions %zu with >1 component %zu (max %zu), compared %zu\n", regions, multi, max_components, compared);
+  std::printf("regions %zu with >1 component %zu (max %zu), compared %zu\n", regions, multi,
+              max_components, compared);
 }
 
 }  // namespace

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "../src/solve/domain_regions.hpp"
 #include "../src/detail/orientation.hpp"
+#include "../src/solve/domain_regions.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/generate.hpp"
 #include "hodt/measure.hpp"
@@ -140,9 +140,9 @@ TEST(RegionSpeedPaths, OrientationFilterIsExact) {
           c{g(rng) * scale, g(rng) * scale};
       check(a, b, c);
     }
-    for (int i = 0; i < 20000; ++i) check({u(rng) * scale, u(rng) * scale},
-                                          {u(rng) * scale, u(rng) * scale},
-                                          {u(rng) * scale, u(rng) * scale});
+    for (int i = 0; i < 20000; ++i)
+      check({u(rng) * scale, u(rng) * scale}, {u(rng) * scale, u(rng) * scale},
+            {u(rng) * scale, u(rng) * scale});
   }
 }
 

@@ -36,7 +36,9 @@ using hodt::Region;
 using hodt::RegionComponent;
 using Edge = std::array<int, 2>;
 
-Edge edge(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+Edge edge(int a, int b) {
+  return {std::min(a, b), std::max(a, b)};
+}
 
 bool lowest_leftmost(const Point2& p, const Point2& q) {
   return p.x < q.x || (p.x == q.x && p.y < q.y);
@@ -56,7 +58,9 @@ double walk_area(const std::vector<Point2>& p, const std::vector<int>& walk) {
   return a / 2;
 }
 
-bool is_tree(const RegionComponent& c) { return c.edges.size() + 1 == c.vertices.size(); }
+bool is_tree(const RegionComponent& c) {
+  return c.edges.size() + 1 == c.vertices.size();
+}
 
 /// Checks every invariant of regions(k) against the OrderK's fixed edges and the partition's
 /// Delaunay triangulation; returns the regions.
@@ -107,7 +111,7 @@ std::vector<Region> check_partition(const std::vector<Point2>& p, const OrderK& 
   // Adjacent triangles across a non-fixed edge share a region; across a fixed one they do not
   // (a fixed edge separates two faces, or dangles inside one: then both sides are one region).
   std::vector<int> vertex_seen(static_cast<std::size_t>(n), 0);
-  std::set<Edge> walked;   // edges met on boundary walks and in components
+  std::set<Edge> walked;  // edges met on boundary walks and in components
   std::size_t all_components = 0;
   for (std::size_t r = 0; r < regions.size(); ++r) {
     const Region& R = regions[r];
@@ -343,8 +347,8 @@ TEST(RegionsTest, TinyTriangleInsideAHexagon) {
   // At k = 3 the short edge 7-8 is still fixed (crossing it takes a long edge through the tiny
   // triangle, of order >= 4), alone inside: a component with an edge (walk of length 2) and
   // the point 6 (10 = 6 + 2 + 2 * 2 - 2); the brute force below confirms these fixed edges.
-  const std::vector<Point2> p = {{100, 0}, {50, 87}, {-50, 87}, {-100, 0}, {-50, -87},
-                                 {50, -87}, {0, 1},  {-1, -1}, {1, -1}};
+  const std::vector<Point2> p = {{100, 0},  {50, 87}, {-50, 87}, {-100, 0}, {-50, -87},
+                                 {50, -87}, {0, 1},   {-1, -1},  {1, -1}};
   const OrderK ok(p, 6);
   const FixedEdgePartition part(ok);
   const auto brute = hodt::reference::brute_order_k_all(p, 6);
@@ -357,8 +361,7 @@ TEST(RegionsTest, TinyTriangleInsideAHexagon) {
   EXPECT_EQ(r6[0].boundary, (std::vector<int>{3, 4, 5, 0, 1, 2}));
   EXPECT_EQ(r6[0].size, 10u);
   // Sorted by lowest-leftmost vertex: 7 (-1, -1), 6 (0, 1), 8 (1, -1).
-  EXPECT_EQ(r6[0].components,
-            (std::vector<RegionComponent>{{{7}, {}}, {{6}, {}}, {{8}, {}}}));
+  EXPECT_EQ(r6[0].components, (std::vector<RegionComponent>{{{7}, {}}, {{6}, {}}, {{8}, {}}}));
   const auto r3 = part.regions(3);
   ASSERT_EQ(r3.size(), 1u);
   EXPECT_EQ(r3[0].size, 10u);
@@ -441,9 +444,8 @@ TEST(RegionsTest, OrderOneRegionsAreTrianglesOrQuadrilaterals) {
       const auto p = hodt::random_points(n, seed);
       const OrderK ok(p, 1);
       const FixedEdgePartition part(ok);
-      const auto regions =
-          check_partition(p, ok, part, 1, "n = " + std::to_string(n) + ", seed " +
-                                              std::to_string(seed));
+      const auto regions = check_partition(
+          p, ok, part, 1, "n = " + std::to_string(n) + ", seed " + std::to_string(seed));
       for (const auto& r : regions) {
         EXPECT_TRUE((r.boundary.size() == 3 && r.size == 1) ||
                     (r.boundary.size() == 4 && r.size == 2))

@@ -3,6 +3,8 @@
 // covers n <= 9 against it): the joined result is a valid triangulation of the whole hull with
 // every point a vertex, every order <= k, the value recomputed from the triangles, never worse
 // for a larger k, the same for any thread count; integer grids (cocircular, collinear) too.
+#include "hodt/solve_domain.hpp"
+
 #include <gtest/gtest.h>
 #include <tbb/info.h>
 
@@ -20,7 +22,6 @@
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/predicates.hpp"
-#include "hodt/solve_domain.hpp"
 #include "hodt/triangulation.hpp"
 
 namespace {
@@ -160,7 +161,7 @@ struct CycleCase {
   std::vector<hodt::Point2> pts;
   std::vector<std::pair<int, int>> segments;  // the hexagon (0..5) and the inner triangle
   std::vector<int> boundary;
-  std::vector<std::array<int, 2>> inner;      // the triangle's segments
+  std::vector<std::array<int, 2>> inner;  // the triangle's segments
 };
 
 /// An integer hexagon with an inner triangle (a cycle of segments) and up to 3 more points,

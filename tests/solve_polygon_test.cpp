@@ -4,6 +4,8 @@
 // exhaustive reference (small n), invariants on every result, monotonicity in k, hand-made
 // polygons, and a polygon whose only order-k triangulations use a diagonal that is not a useful
 // order-k edge of its vertex set.
+#include "hodt/solve_polygon.hpp"
+
 #include <gmpxx.h>
 #include <gtest/gtest.h>
 
@@ -23,7 +25,6 @@
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/predicates.hpp"
-#include "hodt/solve_polygon.hpp"
 #include "hodt/triangulation.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/polygon_brute_force.hpp"
@@ -37,7 +38,9 @@ using hodt::OrderK;
 using hodt::Point2;
 using hodt::SolveResult;
 
-double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1p-53; }
+double unit(std::mt19937_64& g) {
+  return static_cast<double>(g() >> 11) * 0x1p-53;
+}
 
 /// Star-shaped around the origin: sorted random angles, random radii in [0.2, 1].
 std::vector<Point2> star_polygon(int n, std::uint64_t seed) {
@@ -97,14 +100,16 @@ std::vector<Case> random_cases(int count_per_family, int min_n, int max_n, std::
     out.push_back({"convex" + tag, convex_polygon(n, s)});
     out.push_back({"grid-star" + tag, grid_star_polygon(n, 3 + n / 2, s)});
     out.push_back({"simple" + tag, hodt::random_simple_polygon(static_cast<std::size_t>(n), s)});
-    out.push_back({"grid-simple" + tag,
-                   hodt::random_grid_polygon(static_cast<std::size_t>(n),
-                                             static_cast<std::size_t>(3 + n / 2), s)});
+    out.push_back(
+        {"grid-simple" + tag, hodt::random_grid_polygon(static_cast<std::size_t>(n),
+                                                        static_cast<std::size_t>(3 + n / 2), s)});
   }
   return out;
 }
 
-bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
+bool close(double a, double b) {
+  return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
+}
 
 /// Invariants of every result: a valid triangulation, orders right and <= k, value recomputed.
 void check_result(const Domain& d, const Measure& m, const SolveResult& r, int k,
@@ -242,8 +247,8 @@ TEST(PolygonDpTest, LowOrdersBoundedAndMonotone) {
     if (!dom) continue;
     const Domain& d = *dom;
     const OrderK ok(d.points(), 4);
-    const int lowest =
-        static_cast<int>(hodt::solve_polygon_unrestricted(d, hodt::decomposable_measure("min-max-order")).value);
+    const int lowest = static_cast<int>(
+        hodt::solve_polygon_unrestricted(d, hodt::decomposable_measure("min-max-order")).value);
     EXPECT_EQ(hodt::lowest_order(d, ok), lowest) << c.name;
     for (const auto& name : hodt::decomposable_measure_names()) {
       const Measure& m = hodt::decomposable_measure(name);

@@ -4,6 +4,8 @@
 // when called directly (the same triangles, orders and value), its result is a valid order-k
 // triangulation whose value is recomputed from the triangles; user measures, no order limit,
 // the lowest order, progress and cancel; the registry agrees with the measures it names.
+#include "hodt/triangulate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,9 +21,8 @@
 #include "hodt/measure.hpp"
 #include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
-#include "hodt/solve_polygon.hpp"
 #include "hodt/solve_domain.hpp"
-#include "hodt/triangulate.hpp"
+#include "hodt/solve_polygon.hpp"
 #include "hodt/triangulation.hpp"
 
 namespace {
@@ -41,8 +42,8 @@ hodt::Domain terrain_polygon(std::size_t n, std::uint64_t seed) {
 
 /// A square with a few points and one segment inside.
 hodt::Domain square_with_points() {
-  std::vector<hodt::Point2> p{{0, 0}, {10, 0}, {10, 10}, {0, 10}, {3, 3}, {6, 4},
-                              {4, 7},  {7, 7},  {2, 5}};
+  std::vector<hodt::Point2> p{{0, 0}, {10, 0}, {10, 10}, {0, 10}, {3, 3},
+                              {6, 4}, {4, 7},  {7, 7},   {2, 5}};
   std::vector<double> z{0, 1, 2, 3, 0.5, 1.5, 2.5, 0.25, 1.25};
   return hodt::Domain::from_segments(p, z, {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {5, 7}}, {});
 }
@@ -216,8 +217,8 @@ TEST(MeasureRegistry, ListsTheContractsMeasuresWithTheirProperties) {
   std::vector<std::string> names;
   for (const auto& m : hodt::measures()) names.push_back(m.name);
   std::vector<std::string> expect = hodt::decomposable_measure_names();
-  for (const char* n : {"min-max-degree", "min-local-minima", "min-max-area-ratio",
-                        "max-convex-edges"})
+  for (const char* n :
+       {"min-max-degree", "min-local-minima", "min-max-area-ratio", "max-convex-edges"})
     expect.push_back(n);
   EXPECT_EQ(names, expect);
   for (const auto& m : hodt::measures()) {

@@ -53,8 +53,8 @@ class Domain {
   /// `holes` must be empty). \param segments pairs of vertex indices, no repeats.
   /// O((n + m) log(n + m)). \throws InputError
   static Domain from_segments(std::vector<Point2> points, std::vector<double> z,
-                              std::vector<std::pair<int, int>> segments,
-                              std::vector<Point2> holes, const SourceInfo& src = {});
+                              std::vector<std::pair<int, int>> segments, std::vector<Point2> holes,
+                              const SourceInfo& src = {});
 
   /// A simple polygon given by its vertices in order (either orientation). \throws InputError
   static Domain polygon(std::vector<Point2> points, std::vector<double> z = {},

@@ -29,17 +29,17 @@ enum class Returns { All, First, Last };
 /// Options of the terrain inputs (rasters, LAS) and of every point input (duplicates).
 struct ReadOptions {
   Duplicates duplicates = Duplicates::Error;
-  int band = 1;                      ///< raster band, 1-based
-  std::vector<long> srcwin;          ///< empty, or XOFF YOFF XSIZE YSIZE in cells
-  long stride = 1;                   ///< every stride-th row and column of a raster
-  std::vector<int> keep_class;       ///< LAS classes kept (empty: all)
-  Returns returns = Returns::All;    ///< LAS returns kept
+  int band = 1;                    ///< raster band, 1-based
+  std::vector<long> srcwin;        ///< empty, or XOFF YOFF XSIZE YSIZE in cells
+  long stride = 1;                 ///< every stride-th row and column of a raster
+  std::vector<int> keep_class;     ///< LAS classes kept (empty: all)
+  Returns returns = Returns::All;  ///< LAS returns kept
 };
 
 /// What a reader learnt besides the domain.
 struct ReadInfo {
-  std::vector<std::string> files;  ///< the files read (see read_domain)
-  std::string crs;                 ///< the coordinate system's WKT, "" when unknown
+  std::vector<std::string> files;     ///< the files read (see read_domain)
+  std::string crs;                    ///< the coordinate system's WKT, "" when unknown
   std::size_t merged_duplicates = 0;  ///< points merged into others by ReadOptions::duplicates
 };
 

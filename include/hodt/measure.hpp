@@ -28,10 +28,12 @@ struct TriangleView {
   const std::vector<Point2>* points;
   const std::vector<double>* z;
   int a, b, c;
-  int order;                ///< points strictly inside the circumcircle (-1 when unknown: only
-                            ///< when the measure does not set needs_order)
-  bool boundary_edge[3];    ///< edge i (corner i to corner (i + 1) % 3) on the domain boundary
-  const Point2& p(int i) const { return (*points)[static_cast<std::size_t>(i == 0 ? a : i == 1 ? b : c)]; }
+  int order;              ///< points strictly inside the circumcircle (-1 when unknown: only
+                          ///< when the measure does not set needs_order)
+  bool boundary_edge[3];  ///< edge i (corner i to corner (i + 1) % 3) on the domain boundary
+  const Point2& p(int i) const {
+    return (*points)[static_cast<std::size_t>(i == 0 ? a : i == 1 ? b : c)];
+  }
 };
 
 /// A decomposable measure: value(T) = combine over the triangles t of T of cost(t).
@@ -81,7 +83,7 @@ enum class MeasureKind {
 
 /// One measure of the contract, as the solvers, the command line and the writers see it.
 struct MeasureInfo {
-  std::string name;         ///< the contract's name (`--measure`)
+  std::string name;  ///< the contract's name (`--measure`)
   MeasureKind kind;
   Sense sense;              ///< which way is better
   bool needs_z;             ///< elevations required

@@ -80,8 +80,7 @@ int max_vertex_degree(const Domain& domain, const Triangulation& t);
 /// The value of m on t. \throws InputError when m needs z and the domain has none.
 double pair_measure_value(const PairMeasure& m, const Domain& domain, const Triangulation& t);
 /// The value of the named non-decomposable measure on t (a count as a double).
-double nondecomposable_value(const std::string& name, const Domain& domain,
-                             const Triangulation& t);
+double nondecomposable_value(const std::string& name, const Domain& domain, const Triangulation& t);
 
 // ---- solvers for simple polygons (preconditions and errors as solve_polygon) ----
 

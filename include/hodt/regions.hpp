@@ -26,8 +26,9 @@ namespace hodt {
 /// A connected piece of the fixed-edge graph lying strictly inside a region (not touching its
 /// outer boundary); an isolated point (no fixed edge at it) is a component of one vertex.
 struct RegionComponent {
-  std::vector<int> vertices;             ///< input indices, sorted
-  std::vector<std::array<int, 2>> edges;  ///< its fixed edges [a, b], a < b, sorted (empty for a point)
+  std::vector<int> vertices;  ///< input indices, sorted
+  std::vector<std::array<int, 2>>
+      edges;  ///< its fixed edges [a, b], a < b, sorted (empty for a point)
   friend bool operator==(const RegionComponent&, const RegionComponent&) = default;
 };
 
@@ -99,10 +100,10 @@ class FixedEdgePartition {
   void init();
 
   const OrderK* ok_;
-  bool own_dt_ = false;         // dt_ holds the triangulation, else it is ok_->delaunay()
-  DelaunayTriangulation dt_;    // empty unless own_dt_
+  bool own_dt_ = false;       // dt_ holds the triangulation, else it is ok_->delaunay()
+  DelaunayTriangulation dt_;  // empty unless own_dt_
   // Empty when ok's own build has them (twins() and edges() return its arrays then).
-  std::vector<int> twin_;              // half-edge 3t + i (tri[i] -> tri[i+1]); -1 on the hull
+  std::vector<int> twin_;               // half-edge 3t + i (tri[i] -> tri[i+1]); -1 on the hull
   std::vector<std::uint32_t> ok_edge_;  // OrderK edge of each half-edge
   const std::vector<int>& twins() const noexcept;
   const std::vector<std::uint32_t>& edges() const noexcept;

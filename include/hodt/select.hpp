@@ -19,9 +19,9 @@ struct SelectionOptions {
 };
 
 struct Selection {
-  std::vector<int> chosen;         ///< input indices, ascending (the convex hull's corners first chosen)
-  double max_error_delaunay = 0;   ///< largest vertical distance of an input point to the
-                                   ///< Delaunay TIN of the chosen points
+  std::vector<int> chosen;  ///< input indices, ascending (the convex hull's corners first chosen)
+  double max_error_delaunay = 0;  ///< largest vertical distance of an input point to the
+                                  ///< Delaunay TIN of the chosen points
 };
 
 /// Starts from the corners of the convex hull of `d` (which needs z) and repeatedly inserts the
@@ -34,6 +34,7 @@ Selection select_points(const Domain& d, const SelectionOptions& options);
 /// The largest vertical distance between an input point of `all` and the TIN `t` over the
 /// points `chosen` of it (t's indices are positions in `chosen`; t covers the convex hull of
 /// `all`). Exact point location; the distance in doubles.
-double max_vertical_error(const Domain& all, const std::vector<int>& chosen, const Triangulation& t);
+double max_vertical_error(const Domain& all, const std::vector<int>& chosen,
+                          const Triangulation& t);
 
 }  // namespace hodt

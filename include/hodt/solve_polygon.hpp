@@ -15,9 +15,9 @@ namespace hodt {
 
 /// Outcome of a solver: an optimal triangulation, or the statement that none exists.
 struct SolveResult {
-  bool found = false;            ///< false: no order-k triangulation of the domain exists
-  Triangulation triangulation;   ///< when found: triangles counter-clockwise, with orders
-  double value = 0;              ///< when found: the measure's value of the triangulation
+  bool found = false;               ///< false: no order-k triangulation of the domain exists
+  Triangulation triangulation;      ///< when found: triangles counter-clockwise, with orders
+  double value = 0;                 ///< when found: the measure's value of the triangulation
   std::optional<int> lowest_order;  ///< when not found: the lowest order that has one
 };
 

@@ -48,12 +48,12 @@ DiagonalsFile read_diagonals_file(const std::string& path, const Domain& polygon
 
 /// What the JSON object of a triangulation carries besides the triangulation itself.
 struct ResultHeader {
-  std::optional<int> k;          ///< the order limit; empty: no limit (written "inf")
-  std::string measure;           ///< its name
-  double value = 0;              ///< its value
-  bool integral = false;         ///< write value and bound as integers (counts)
-  std::optional<double> bound;   ///< set when the value is not proven optimal
-  bool bound_is_upper = false;   ///< the bound is from above (a maximised measure)
+  std::optional<int> k;         ///< the order limit; empty: no limit (written "inf")
+  std::string measure;          ///< its name
+  double value = 0;             ///< its value
+  bool integral = false;        ///< write value and bound as integers (counts)
+  std::optional<double> bound;  ///< set when the value is not proven optimal
+  bool bound_is_upper = false;  ///< the bound is from above (a maximised measure)
 };
 
 /// A number written so that reading it back gives the same double (shortest such text).

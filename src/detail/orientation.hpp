@@ -35,6 +35,8 @@ inline Sign orient(const Point2& a, const Point2& b, const Point2& c) {
 }
 
 /// The opposite sign.
-constexpr Sign flip(Sign s) { return static_cast<Sign>(-static_cast<int>(s)); }
+constexpr Sign flip(Sign s) {
+  return static_cast<Sign>(-static_cast<int>(s));
+}
 
 }  // namespace hodt::detail

@@ -72,8 +72,7 @@ RawPoints read_las_bytes(const unsigned char* d, std::size_t size, const std::st
     fail("header size " + std::to_string(header_size) + " is not within the file");
   if (minor >= 4) {
     if (header_size < 375 || size < 375)
-      fail("truncated LAS 1.4 header: " + std::to_string(header_size) +
-           " bytes, 375 expected");
+      fail("truncated LAS 1.4 header: " + std::to_string(header_size) + " bytes, 375 expected");
     const std::uint64_t count64 = get<std::uint64_t>(d + 247);
     if (count64 != 0 || count == 0) count = count64;
   }
@@ -109,7 +108,8 @@ RawPoints read_las_bytes(const unsigned char* d, std::size_t size, const std::st
       const std::string user = text_of(d + e + 2, 16);
       const unsigned id = get<std::uint16_t>(d + e + 18);
       const std::uint64_t len = get<std::uint64_t>(d + e + 20);
-      if (len > size - e - 60) fail("truncated extended variable-length record " + std::to_string(i));
+      if (len > size - e - 60)
+        fail("truncated extended variable-length record " + std::to_string(i));
       if (user == "LASF_Projection" && id == 2112) out.crs = text_of(d + e + 60, len);
       e += 60 + len;
     }
@@ -144,7 +144,8 @@ RawPoints read_las_bytes(const unsigned char* d, std::size_t size, const std::st
   }
   if (out.points.empty()) {
     if (count == 0) fail("no points: the file holds none");
-    fail("no points: none of the " + std::to_string(count) + " points has the classes and "
+    fail("no points: none of the " + std::to_string(count) +
+         " points has the classes and "
          "returns asked for (--keep-class, --returns)");
   }
   for (std::size_t i = 0; i < out.points.size(); ++i)

@@ -41,12 +41,11 @@ std::string lower_ext(const std::string& path) {
 }
 
 std::string ply(const Domain& d, const Triangulation& t) {
-  std::string s =
-      "ply\nformat binary_little_endian 1.0\ncomment hodt TIN\nelement vertex " +
-      std::to_string(d.size()) +
-      "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
-      std::to_string(t.triangles.size()) +
-      "\nproperty list uchar int vertex_indices\nproperty int order\nend_header\n";
+  std::string s = "ply\nformat binary_little_endian 1.0\ncomment hodt TIN\nelement vertex " +
+                  std::to_string(d.size()) +
+                  "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
+                  std::to_string(t.triangles.size()) +
+                  "\nproperty list uchar int vertex_indices\nproperty int order\nend_header\n";
   s.reserve(s.size() + 24 * d.size() + 17 * t.triangles.size());
   for (std::size_t i = 0; i < d.size(); ++i) {
     put(s, d.points()[i].x);
@@ -84,8 +83,7 @@ std::string stl(const Domain& d, const Triangulation& t) {
   mx = std::floor(mx), my = std::floor(my), mz = std::floor(mz);
   std::string header = "hodt TIN origin " + num(mx) + " " + num(my) + " " + num(mz);
   if (header.size() > 80)
-    throw InputError("the STL header cannot hold the origin " + header.substr(16) +
-                     " (80 bytes)");
+    throw InputError("the STL header cannot hold the origin " + header.substr(16) + " (80 bytes)");
   header.resize(80, ' ');
   std::string s = header;
   put(s, static_cast<std::uint32_t>(t.triangles.size()));
@@ -128,9 +126,10 @@ std::string landxml(const Domain& d, const Triangulation& t, const std::string& 
   const bool feet = crs.find("\"foot\"") != std::string::npos ||
                     crs.find("\"US survey foot\"") != std::string::npos ||
                     crs.find("\"Foot_US\"") != std::string::npos;
-  std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                  "<LandXML xmlns=\"http://www.landxml.org/schema/LandXML-1.2\" "
-                  "version=\"1.2\" date=\"1970-01-01\" time=\"00:00:00\">\n<Units>";
+  std::string s =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<LandXML xmlns=\"http://www.landxml.org/schema/LandXML-1.2\" "
+      "version=\"1.2\" date=\"1970-01-01\" time=\"00:00:00\">\n<Units>";
   s += feet ? "<Imperial linearUnit=\"USSurveyFoot\" areaUnit=\"squareFoot\" "
               "volumeUnit=\"cubicFeet\" angularUnit=\"decimal degrees\"/>"
             : "<Metric linearUnit=\"meter\" areaUnit=\"squareMeter\" volumeUnit=\"cubicMeter\" "
@@ -161,8 +160,7 @@ bool is_vector_format(const std::string& f) {
 }
 
 bool is_tin_format(const std::string& f) {
-  return is_vector_format(f) || f == "ply" || f == "obj" || f == "stl" || f == "2dm" ||
-         f == "xml";
+  return is_vector_format(f) || f == "ply" || f == "obj" || f == "stl" || f == "2dm" || f == "xml";
 }
 
 std::string tin_format_of_path(const std::string& path) {
@@ -175,8 +173,7 @@ std::string tin_format_of_path(const std::string& path) {
 std::vector<std::string> tin_output_paths(const std::string& format, const std::string& path,
                                           bool has_crs) {
   if (format == "gpkg" || format == "xml") return {path};
-  if (format == "geojson" || format == "fgb")
-    return {path, stem_path(path, "_vertices." + format)};
+  if (format == "geojson" || format == "fgb") return {path, stem_path(path, "_vertices." + format)};
   if (format == "shp") {
     std::vector<std::string> out;
     for (const std::string& base : {stem_path(path, ""), stem_path(path, "_vertices")})

@@ -54,9 +54,10 @@ RawPoints read_raster(const std::string& path, const ReadOptions& o) {
   struct Pop {
     ~Pop() { CPLPopErrorHandler(); }
   } pop;
-  GDALDatasetUniquePtr ds(
-      GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
-  if (!ds) throw InputError("cannot read as a raster: " + gdal_message("not a raster GDAL reads"), path);
+  GDALDatasetUniquePtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY,
+                                            nullptr, nullptr, nullptr));
+  if (!ds)
+    throw InputError("cannot read as a raster: " + gdal_message("not a raster GDAL reads"), path);
   const long w = ds->GetRasterXSize(), h = ds->GetRasterYSize();
   const int bands = ds->GetRasterCount();
   if (o.band < 1 || o.band > bands)
@@ -65,8 +66,7 @@ RawPoints read_raster(const std::string& path, const ReadOptions& o) {
                      path);
   long x0 = 0, y0 = 0, xs = w, ys = h;
   if (!o.srcwin.empty()) {
-    if (o.srcwin.size() != 4)
-      throw InputError("--srcwin: expected XOFF YOFF XSIZE YSIZE", path);
+    if (o.srcwin.size() != 4) throw InputError("--srcwin: expected XOFF YOFF XSIZE YSIZE", path);
     x0 = o.srcwin[0], y0 = o.srcwin[1], xs = o.srcwin[2], ys = o.srcwin[3];
     if (x0 < 0 || y0 < 0 || xs < 1 || ys < 1 || x0 + xs > w || y0 + ys > h)
       throw InputError("--srcwin " + std::to_string(x0) + " " + std::to_string(y0) + " " +
@@ -95,11 +95,9 @@ RawPoints read_raster(const std::string& path, const ReadOptions& o) {
   }
   std::vector<double> row(static_cast<std::size_t>(xs));
   for (long r = y0; r < y0 + ys; r += s) {
-    if (band->RasterIO(GF_Read, static_cast<int>(x0), static_cast<int>(r), static_cast<int>(xs),
-                       1, row.data(), static_cast<int>(xs), 1, GDT_Float64, 0, 0,
-                       nullptr) != CE_None)
-      throw InputError("cannot read row " + std::to_string(r) + ": " +
-                           gdal_message("read error"),
+    if (band->RasterIO(GF_Read, static_cast<int>(x0), static_cast<int>(r), static_cast<int>(xs), 1,
+                       row.data(), static_cast<int>(xs), 1, GDT_Float64, 0, 0, nullptr) != CE_None)
+      throw InputError("cannot read row " + std::to_string(r) + ": " + gdal_message("read error"),
                        path);
     const double yc = static_cast<double>(r) + 0.5;
     for (long c = x0; c < x0 + xs; c += s) {
@@ -114,8 +112,7 @@ RawPoints read_raster(const std::string& path, const ReadOptions& o) {
       out.z.push_back(v);
     }
   }
-  if (out.points.empty())
-    throw InputError("no points: every cell read is nodata or NaN", path);
+  if (out.points.empty()) throw InputError("no points: every cell read is nodata or NaN", path);
   return out;
 }
 #endif

@@ -16,7 +16,7 @@ struct RawPoints {
   std::vector<Point2> points;
   std::vector<double> z;  ///< empty, or one per point
   SourceInfo src;
-  std::string crs;        ///< WKT, "" when unknown
+  std::string crs;  ///< WKT, "" when unknown
 };
 
 /// Makes points with equal x and y one point (at the place of the earliest, with the z the

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Readers of triangulation files (JSON, Triangle's .ele) and of diagonals files; see
 // triangulation_io.hpp for the formats.
-#include "hodt/triangulation_io.hpp"
-
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -16,6 +14,7 @@
 #include <sstream>
 
 #include "hodt/error.hpp"
+#include "hodt/triangulation_io.hpp"
 
 namespace hodt {
 
@@ -338,7 +337,8 @@ DiagonalsFile read_diagonals_file(const std::string& path, const Domain& d) {
   // Polygon edges, both ways.
   std::vector<int> pos(d.size());
   const auto& bnd = d.boundary();
-  for (std::size_t i = 0; i < bnd.size(); ++i) pos[static_cast<std::size_t>(bnd[i])] = static_cast<int>(i);
+  for (std::size_t i = 0; i < bnd.size(); ++i)
+    pos[static_cast<std::size_t>(bnd[i])] = static_cast<int>(i);
   DiagonalsFile out;
   std::map<std::pair<long, long>, long> seen;
   std::string text;
@@ -355,13 +355,13 @@ DiagonalsFile read_diagonals_file(const std::string& path, const Domain& d) {
       throw InputError("expected two vertex indices 'a b', got '" + trimmed(text) + "'", path, ln);
     for (long v : {a, b})
       if (v < 0 || v >= n)
-        throw InputError("vertex index " + std::to_string(v) + " out of range 0.." +
-                             std::to_string(n - 1),
-                         path, ln);
+        throw InputError(
+            "vertex index " + std::to_string(v) + " out of range 0.." + std::to_string(n - 1), path,
+            ln);
     if (a == b)
-      throw InputError("(" + std::to_string(a) + ", " + std::to_string(b) +
-                           ") joins a vertex to itself",
-                       path, ln);
+      throw InputError(
+          "(" + std::to_string(a) + ", " + std::to_string(b) + ") joins a vertex to itself", path,
+          ln);
     const auto key = std::make_pair(std::min(a, b), std::max(a, b));
     if (const auto it = seen.find(key); it != seen.end())
       throw InputError("(" + std::to_string(a) + ", " + std::to_string(b) +

@@ -28,7 +28,9 @@ void append_number(std::string& out, double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, r.ptr);
-  if (std::find_if(buf, r.ptr, [](char ch) { return ch == '.' || ch == 'e' || ch == 'n' || ch == 'i'; }) == r.ptr)
+  if (std::find_if(buf, r.ptr, [](char ch) {
+        return ch == '.' || ch == 'e' || ch == 'n' || ch == 'i';
+      }) == r.ptr)
     out += ".0";
 }
 

@@ -133,15 +133,16 @@ struct Writer {
     if (format == "fgb") opts = CSLSetNameValue(opts, "SPATIAL_INDEX", "NO");
     OGRLayer* l = ds.CreateLayer(name.c_str(), const_cast<OGRSpatialReference*>(srs), type, opts);
     CSLDestroy(opts);
-    if (!l) throw InputError("cannot write layer " + name + ": " + gdal_message("GDAL failed"), out);
+    if (!l)
+      throw InputError("cannot write layer " + name + ": " + gdal_message("GDAL failed"), out);
     return l;
   }
   void field(OGRLayer* l, const char* name, bool boolean = false) const {
     OGRFieldDefn f(name, OFTInteger);
     if (boolean) f.SetSubType(OFSTBoolean);
     if (l->CreateField(&f) != OGRERR_NONE)
-      throw InputError(std::string("cannot write field ") + name + ": " + gdal_message("GDAL failed"),
-                       out);
+      throw InputError(
+          std::string("cannot write field ") + name + ": " + gdal_message("GDAL failed"), out);
   }
   void add(OGRLayer* l, OGRFeature& f) const {
     if (l->CreateFeature(&f) != OGRERR_NONE)

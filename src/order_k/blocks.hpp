@@ -63,9 +63,7 @@ class Blocks {
   }
   // Reading from several threads instead of take(): after start_reads(), copy() ranges, and
   // done() each range once read; a block is returned to the system when all of it is done.
-  void start_reads() {
-    released_ = std::make_unique<std::atomic<std::size_t>[]>(blocks_.size());
-  }
+  void start_reads() { released_ = std::make_unique<std::atomic<std::size_t>[]>(blocks_.size()); }
   void copy(std::size_t i, T* out, std::size_t count) const {
     while (count > 0) {
       const std::size_t b = i / kPer, j = i % kPer, m = std::min(count, kPer - j);

@@ -68,7 +68,7 @@ void store_point(OrderKImpl& I, int a, const Evaluator& ev) {
     I.to.push_back(r.b);
     I.useful.push_back(r.useful);
     I.third.insert(I.third.end(), ev.pair_third.begin() + static_cast<std::ptrdiff_t>(r.left_begin),
-                 ev.pair_third.begin() + static_cast<std::ptrdiff_t>(r.right_end));
+                   ev.pair_third.begin() + static_cast<std::ptrdiff_t>(r.right_end));
     I.tri_begin.push_back(I.third.size() - (r.right_end - r.left_end));
     I.tri_begin.push_back(I.third.size());
   }
@@ -78,7 +78,7 @@ void store_point(OrderKImpl& I, int a, const Evaluator& ev) {
 }  // namespace
 
 void OrderKImpl::build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh,
-                                  std::vector<DT::Face_handle>& faces, tbb::task_arena& arena) {
+                                std::vector<DT::Face_handle>& faces, tbb::task_arena& arena) {
   vh.assign(n, {});
   {
     HODT_PHASE(kPhaseInsertion);
@@ -145,14 +145,15 @@ void OrderKImpl::build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh,
                                             to_input[f->vertex(2)->info()]};
                         }
                       });
-    tbb::parallel_for(tbb::blocked_range<int>(0, n, 1 << 14), [&](const tbb::blocked_range<int>& r) {
-      for (int i = r.begin(); i != r.end(); ++i) {
-        const int v = to_internal[i];
-        std::transform(adj.begin() + adj_begin[v], adj.begin() + adj_begin[v + 1],
-                       D.adjacency.begin() + D.adjacency_begin[i],
-                       [&](int w) { return to_input[w]; });
-      }
-    });
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 1 << 14),
+                      [&](const tbb::blocked_range<int>& r) {
+                        for (int i = r.begin(); i != r.end(); ++i) {
+                          const int v = to_internal[i];
+                          std::transform(adj.begin() + adj_begin[v], adj.begin() + adj_begin[v + 1],
+                                         D.adjacency.begin() + D.adjacency_begin[i],
+                                         [&](int w) { return to_input[w]; });
+                        }
+                      });
   });
   D.hull.clear();
   auto c = dt.incident_vertices(dt.infinite_vertex()), done = c;
@@ -166,7 +167,7 @@ void OrderKImpl::build_delaunay(DT& dt, std::vector<DT::Vertex_handle>& vh,
 // The Delaunay edges: is_dt, and the half-edge arrays dt_twin and dt_edge, each triangle's
 // sides in parallel (an edge is looked up from its first half-edge, which sets both).
 void OrderKImpl::mark_delaunay_edges(const DT& dt, const std::vector<DT::Face_handle>& faces,
-                                       tbb::task_arena& arena) {
+                                     tbb::task_arena& arena) {
   HODT_PHASE(kPhaseDelaunayMarks);
   is_dt.assign(from.size(), 0);
   const std::size_t H = 3 * faces.size();
@@ -206,7 +207,7 @@ void OrderKImpl::mark_delaunay_edges(const DT& dt, const std::vector<DT::Face_ha
 // The walks run in parallel: each only lowers entries of `cross` to its useful order, an atomic
 // minimum, so the result does not depend on their order.
 void OrderKImpl::mark_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh,
-                                  tbb::task_arena& arena) {
+                                tbb::task_arena& arena) {
   HODT_PHASE(kPhaseCrossings);
   cross.resize(from.size());
   arena.execute([&] {
@@ -228,7 +229,7 @@ void OrderKImpl::mark_crossings(const DT& dt, const std::vector<DT::Vertex_handl
 // of every Delaunay edge it crosses to e's useful order (dt_edge names them: after
 // mark_delaunay_edges).
 void OrderKImpl::walk_crossings(const DT& dt, const std::vector<DT::Vertex_handle>& vh,
-                                  std::size_t e) {
+                                std::size_t e) {
   const int a = from[e], b = to[e];
   const Order uo = useful[e];
   // The face around a whose angle at a contains the direction to b.
@@ -277,7 +278,7 @@ void OrderKImpl::walk_crossings(const DT& dt, const std::vector<DT::Vertex_handl
 }
 
 void OrderKImpl::build(const std::vector<Point2>& points, int K, unsigned threads,
-                         bool restricted_build) {
+                       bool restricted_build) {
   HODT_PHASE(kPhaseOther);
   const auto t0 = std::chrono::steady_clock::now();
   n = static_cast<int>(points.size());
@@ -363,15 +364,15 @@ void OrderKImpl::build(const std::vector<Point2>& points, int K, unsigned thread
   std::vector<Point2>().swap(P);
   // Memory in use (reserved but untouched capacity is not resident, so sizes, not capacities).
   stats.bytes = input_points.size() * sizeof(Point2) + P.size() * sizeof(Point2) +
-                CP.size() * sizeof(CPoint) +
-                (to_input.size() + to_internal.size()) * sizeof(int) +
+                CP.size() * sizeof(CPoint) + (to_input.size() + to_internal.size()) * sizeof(int) +
                 (adj_begin.size() + adj.size()) * sizeof(int) +
                 edge_begin.size() * sizeof(std::size_t) + (from.size() + to.size()) * sizeof(int) +
                 (useful.size() + cross.size()) * sizeof(Order) + is_dt.size() +
                 tri_begin.size() * sizeof(std::size_t) + third.size() * sizeof(ThirdPoint) +
                 delaunay_out.triangles.size() * sizeof(std::array<int, 3>) +
                 (delaunay_out.adjacency_begin.size() + delaunay_out.adjacency.size() +
-                 delaunay_out.hull.size()) * sizeof(int) +
+                 delaunay_out.hull.size()) *
+                    sizeof(int) +
                 dt_twin.size() * sizeof(int) + dt_edge.size() * sizeof(std::uint32_t);
   stats.build_seconds = std::chrono::duration<double>(t2 - t0).count();
   // CGAL's triangulation last (as its destructor would, but within the phase).
@@ -399,7 +400,8 @@ void OrderKImpl::build_parallel(int K, unsigned threads, int chunks) {
             const int lo = chunk_lo[c], hi = chunk_lo[c + 1];
             if (c == 0) {
               // The first chunk's points get no pair from elsewhere: final, stored in place.
-              run_chunk(*this, ev, lo, hi, false, cross[c], [&](int a) { store_point(*this, a, ev); });
+              run_chunk(*this, ev, lo, hi, false, cross[c],
+                        [&](int a) { store_point(*this, a, ev); });
               continue;
             }
             ChunkOut& out = outs[c];
@@ -475,8 +477,8 @@ void OrderKImpl::build_parallel(int K, unsigned threads, int chunks) {
   }
   struct Piece {
     int c, lo, hi;
-    std::size_t we, we_end;  // worker edges (ChunkOut::to)
-    std::size_t rp, rp_end;  // repaired points
+    std::size_t we, we_end;                 // worker edges (ChunkOut::to)
+    std::size_t rp, rp_end;                 // repaired points
     std::size_t worker_thirds = 0, wt = 0;  // worker third points: count, first (ChunkOut::third)
     std::size_t edges = 0, thirds = 0, e = 0, h = 0;  // sizes, then first global positions
   };

@@ -67,7 +67,7 @@ struct RRes {  // one stored pair of a batch
 };
 struct REntry {  // one batch: the results of one run of the Evaluator for point a
   int a;
-  std::int64_t prev;  // the previous batch of a (global id), -1: none
+  std::int64_t prev;                 // the previous batch of a (global id), -1: none
   std::size_t res_begin, res_end;    // into RoundOut::res
   std::size_t part_begin, part_end;  // into RoundOut::partners: every partner evaluated
   std::size_t third_begin;           // into RoundOut::third: the first result's
@@ -146,8 +146,8 @@ void OrderKImpl::build_restricted(int K, unsigned threads) {
           if (dense) {
             j = static_cast<std::size_t>(u - lo);
           } else {
-            const auto it = std::lower_bound(pts.begin() + static_cast<std::ptrdiff_t>(i) + 1,
-                                             pts.end(), u);
+            const auto it =
+                std::lower_bound(pts.begin() + static_cast<std::ptrdiff_t>(i) + 1, pts.end(), u);
             if (it == pts.end() || *it != u) {
               backlog.push_back({u, v});
               return;

@@ -115,7 +115,9 @@ struct PencilPoint {
   int w;       // internal index
 };
 
-inline double abs_(double v) { return std::fabs(v); }
+inline double abs_(double v) {
+  return std::fabs(v);
+}
 // The floating-point filters bound the rounding error of products relative to their size;
 // a product that underflows (subnormal or zero) has an absolute error of up to 2^-1075 instead.
 // Every filter adds this much to its bound, far above those errors and far below any nonzero
@@ -174,8 +176,8 @@ struct OrderKImpl {
   // Edges, CSR by lower internal endpoint; edge e = (from[e], to[e]), from < to internally.
   std::vector<std::size_t> edge_begin;  // size n + 1
   Array<int> from, to;
-  Array<Order> useful;  // useful order, kNone when > K
-  std::vector<Order> cross;   // least useful order of a crossing edge, kNone when none
+  Array<Order> useful;              // useful order, kNone when > K
+  std::vector<Order> cross;         // least useful order of a crossing edge, kNone when none
   std::vector<std::uint8_t> is_dt;  // Delaunay edge (during the build only)
   // Third points: entries [tri_begin[2e], tri_begin[2e+1]) left of from->to,
   // [tri_begin[2e+1], tri_begin[2e+2]) right of it. Third point indices are INPUT indices.
@@ -207,7 +209,9 @@ struct OrderKImpl {
     return o * static_cast<int>(CGAL::side_of_oriented_circle(CP[a], CP[b], CP[x], CP[w]));
   }
   // Orientation with a floating-point filter first.
-  [[gnu::noinline]] int orient_exact_cold(int i, int j, int l) const { return orient_exact(i, j, l); }
+  [[gnu::noinline]] int orient_exact_cold(int i, int j, int l) const {
+    return orient_exact(i, j, l);
+  }
   [[gnu::always_inline]] int orient(int i, int j, int l) const {
     const Point2 &p = P[i], &q = P[j], &r = P[l];
     const double t1 = (q.x - p.x) * (r.y - p.y), t2 = (q.y - p.y) * (r.x - p.x);
@@ -299,7 +303,9 @@ struct PolygonRestriction {
   }
   // (a, b) is a boundary edge (then inside_pair takes it only when it is the root edge).
   bool boundary_pair(int a, int b) const { return ring[a][0] == b || ring[a][1] == b; }
-  bool is_root(int a, int b) const { return std::min(a, b) == root[0] && std::max(a, b) == root[1]; }
+  bool is_root(int a, int b) const {
+    return std::min(a, b) == root[0] && std::max(a, b) == root[1];
+  }
   // (a, b) may be the root edge or a diagonal (the cheap exact necessary conditions).
   bool maybe_inside(int a, int b) const {
     if (boundary_pair(a, b)) return is_root(a, b);

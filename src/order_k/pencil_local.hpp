@@ -20,18 +20,18 @@ namespace {
 // (see evaluate_local).
 struct Local {
   int a = -1;
-  int h = 0;                             // hops gathered
-  std::vector<int> id;                   // internal index of each local point
-  std::vector<double> X, Y;              // P[w] - P[a], rounded (as search_pencil computes it)
-  std::vector<double> PX, PY;            // P[w]
-  std::vector<int> layer_end;            // points of hop d: [layer_end[d-1], layer_end[d])
+  int h = 0;                   // hops gathered
+  std::vector<int> id;         // internal index of each local point
+  std::vector<double> X, Y;    // P[w] - P[a], rounded (as search_pencil computes it)
+  std::vector<double> PX, PY;  // P[w]
+  std::vector<int> layer_end;  // points of hop d: [layer_end[d-1], layer_end[d])
   // stamp[w] == tag: w is local, at index[w]. A fresh tag per start, not a + 1: a point's
   // neighbourhood may be gathered again (the repair pass of a parallel build).
   std::vector<int> stamp, index;
   int tag = 0;
   // per-pencil scratch
-  std::vector<double> v, e;   // key and error of each local point
-  std::vector<int> cand[2];   // candidates for the near list of each side (see scan_layer)
+  std::vector<double> v, e;  // key and error of each local point
+  std::vector<int> cand[2];  // candidates for the near list of each side (see scan_layer)
   void reserve_scratch() {
     const std::size_t need = id.size() + 2;
     if (v.size() >= need) return;
@@ -40,7 +40,7 @@ struct Local {
     e.resize(sz);
     for (int s = 0; s < 2; ++s) cand[s].resize(sz);
   }
-  std::vector<PencilPoint> empty;        // frontier of a local evaluation (none needed)
+  std::vector<PencilPoint> empty;  // frontier of a local evaluation (none needed)
 
   explicit Local(int n) : stamp(n, 0), index(n, 0) {}
 
@@ -149,7 +149,9 @@ static inline V2d load2(const double* p) {
   __builtin_memcpy(&v, p, sizeof v);
   return v;
 }
-static inline void store2(double* p, V2d v) { __builtin_memcpy(p, &v, sizeof v); }
+static inline void store2(double* p, V2d v) {
+  __builtin_memcpy(p, &v, sizeof v);
+}
 static inline V2d vabs(V2d x) {
   const V2i mask = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
   return reinterpret_cast<V2d>(reinterpret_cast<V2i>(x) & mask);
@@ -271,7 +273,7 @@ struct LayerScan {
 }
 
 LocalResult evaluate_local(const OrderKImpl& I, Local& L, int jb, int K, Pencil& pen,
-                                  int& on_segment, std::size_t cap, int max_hops) {
+                           int& on_segment, std::size_t cap, int max_hops) {
   HODT_PHASE(kPhaseCertificate);
   const std::size_t keep = static_cast<std::size_t>(K) + 1;
   const int a = L.a, b = L.id[jb];
@@ -319,8 +321,8 @@ LocalResult evaluate_local(const OrderKImpl& I, Local& L, int jb, int K, Pencil&
         const int o = I.orient_exact(a, b, w);
         if (o == 0) {
           const Point2& pw = I.P[w];
-          const bool between = (pa.x != pb.x) ? ((pw.x > pa.x) != (pw.x > pb.x))
-                                              : ((pw.y > pa.y) != (pw.y > pb.y));
+          const bool between =
+              (pa.x != pb.x) ? ((pw.x > pa.x) != (pw.x > pb.x)) : ((pw.y > pa.y) != (pw.y > pb.y));
           if (between) {
             badB = true;
             ++on_segment;

@@ -17,14 +17,14 @@ namespace {
 // of this side is strictly inside C(a, b, x) iff key(w) < key(x) for x on this side, and iff
 // key(w) < -key(x) for x on the other side.
 struct Side {
-  std::vector<PencilPoint> near;  // the K + 1 smallest keys and possible ties, sorted
-  std::size_t total = 0;          // number of points on this side (with uncertain ones)
+  std::vector<PencilPoint> near;       // the K + 1 smallest keys and possible ties, sorted
+  std::size_t total = 0;               // number of points on this side (with uncertain ones)
   std::vector<PencilPoint> uncertain;  // s unknown (nearly on the line ab): always exact
 };
 
 // The pencil of (a, b): the two sides, and every point met while evaluating it.
 struct Pencil {
-  Side side[2];  // 0 = left of a->b, 1 = right
+  Side side[2];                                                      // 0 = left of a->b, 1 = right
   const std::vector<PencilPoint>* frontier[2] = {nullptr, nullptr};  // met, not expanded
 };
 
@@ -55,8 +55,7 @@ struct Search {
 // whose third points tie), and the counts of its points are the same: every other-side point
 // of key <= -s(x) is connected to a and b inside the closed disk of C(a, b, x), through points
 // expanded on either side, so it is met and expanded before that side stops.
-int search_pencil(const OrderKImpl& I, int a, int b, int K, Search& S, Pencil& pen,
-                         int only = -1) {
+int search_pencil(const OrderKImpl& I, int a, int b, int K, Search& S, Pencil& pen, int only = -1) {
   HODT_PHASE(kPhaseSearch);
   const std::size_t keep = static_cast<std::size_t>(K) + 1;
   const Point2 &pa = I.P[a], &pb = I.P[b];
@@ -115,8 +114,8 @@ int search_pencil(const OrderKImpl& I, int a, int b, int K, Search& S, Pencil& p
     if (o == 0) {
       // On the line ab: inside every circle of the pencil when strictly between a and b,
       // else in none of them.
-      const bool between = (pa.x != pb.x) ? ((pw.x > pa.x) != (pw.x > pb.x))
-                                          : ((pw.y > pa.y) != (pw.y > pb.y));
+      const bool between =
+          (pa.x != pb.x) ? ((pw.x > pa.x) != (pw.x > pb.x)) : ((pw.y > pa.y) != (pw.y > pb.y));
       if (between) {
         ++on_segment;
         S.stack.push_back(w);

@@ -15,14 +15,20 @@ namespace hodt::detail {
 
 namespace {
 constexpr const char* kPhaseNames[kPhaseCount] = {
-    "hilbert sort",   "CGAL insertion", "Delaunay arrays", "gather",      "key scan",
-    "certificate",    "graph search",   "post-processing", "closure",     "stores",
-    "repair",         "merge",          "Delaunay marks",  "crossings",   "restricted rounds",
-    "free",           "other"};
-constexpr const char* kEventNames[kEventCount] = {
-    "points evaluated", "pencils",     "pencils on the neighbourhood", "local certificate failed",
-    "tie re-evaluations", "hop layers gathered", "points gathered", "layers scanned",
-    "keys computed", "third points output", "pending pairs reported"};
+    "hilbert sort",   "CGAL insertion",  "Delaunay arrays",   "gather", "key scan", "certificate",
+    "graph search",   "post-processing", "closure",           "stores", "repair",   "merge",
+    "Delaunay marks", "crossings",       "restricted rounds", "free",   "other"};
+constexpr const char* kEventNames[kEventCount] = {"points evaluated",
+                                                  "pencils",
+                                                  "pencils on the neighbourhood",
+                                                  "local certificate failed",
+                                                  "tie re-evaluations",
+                                                  "hop layers gathered",
+                                                  "points gathered",
+                                                  "layers scanned",
+                                                  "keys computed",
+                                                  "third points output",
+                                                  "pending pairs reported"};
 
 #ifdef HODT_PHASE_COUNTERS
 std::array<std::atomic<std::uint64_t>, kPhaseCount> g_cycles{};
@@ -53,7 +59,9 @@ void phase_restore(int prev) {
   s.cur = prev;
   s.last = now;
 }
-void phase_event(int e, std::uint64_t n) { g_events[e].fetch_add(n, std::memory_order_relaxed); }
+void phase_event(int e, std::uint64_t n) {
+  g_events[e].fetch_add(n, std::memory_order_relaxed);
+}
 #endif
 
 void reset_order_k_phases() {

@@ -31,17 +31,17 @@ enum Phase : int {
   kPhaseCount
 };
 enum Event : int {
-  kEventPoints,         // points whose pencils were evaluated (Evaluator::run calls)
-  kEventPencils,        // pencils evaluated
-  kEventLocal,          // ... on the neighbourhood
-  kEventLocalFail,      // local certificate failed: graph search
-  kEventTie,            // tied third points: evaluated again by the graph search
-  kEventGrow,           // hop layers gathered
-  kEventGathered,       // points gathered
-  kEventLayers,         // hop layers scanned by pencils
-  kEventKeys,           // keys computed by scan_layer
-  kEventThird,          // third points output
-  kEventPending,        // pending pairs reported
+  kEventPoints,     // points whose pencils were evaluated (Evaluator::run calls)
+  kEventPencils,    // pencils evaluated
+  kEventLocal,      // ... on the neighbourhood
+  kEventLocalFail,  // local certificate failed: graph search
+  kEventTie,        // tied third points: evaluated again by the graph search
+  kEventGrow,       // hop layers gathered
+  kEventGathered,   // points gathered
+  kEventLayers,     // hop layers scanned by pencils
+  kEventKeys,       // keys computed by scan_layer
+  kEventThird,      // third points output
+  kEventPending,    // pending pairs reported
   kEventCount
 };
 

@@ -23,15 +23,14 @@
 // expanded, and kept on a stack until it is finished.
 #include "chord_graph.hpp"
 
-
 #include <algorithm>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
 
-#include "hodt/error.hpp"
 #include "../detail/cdt_faces.hpp"
 #include "../detail/orientation.hpp"
+#include "hodt/error.hpp"
 
 namespace hodt::detail {
 

@@ -38,9 +38,12 @@ class DegreeWalks final : public WalkSolver {
   /// \param probe with caps (relaxed: an occurrence may take all of its vertex's budget its
   ///        other occurrences do not need) and `degree_bound` everywhere: only whether the
   ///        region is feasible, and how few diagonals each vertex must then get (min_diagonals)
-  DegreeWalks(const Context& context, const std::vector<Edge>& fixed, const Caps* caps,
-              bool probe, int degree_bound)
-      : WalkSolver(context), fixed_(fixed), caps_(caps), probe_(probe),
+  DegreeWalks(const Context& context, const std::vector<Edge>& fixed, const Caps* caps, bool probe,
+              int degree_bound)
+      : WalkSolver(context),
+        fixed_(fixed),
+        caps_(caps),
+        probe_(probe),
         degree_bound_(degree_bound) {}
 
   RegionOut solve(const std::vector<int>& walk, int region) const override;
@@ -152,7 +155,8 @@ RegionOut DegreeWalks::solve(const std::vector<int>& walk, int region) const {
       std::size_t j = i;
       const int v = at[i].first;
       int least = connections(v);
-      while (j < at.size() && at[j].first == v) least += least_at[static_cast<std::size_t>(at[j++].second)];
+      while (j < at.size() && at[j].first == v)
+        least += least_at[static_cast<std::size_t>(at[j++].second)];
       out.min_diagonals.emplace_back(v, least);
       i = j;
     }
@@ -179,14 +183,17 @@ RegionOut DegreeWalks::solve(const std::vector<int>& walk, int region) const {
     // with caps, the diagonals the solution uses.
     std::vector<Edge> used;
     for (const auto& t : w.triangulation.triangles)
-      for (int e = 0; e < 3; ++e) used.push_back(sorted_edge(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]));
+      for (int e = 0; e < 3; ++e)
+        used.push_back(
+            sorted_edge(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]));
     std::sort(used.begin(), used.end());
     used.erase(std::unique(used.begin(), used.end()), used.end());
     for (std::size_t i = 0; i < at.size();) {
       std::size_t j = i;
       const int v = at[i].first;
       int least = connections(v);
-      while (j < at.size() && at[j].first == v) least += mc[static_cast<std::size_t>(at[j++].second)];
+      while (j < at.size() && at[j].first == v)
+        least += mc[static_cast<std::size_t>(at[j++].second)];
       out.min_diagonals.emplace_back(v, least);
       i = j;
     }
@@ -214,9 +221,9 @@ RegionOut DegreeWalks::solve(const std::vector<int>& walk, int region) const {
 
 }  // namespace
 
-bool solve_regions_degree(const Domain& domain, const Context& cx,
-                          const std::vector<RegionIn>& in, const std::vector<Edge>& fixed,
-                          DomainSolveResult& res, const DomainSolveOptions& options) {
+bool solve_regions_degree(const Domain& domain, const Context& cx, const std::vector<RegionIn>& in,
+                          const std::vector<Edge>& fixed, DomainSolveResult& res,
+                          const DomainSolveOptions& options) {
   const std::size_t n = domain.size();
   std::vector<int> fdeg(n, 0);  // edges every triangulation has at a vertex
   for (const auto& [a, b] : fixed) {
@@ -295,7 +302,8 @@ bool solve_regions_degree(const Domain& domain, const Context& cx,
       if (m == 0) continue;
       const int slack = D - need[v];
       for (int j = 0; j < m; ++j)
-        budget[v].push_back(least(rs[static_cast<std::size_t>(j)], static_cast<int>(v)) + slack / m + (j < slack % m));
+        budget[v].push_back(least(rs[static_cast<std::size_t>(j)], static_cast<int>(v)) +
+                            slack / m + (j < slack % m));
     }
     // Regions solved within their budgets keep their solution; the others are solved again
     // with what is left at their vertices.
@@ -304,7 +312,8 @@ bool solve_regions_degree(const Domain& domain, const Context& cx,
       for (auto& c : caps) c.clear();
       for (std::size_t v = 0; v < n; ++v)
         for (std::size_t j = 0; j < regions_at[v].size(); ++j)
-          caps[static_cast<std::size_t>(regions_at[v][j])].emplace_back(static_cast<int>(v), budget[v][j]);
+          caps[static_cast<std::size_t>(regions_at[v][j])].emplace_back(static_cast<int>(v),
+                                                                        budget[v][j]);
       std::vector<RegionIn> todo;
       for (std::size_t i = 0; i < sol.size(); ++i)
         if (!sol[i].found) todo.push_back(in[i]);
@@ -332,7 +341,8 @@ bool solve_regions_degree(const Domain& domain, const Context& cx,
           const RegionOut& o = sol[static_cast<std::size_t>(rs[j])];
           if (o.found) {
             const auto& u = o.used_diagonals;
-            const auto it = std::lower_bound(u.begin(), u.end(), std::pair<int, int>{static_cast<int>(v), INT_MIN});
+            const auto it = std::lower_bound(u.begin(), u.end(),
+                                             std::pair<int, int>{static_cast<int>(v), INT_MIN});
             free -= it != u.end() && it->first == static_cast<int>(v) ? it->second : 0;
           } else {
             failed.push_back(j);
@@ -353,13 +363,16 @@ bool solve_regions_degree(const Domain& domain, const Context& cx,
         std::vector<char> release(sol.size(), 0);
         for (std::size_t v = 0; v < n; ++v) {
           const auto& rs = regions_at[v];
-          if (!std::any_of(rs.begin(), rs.end(), [&](int r) { return !sol[static_cast<std::size_t>(r)].found; }))
+          if (!std::any_of(rs.begin(), rs.end(),
+                           [&](int r) { return !sol[static_cast<std::size_t>(r)].found; }))
             continue;
           const int slack = D - need[v];
           const int m = static_cast<int>(rs.size());
           for (int j = 0; j < m; ++j) {
             release[static_cast<std::size_t>(rs[static_cast<std::size_t>(j)])] = 1;
-            budget[v][static_cast<std::size_t>(j)] = least(rs[static_cast<std::size_t>(j)], static_cast<int>(v)) + slack / m + (j < slack % m);
+            budget[v][static_cast<std::size_t>(j)] =
+                least(rs[static_cast<std::size_t>(j)], static_cast<int>(v)) + slack / m +
+                (j < slack % m);
           }
         }
         bool any = false;

@@ -79,7 +79,8 @@ RegionOut MinimaWalks::solve(const std::vector<int>& walk, int region) const {
       const int v = at[i].first;
       for (; j < at.size() && at[j].first == v; ++j)
         if (killer[at[j].second]) ++kills, pick = at[j].second;
-      const bool decided = kills <= 1 && (!shared(v) || (*owner_)[static_cast<std::size_t>(v)] == region);
+      const bool decided =
+          kills <= 1 && (!shared(v) || (*owner_)[static_cast<std::size_t>(v)] == region);
       for (std::size_t x = i; x < j; ++x) counted[at[x].second] = decided && at[x].second == pick;
       i = j;
     }
@@ -118,8 +119,10 @@ bool solve_regions_minima(const Domain& domain, const Context& cx,
   const std::vector<double>& z = domain.z();
   std::vector<std::vector<int>> low(n);  // neighbours at most as high
   const auto note = [&](int a, int b) {
-    if (z[static_cast<std::size_t>(b)] <= z[static_cast<std::size_t>(a)]) low[static_cast<std::size_t>(a)].push_back(b);
-    if (z[static_cast<std::size_t>(a)] <= z[static_cast<std::size_t>(b)]) low[static_cast<std::size_t>(b)].push_back(a);
+    if (z[static_cast<std::size_t>(b)] <= z[static_cast<std::size_t>(a)])
+      low[static_cast<std::size_t>(a)].push_back(b);
+    if (z[static_cast<std::size_t>(a)] <= z[static_cast<std::size_t>(b)])
+      low[static_cast<std::size_t>(b)].push_back(a);
   };
   for (std::size_t e = 0; e < ok.edge_count(); ++e) {
     const auto [a, b] = ok.edge(e);
@@ -137,7 +140,9 @@ bool solve_regions_minima(const Domain& domain, const Context& cx,
     for (const int v : vs) {
       if (!shared[static_cast<std::size_t>(v)]) continue;
       const auto& l = low[static_cast<std::size_t>(v)];
-      if (std::any_of(l.begin(), l.end(), [&](int u) { return stamp[static_cast<std::size_t>(u)] == static_cast<int>(i); })) {
+      if (std::any_of(l.begin(), l.end(), [&](int u) {
+            return stamp[static_cast<std::size_t>(u)] == static_cast<int>(i);
+          })) {
         ++killers[static_cast<std::size_t>(v)];
         owner[static_cast<std::size_t>(v)] = static_cast<int>(i);
       }
@@ -160,12 +165,15 @@ bool solve_regions_minima(const Domain& domain, const Context& cx,
   const MinimaWalks upper(cx, MinimaWalks::Count::Upper, &shared, &owner, nullptr);
   std::vector<RegionOut> cur = solve_regions(upper, in, options);
   Triangulation t2;
-  if (!join_regions(cur, t2, options) || local_minima(domain, t2).size() >= local_minima(domain, t).size())
+  if (!join_regions(cur, t2, options) ||
+      local_minima(domain, t2).size() >= local_minima(domain, t).size())
     cur = lo;
   const auto region_kills = [&](const RegionOut& o) {
     std::vector<Edge> es;
     for (const auto& tr : o.triangles)
-      for (int e = 0; e < 3; ++e) es.push_back(sorted_edge(tr[static_cast<std::size_t>(e)], tr[static_cast<std::size_t>((e + 1) % 3)]));
+      for (int e = 0; e < 3; ++e)
+        es.push_back(sorted_edge(tr[static_cast<std::size_t>(e)],
+                                 tr[static_cast<std::size_t>((e + 1) % 3)]));
     std::sort(es.begin(), es.end());
     es.erase(std::unique(es.begin(), es.end()), es.end());
     std::vector<std::pair<int, int>> k;  // (vertex, edges down from it), sorted, with repeats
@@ -181,7 +189,8 @@ bool solve_regions_minima(const Domain& domain, const Context& cx,
   for (std::size_t i = 0; i < regions.size(); ++i) {
     for (const auto& [v, one] : region_kills(cur[i])) kills[static_cast<std::size_t>(v)] += one;
     verts[i] = regions[i].boundary;
-    for (const auto& c : regions[i].components) verts[i].insert(verts[i].end(), c.vertices.begin(), c.vertices.end());
+    for (const auto& c : regions[i].components)
+      verts[i].insert(verts[i].end(), c.vertices.begin(), c.vertices.end());
     std::sort(verts[i].begin(), verts[i].end());
     verts[i].erase(std::unique(verts[i].begin(), verts[i].end()), verts[i].end());
   }
@@ -192,7 +201,8 @@ bool solve_regions_minima(const Domain& domain, const Context& cx,
     for (std::size_t i = 0; i < regions.size(); ++i) {
       const auto& vs = verts[i];
       if (!std::any_of(vs.begin(), vs.end(), [&](int v) {
-            return shared[static_cast<std::size_t>(v)] && killers[static_cast<std::size_t>(v)] > 0 &&
+            return shared[static_cast<std::size_t>(v)] &&
+                   killers[static_cast<std::size_t>(v)] > 0 &&
                    kills[static_cast<std::size_t>(v)] == 0;
           }))
         continue;
@@ -201,7 +211,9 @@ bool solve_regions_minima(const Domain& domain, const Context& cx,
         const auto [a, b] = std::equal_range(k.begin(), k.end(), std::pair<int, int>{v, 1});
         return static_cast<int>(b - a);
       };
-      for (const int v : vs) given[static_cast<std::size_t>(v)] = kills[static_cast<std::size_t>(v)] - here(old_k, v) > 0;
+      for (const int v : vs)
+        given[static_cast<std::size_t>(v)] =
+            kills[static_cast<std::size_t>(v)] - here(old_k, v) > 0;
       RegionOut o = solve_region(with_given, in[i]);
       if (!o.found) continue;
       const auto new_k = region_kills(o);
@@ -212,15 +224,15 @@ bool solve_regions_minima(const Domain& domain, const Context& cx,
         delta += (after == 0) - (before == 0);
       }
       if (delta >= 0) continue;
-      for (const int v : vs)
-        kills[static_cast<std::size_t>(v)] += here(new_k, v) - here(old_k, v);
+      for (const int v : vs) kills[static_cast<std::size_t>(v)] += here(new_k, v) - here(old_k, v);
       cur[i] = std::move(o);
       improved = true;
     }
     if (!improved) break;
   }
   Triangulation t3;
-  if (join_regions(cur, t3, options) && local_minima(domain, t3).size() <= local_minima(domain, t).size())
+  if (join_regions(cur, t3, options) &&
+      local_minima(domain, t3).size() <= local_minima(domain, t).size())
     t = std::move(t3);
   res.result.triangulation = std::move(t);
   return true;

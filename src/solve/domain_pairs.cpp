@@ -32,7 +32,8 @@ namespace hodt::detail {
 namespace {
 
 std::uint64_t directed_key(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
 }
 /// At most so many choices of triangles on the edges with both sides on one walk are solved
 /// one by one (solve_walk_pairs).
@@ -75,7 +76,11 @@ class PairWalks final : public WalkSolver {
   };
   PairWalks(const Context& context, const PairMeasure& m, Use use, const Apexes* apexes,
             const Lambda* lambda, const Current* current)
-      : WalkSolver(context), m_(m), use_(use), apexes_(apexes), lambda_(lambda),
+      : WalkSolver(context),
+        m_(m),
+        use_(use),
+        apexes_(apexes),
+        lambda_(lambda),
         current_(current) {}
 
   RegionOut solve(const std::vector<int>& walk, int region) const override;
@@ -111,7 +116,8 @@ RegionOut PairWalks::solve(const std::vector<int>& walk, int region) const {
     };
     for_each_side_apex(g, walk, note);
     std::sort(out.side_apex.begin(), out.side_apex.end());
-    out.side_apex.erase(std::unique(out.side_apex.begin(), out.side_apex.end()), out.side_apex.end());
+    out.side_apex.erase(std::unique(out.side_apex.begin(), out.side_apex.end()),
+                        out.side_apex.end());
     out.found = true;
     return out;
   }
@@ -162,8 +168,8 @@ RegionOut PairWalks::solve(const std::vector<int>& walk, int region) const {
   // when few, every choice of the triangle on one side (`fixed`, the others refused by a
   // penalty) is solved with the exact term on the other (`partner`). The penalty must make a
   // value worse whatever it is combined with: not for a Min minimised or a Max maximised.
-  const bool penalties = m.combine == Combine::Sum ||
-                         (m.combine == Combine::Max) == (m.sense == Sense::Minimize);
+  const bool penalties =
+      m.combine == Combine::Sum || (m.combine == Combine::Max) == (m.sense == Sense::Minimize);
   const double penalty = m.sense == Sense::Minimize ? std::numeric_limits<double>::infinity()
                                                     : -std::numeric_limits<double>::infinity();
   std::vector<int> fixed(L, -1), partner(L, -1);
@@ -182,17 +188,21 @@ RegionOut PairWalks::solve(const std::vector<int>& walk, int region) const {
   }
   if (penalties && repeats) {
     std::unordered_map<std::uint64_t, int> at;
-    for (std::size_t p = 0; p < L; ++p) at.emplace(directed_key(walk[p], walk[(p + 1) % L]), static_cast<int>(p));
+    for (std::size_t p = 0; p < L; ++p)
+      at.emplace(directed_key(walk[p], walk[(p + 1) % L]), static_cast<int>(p));
     for (std::size_t p = 0; p < L; ++p) {
       const auto it = at.find(directed_key(walk[(p + 1) % L], walk[p]));
-      if (it != at.end() && static_cast<int>(p) < it->second && !cx.on_boundary(walk[p], walk[(p + 1) % L]))
+      if (it != at.end() && static_cast<int>(p) < it->second &&
+          !cx.on_boundary(walk[p], walk[(p + 1) % L]))
         twins.push_back({static_cast<int>(p), it->second, {}});
     }
     if (!twins.empty()) {
       std::vector<int> twin_of(L, -1);
-      for (std::size_t i = 0; i < twins.size(); ++i) twin_of[static_cast<std::size_t>(twins[i].q)] = static_cast<int>(i);
+      for (std::size_t i = 0; i < twins.size(); ++i)
+        twin_of[static_cast<std::size_t>(twins[i].q)] = static_cast<int>(i);
       const auto note = [&](int p, int apex) {
-        if (const int i = twin_of[static_cast<std::size_t>(p)]; i >= 0) twins[static_cast<std::size_t>(i)].ys.push_back(apex);
+        if (const int i = twin_of[static_cast<std::size_t>(p)]; i >= 0)
+          twins[static_cast<std::size_t>(i)].ys.push_back(apex);
       };
       for_each_side_apex(g, walk, note);
       for (Twin& tw : twins) {
@@ -211,7 +221,9 @@ RegionOut PairWalks::solve(const std::vector<int>& walk, int region) const {
     if (partner[P] >= 0) return m.cost(QuadView{&cx.pts, &cx.z, a, b, apex, partner[P]});
     if (lam_own[P]) {
       const auto it = std::lower_bound(own[P]->begin(), own[P]->end(), apex);
-      return it != own[P]->end() && *it == apex ? -(*lam_own[P])[static_cast<std::size_t>(it - own[P]->begin())] : 0.0;
+      return it != own[P]->end() && *it == apex
+                 ? -(*lam_own[P])[static_cast<std::size_t>(it - own[P]->begin())]
+                 : 0.0;
     }
     if (across[P].empty()) return id;
     for (const auto& [x, v] : memo[P])
@@ -298,7 +310,8 @@ bool solve_regions_pairs(const Domain& domain, const Context& cx, const PairMeas
   const auto place = [&](const std::vector<std::array<int, 3>>& tris, int region, bool add) {
     for (const auto& tr : tris)
       for (int e = 0; e < 3; ++e) {
-        const std::uint64_t key = directed_key(tr[static_cast<std::size_t>(e)], tr[static_cast<std::size_t>((e + 1) % 3)]);
+        const std::uint64_t key = directed_key(tr[static_cast<std::size_t>(e)],
+                                               tr[static_cast<std::size_t>((e + 1) % 3)]);
         if (add)
           current[key] = {tr[static_cast<std::size_t>((e + 2) % 3)], region};
         else
@@ -311,19 +324,22 @@ bool solve_regions_pairs(const Domain& domain, const Context& cx, const PairMeas
     dir.reserve(3 * tris.size());
     for (const auto& tr : tris)
       for (int e = 0; e < 3; ++e)
-        dir.emplace_back(directed_key(tr[static_cast<std::size_t>(e)], tr[static_cast<std::size_t>((e + 1) % 3)]),
+        dir.emplace_back(directed_key(tr[static_cast<std::size_t>(e)],
+                                      tr[static_cast<std::size_t>((e + 1) % 3)]),
                          tr[static_cast<std::size_t>((e + 2) % 3)]);
     std::sort(dir.begin(), dir.end());
     double v = identity(m.combine);
     for (const auto& [key, c] : dir) {
       const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
       const std::uint64_t rev = directed_key(b, a);
-      const auto it = std::lower_bound(dir.begin(), dir.end(), std::pair<std::uint64_t, int>{rev, INT_MIN});
+      const auto it =
+          std::lower_bound(dir.begin(), dir.end(), std::pair<std::uint64_t, int>{rev, INT_MIN});
       int d = -1;
       if (it != dir.end() && it->first == rev) {
         if (a > b) continue;  // an edge inside the region: once
         d = it->second;
-      } else if (const auto f = current.find(rev); f != current.end() && f->second.second != static_cast<int>(region)) {
+      } else if (const auto f = current.find(rev);
+                 f != current.end() && f->second.second != static_cast<int>(region)) {
         d = f->second.first;
       } else {
         continue;  // the domain's boundary
@@ -336,7 +352,8 @@ bool solve_regions_pairs(const Domain& domain, const Context& cx, const PairMeas
     std::vector<std::size_t> out;
     for (const auto& tr : cur[region].triangles)
       for (int e = 0; e < 3; ++e) {
-        const auto f = current.find(directed_key(tr[static_cast<std::size_t>((e + 1) % 3)], tr[static_cast<std::size_t>(e)]));
+        const auto f = current.find(directed_key(tr[static_cast<std::size_t>((e + 1) % 3)],
+                                                 tr[static_cast<std::size_t>(e)]));
         if (f != current.end() && f->second.second != static_cast<int>(region))
           out.push_back(static_cast<std::size_t>(f->second.second));
       }
@@ -411,11 +428,13 @@ bool solve_regions_pairs(const Domain& domain, const Context& cx, const PairMeas
     // Polyak's step: the gap to the best value known over the squared subgradient.
     double at_lambda = bound;  // the relaxation's value at the current multipliers
     for (int iter = 0; iter < options.pair_bound_rounds && res.result.value != bound; ++iter) {
-      std::unordered_map<std::uint64_t, std::pair<int, int>> sol;  // directed edge -> (apex, region)
+      std::unordered_map<std::uint64_t, std::pair<int, int>>
+          sol;  // directed edge -> (apex, region)
       for (std::size_t i = 0; i < R; ++i)
         for (const auto& tr : rel[i].triangles)
           for (int e = 0; e < 3; ++e)
-            sol[directed_key(tr[static_cast<std::size_t>(e)], tr[static_cast<std::size_t>((e + 1) % 3)])] = {
+            sol[directed_key(tr[static_cast<std::size_t>(e)],
+                             tr[static_cast<std::size_t>((e + 1) % 3)])] = {
                 tr[static_cast<std::size_t>((e + 2) % 3)], static_cast<int>(i)};
       std::vector<char> dirty(R, 0);
       bool any = false;
@@ -443,16 +462,21 @@ bool solve_regions_pairs(const Domain& domain, const Context& cx, const PairMeas
           if (i == 0 || better(m.sense, v, best)) best = v, ia = i;
         }
         const auto ib = std::lower_bound(Y.begin(), Y.end(), yb->second.first);
-        if (ib == Y.end() || *ib != yb->second.first || static_cast<std::size_t>(ib - Y.begin()) == ia) continue;
+        if (ib == Y.end() || *ib != yb->second.first ||
+            static_cast<std::size_t>(ib - Y.begin()) == ia)
+          continue;
         moves.push_back({&lam, ia, static_cast<std::size_t>(ib - Y.begin())});
-        dirty[static_cast<std::size_t>(xa->second.second)] = dirty[static_cast<std::size_t>(yb->second.second)] = 1;
+        dirty[static_cast<std::size_t>(xa->second.second)] =
+            dirty[static_cast<std::size_t>(yb->second.second)] = 1;
         any = true;
       }
       if (!any) break;
       // On the grid of 2^-10: with integer costs every sum is then exact in doubles.
       const double grid = 1.0 / 1024;
-      const double step = std::max(grid, std::floor(std::fabs(at_lambda - res.result.value) /
-                                                    (2.0 * static_cast<double>(moves.size())) / grid) * grid);
+      const double step =
+          std::max(grid, std::floor(std::fabs(at_lambda - res.result.value) /
+                                    (2.0 * static_cast<double>(moves.size())) / grid) *
+                             grid);
       for (const Move& mv : moves) {
         (*mv.lam)[mv.up] += dir * step;
         (*mv.lam)[mv.down] -= dir * step;

@@ -69,9 +69,11 @@ std::vector<Region> constraint_faces(const Domain& d, std::vector<Edge>& domain_
     vh[static_cast<std::size_t>(v->info())] = v;
   std::vector<Edge> cons;
   const auto& b = d.boundary();
-  for (std::size_t i = 0; i < b.size(); ++i) cons.push_back(sorted_edge(b[i], b[(i + 1) % b.size()]));
+  for (std::size_t i = 0; i < b.size(); ++i)
+    cons.push_back(sorted_edge(b[i], b[(i + 1) % b.size()]));
   for (const auto& [u, v] : d.segments()) cons.push_back(sorted_edge(u, v));
-  for (const auto& [u, v] : cons) cdt.insert_constraint(vh[static_cast<std::size_t>(u)], vh[static_cast<std::size_t>(v)]);
+  for (const auto& [u, v] : cons)
+    cdt.insert_constraint(vh[static_cast<std::size_t>(u)], vh[static_cast<std::size_t>(v)]);
   HODT_ASSERT(cdt.number_of_vertices() == pts.size());
   // Label faces: flood fills across unconstrained edges; the outside first (label -1).
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -2;
@@ -114,7 +116,8 @@ std::vector<Region> constraint_faces(const Domain& d, std::vector<Edge>& domain_
       return p.x < q.x || (p.x == q.x && p.y < q.y);
     };
     const int v0 = *std::min_element(vs.begin(), vs.end(), lower);
-    const auto st = std::find_if(sd.begin(), sd.end(), [&](const auto& e) { return e.first == v0; });
+    const auto st =
+        std::find_if(sd.begin(), sd.end(), [&](const auto& e) { return e.first == v0; });
     HODT_ASSERT(st != sd.end());
     Region r;
     r.boundary = face_walk(pts, edges, st->first, st->second);
@@ -126,7 +129,8 @@ std::vector<Region> constraint_faces(const Domain& d, std::vector<Edge>& domain_
     };
     const auto find = [&](int x) {
       while (parent[static_cast<std::size_t>(x)] != x)
-        x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+        x = parent[static_cast<std::size_t>(x)] =
+            parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
       return x;
     };
     for (const auto& e : edges) parent[static_cast<std::size_t>(find(id(e[0])))] = find(id(e[1]));
@@ -139,11 +143,14 @@ std::vector<Region> constraint_faces(const Domain& d, std::vector<Edge>& domain_
         slot[static_cast<std::size_t>(root)] = static_cast<int>(r.components.size());
         r.components.emplace_back();
       }
-      r.components[static_cast<std::size_t>(slot[static_cast<std::size_t>(root)])].vertices.push_back(vs[i]);
+      r.components[static_cast<std::size_t>(slot[static_cast<std::size_t>(root)])]
+          .vertices.push_back(vs[i]);
     }
     for (const auto& e : edges) {
       const int root = find(id(e[0]));
-      if (root != outer) r.components[static_cast<std::size_t>(slot[static_cast<std::size_t>(root)])].edges.push_back(e);
+      if (root != outer)
+        r.components[static_cast<std::size_t>(slot[static_cast<std::size_t>(root)])]
+            .edges.push_back(e);
     }
     out.push_back(std::move(r));
   }
@@ -166,7 +173,8 @@ void fill_neighbours(Context& cx, std::vector<int> need, bool useful_only,
   need.erase(std::unique(need.begin(), need.end()), need.end());
   cx.nb_vertex = need;
   std::vector<int> slot(cx.pts.size(), -1);  // per vertex: its index in need, -1 if not needed
-  for (std::size_t i = 0; i < need.size(); ++i) slot[static_cast<std::size_t>(need[i])] = static_cast<int>(i);
+  for (std::size_t i = 0; i < need.size(); ++i)
+    slot[static_cast<std::size_t>(need[i])] = static_cast<int>(i);
   constexpr std::size_t kBlock = std::size_t{1} << 16;
   const std::size_t blocks = (cx.ok.edge_count() + kBlock - 1) / kBlock;
   std::vector<std::vector<std::array<int, 2>>> found(blocks);  // (slot, neighbour)
@@ -188,7 +196,8 @@ void fill_neighbours(Context& cx, std::vector<int> need, bool useful_only,
   cx.nb.resize(static_cast<std::size_t>(cx.nb_begin.back()));
   std::vector<int> pos(cx.nb_begin.begin(), cx.nb_begin.end() - 1);
   for (const auto& f : found)
-    for (const auto& [i, v] : f) cx.nb[static_cast<std::size_t>(pos[static_cast<std::size_t>(i)]++)] = v;
+    for (const auto& [i, v] : f)
+      cx.nb[static_cast<std::size_t>(pos[static_cast<std::size_t>(i)]++)] = v;
 }
 
 }  // namespace
@@ -204,10 +213,12 @@ RegionOut solve_region(const WalkSolver& solver, const RegionIn& r) {
   std::vector<std::pair<int, const RegionComponent*>> comps;
   for (const auto& c : *r.components) comps.emplace_back(highest(cx.pts, c), &c);
   std::sort(comps.begin(), comps.end(), [&](const auto& a, const auto& b) {
-    return higher(cx.pts[static_cast<std::size_t>(a.first)], cx.pts[static_cast<std::size_t>(b.first)]);
+    return higher(cx.pts[static_cast<std::size_t>(a.first)],
+                  cx.pts[static_cast<std::size_t>(b.first)]);
   });
   std::vector<Edge> base;
-  for (std::size_t i = 0; i < bnd.size(); ++i) base.push_back(sorted_edge(bnd[i], bnd[(i + 1) % bnd.size()]));
+  for (std::size_t i = 0; i < bnd.size(); ++i)
+    base.push_back(sorted_edge(bnd[i], bnd[(i + 1) % bnd.size()]));
   std::vector<int> verts = bnd;
   for (const auto& [u, c] : comps) {
     base.insert(base.end(), c->edges.begin(), c->edges.end());
@@ -222,7 +233,8 @@ RegionOut solve_region(const WalkSolver& solver, const RegionIn& r) {
   for (std::size_t i = 0; i < comps.size(); ++i) {
     const int u = comps[i].first;
     for (const int zv : cx.neighbours(u)) {
-      if (!higher(cx.pts[static_cast<std::size_t>(zv)], cx.pts[static_cast<std::size_t>(u)])) continue;
+      if (!higher(cx.pts[static_cast<std::size_t>(zv)], cx.pts[static_cast<std::size_t>(u)]))
+        continue;
       if (!std::binary_search(verts.begin(), verts.end(), zv)) continue;
       if (std::binary_search(base.begin(), base.end(), sorted_edge(u, zv))) continue;
       if (free_seg.is_diagonal(u, zv)) cand[i].push_back({u, zv});
@@ -235,16 +247,18 @@ RegionOut solve_region(const WalkSolver& solver, const RegionIn& r) {
   // The combinations in Gray order with incremental crossing counters (connections.hpp).
   std::vector<std::size_t> radix(comps.size());
   for (std::size_t i = 0; i < comps.size(); ++i) radix[i] = cand[i].size();
-  detail::ConnectionCombos combos(std::move(radix), [&](std::size_t i, std::size_t a, std::size_t j, std::size_t b) {
-    return segments_cross(cx.pts, cand[i][a], cand[j][b]);
-  });
+  detail::ConnectionCombos combos(std::move(radix),
+                                  [&](std::size_t i, std::size_t a, std::size_t j, std::size_t b) {
+                                    return segments_cross(cx.pts, cand[i][a], cand[j][b]);
+                                  });
   const std::vector<std::size_t>& pick = combos.pick();
   RegionOut best;
   std::vector<Edge> edges;
   for (;;) {
     if (combos.valid()) {
       edges = base;
-      for (std::size_t i = 0; i < comps.size(); ++i) edges.push_back(sorted_edge(cand[i][pick[i]][0], cand[i][pick[i]][1]));
+      for (std::size_t i = 0; i < comps.size(); ++i)
+        edges.push_back(sorted_edge(cand[i][pick[i]][0], cand[i][pick[i]][1]));
       const std::vector<int> walk = face_walk(cx.pts, edges, bnd[0], bnd[1]);
       RegionOut o = solver.solve(walk, r.id);
       if (o.found) solver.merge(best, std::move(o));
@@ -274,7 +288,8 @@ bool prepare_regions(const Domain& domain, Context& cx, std::vector<Region>& reg
                            cx.domain_boundary.end());
   cx.boundary_vertex.assign(cx.pts.size(), 0);
   for (const Edge& e : cx.domain_boundary)
-    cx.boundary_vertex[static_cast<std::size_t>(e[0])] = cx.boundary_vertex[static_cast<std::size_t>(e[1])] = 1;
+    cx.boundary_vertex[static_cast<std::size_t>(e[0])] =
+        cx.boundary_vertex[static_cast<std::size_t>(e[1])] = 1;
   res.regions = in.size();
   std::vector<int> need;
   for (std::size_t i = 0; i < in.size(); ++i) {
@@ -373,7 +388,8 @@ double joined_value(const Context& cx, const Measure& m, const Domain& domain,
           const auto& tr = t.triangles[b + j];
           TriangleView v{&cx.pts, &cx.z, tr[0], tr[1], tr[2], t.orders[b + j], {}};
           for (int e = 0; e < 3; ++e) {
-            const int a = tr[static_cast<std::size_t>(e)], c = tr[static_cast<std::size_t>((e + 1) % 3)];
+            const int a = tr[static_cast<std::size_t>(e)],
+                      c = tr[static_cast<std::size_t>((e + 1) % 3)];
             v.boundary_edge[e] = cx.on_boundary(a, c);
           }
           cost[j] = m.cost(v);

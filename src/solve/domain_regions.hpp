@@ -9,12 +9,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
-#include <optional>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
 
+#include "../detail/threads.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/nondecomposable.hpp"
@@ -22,7 +23,6 @@
 #include "hodt/regions.hpp"
 #include "hodt/solve_domain.hpp"
 #include "hodt/triangulation.hpp"
-#include "../detail/threads.hpp"
 #include "region_walk.hpp"
 
 namespace hodt::detail {
@@ -175,9 +175,9 @@ double joined_value(const Context& cx, const Measure& m, const Domain& domain,
 
 /// min-max-degree (Theorem 2 per walk; domain_degree.cpp). `fixed`: the edges every
 /// triangulation has (region sides, component edges), sorted.
-bool solve_regions_degree(const Domain& domain, const Context& cx,
-                          const std::vector<RegionIn>& in, const std::vector<Edge>& fixed,
-                          DomainSolveResult& res, const DomainSolveOptions& options);
+bool solve_regions_degree(const Domain& domain, const Context& cx, const std::vector<RegionIn>& in,
+                          const std::vector<Edge>& fixed, DomainSolveResult& res,
+                          const DomainSolveOptions& options);
 
 /// min-local-minima (Theorem 3 per walk; domain_minima.cpp). `shared`: per vertex, in more
 /// than one region.
@@ -197,7 +197,6 @@ struct InternalOptions {
   bool force_walk_graph = false;  // see DecomposableWalks
 };
 DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, const Measure& m,
-                               const DomainSolveOptions& options,
-                               const InternalOptions& internal);
+                               const DomainSolveOptions& options, const InternalOptions& internal);
 
 }  // namespace hodt::detail

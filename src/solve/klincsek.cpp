@@ -5,8 +5,8 @@
 //
 // Independent of OrderK and of the CDT walk of polygon_dp.cpp: every pair of vertices is tested
 // for being a diagonal by the textbook O(n) test (cone at both ends, no boundary edge touched),
-// with exact predicates only (src/detail/segments.hpp). O(n^3) time, O(n^2) memory. Orders of the triangles are counted
-// point by point (O(n) each) only when the measure reads them.
+// with exact predicates only (src/detail/segments.hpp). O(n^3) time, O(n^2) memory. Orders of the
+// triangles are counted point by point (O(n) each) only when the measure reads them.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -42,7 +42,8 @@ bool is_diagonal(const std::vector<Point2>& P, int s, int t) {
       if (orientation(a, b, o) == Sign::Zero && on_segment(a, b, o)) return false;
       continue;
     }
-    if (detail::closed_segments_meet(a, b, P[static_cast<std::size_t>(i)], P[static_cast<std::size_t>(j)]))
+    if (detail::closed_segments_meet(a, b, P[static_cast<std::size_t>(i)],
+                                     P[static_cast<std::size_t>(j)]))
       return false;
   }
   return true;
@@ -74,7 +75,9 @@ SolveResult solve_polygon_unrestricted(const Domain& polygon, const Measure& m) 
   for (std::size_t i = 0; i < N; ++i) P[i] = pts[static_cast<std::size_t>(bnd[i])];
 
   // Symmetric tables: row s holds (s, q) for every q, so the inner loop reads rows s and t.
-  const auto at = [N](int i, int j) { return static_cast<std::size_t>(i) * N + static_cast<std::size_t>(j); };
+  const auto at = [N](int i, int j) {
+    return static_cast<std::size_t>(i) * N + static_cast<std::size_t>(j);
+  };
   std::vector<std::uint8_t> ok(N * N, 0);  // 1: polygon edge or diagonal
   for (int s = 0; s < n; ++s)
     for (int t = s + 1; t < n; ++t) {
@@ -108,7 +111,8 @@ SolveResult solve_polygon_unrestricted(const Domain& polygon, const Measure& m) 
         if (bottleneck && best >= 0 && (has_l || has_r) && !better(m, kids, best_val)) continue;
         const int a = bnd[static_cast<std::size_t>(s)], b = bnd[static_cast<std::size_t>(q)],
                   c = bnd[static_cast<std::size_t>(t)];
-        TriangleView v{&pts, &polygon.z(), a, b, c, m.needs_order ? brute_order(pts, a, b, c) : -1, {}};
+        TriangleView v{&pts, &polygon.z(), a, b, c, m.needs_order ? brute_order(pts, a, b, c) : -1,
+                       {}};
         v.boundary_edge[0] = q == s + 1;
         v.boundary_edge[1] = t == q + 1;
         v.boundary_edge[2] = root_chord;

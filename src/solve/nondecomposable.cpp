@@ -29,6 +29,8 @@
 //   it (a triangulation is a maximal set of non-crossing diagonals). Diagonals of a simple
 //   polygon cross iff their end positions along the boundary interleave, so the DP excludes
 //   chords that interleave a given diagonal, counted by a merge-sort tree in O(log^2 m).
+#include "hodt/nondecomposable.hpp"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
@@ -44,9 +46,8 @@
 #include <vector>
 
 #include "chord_graph.hpp"
-#include "walk_dp.hpp"
 #include "hodt/error.hpp"
-#include "hodt/nondecomposable.hpp"
+#include "walk_dp.hpp"
 
 namespace hodt {
 
@@ -81,18 +82,13 @@ const std::vector<PairMeasure>& pair_builtins() {
                             const double t = twice_area(q.p(q.b), q.p(q.a), q.p(q.d));
                             return std::max(s, t) / std::min(s, t);
                           }));
-    v.push_back(make_pair("max-convex-edges", Combine::Sum, Sense::Maximize, true, 0.0, true,
-                          [](const QuadView& q) {
-                            // (a, b, c) is counter-clockwise in the plane, so the positive side
-                            // of the lifted plane through a, b, c is above it.
-                            const auto L = [&](int v) {
-                              return Epick::Point_3(q.p(v).x, q.p(v).y, q.height(v));
-                            };
-                            return CGAL::orientation(L(q.a), L(q.b), L(q.c), L(q.d)) ==
-                                           CGAL::NEGATIVE
-                                       ? 1.0
-                                       : 0.0;
-                          }));
+    v.push_back(make_pair(
+        "max-convex-edges", Combine::Sum, Sense::Maximize, true, 0.0, true, [](const QuadView& q) {
+          // (a, b, c) is counter-clockwise in the plane, so the positive side
+          // of the lifted plane through a, b, c is above it.
+          const auto L = [&](int v) { return Epick::Point_3(q.p(v).x, q.p(v).y, q.height(v)); };
+          return CGAL::orientation(L(q.a), L(q.b), L(q.c), L(q.d)) == CGAL::NEGATIVE ? 1.0 : 0.0;
+        }));
     return v;
   }();
   return all;
@@ -154,9 +150,13 @@ std::vector<std::string> nondecomposable_measure_names() {
   return v;
 }
 
-bool nondecomposable_needs_z(const std::string& name) { return measure_info(name).needs_z; }
+bool nondecomposable_needs_z(const std::string& name) {
+  return measure_info(name).needs_z;
+}
 
-Sense nondecomposable_sense(const std::string& name) { return measure_info(name).sense; }
+Sense nondecomposable_sense(const std::string& name) {
+  return measure_info(name).sense;
+}
 
 std::vector<int> local_minima(const Domain& domain, const Triangulation& t) {
   if (!domain.has_z())
@@ -166,8 +166,10 @@ std::vector<int> local_minima(const Domain& domain, const Triangulation& t) {
   std::vector<char> used(domain.size(), 0), killed(domain.size(), 0);
   for (const auto& [a, b] : unique_edges(t)) {
     used[static_cast<std::size_t>(a)] = used[static_cast<std::size_t>(b)] = 1;
-    if (z[static_cast<std::size_t>(b)] <= z[static_cast<std::size_t>(a)]) killed[static_cast<std::size_t>(a)] = 1;
-    if (z[static_cast<std::size_t>(a)] <= z[static_cast<std::size_t>(b)]) killed[static_cast<std::size_t>(b)] = 1;
+    if (z[static_cast<std::size_t>(b)] <= z[static_cast<std::size_t>(a)])
+      killed[static_cast<std::size_t>(a)] = 1;
+    if (z[static_cast<std::size_t>(a)] <= z[static_cast<std::size_t>(b)])
+      killed[static_cast<std::size_t>(b)] = 1;
   }
   std::vector<int> out;
   for (std::size_t v = 0; v < domain.size(); ++v)
@@ -202,7 +204,8 @@ double pair_measure_value(const PairMeasure& m, const Domain& domain, const Tria
   for (const auto& [e, c] : dir) {
     const auto [a, b] = e;
     if (a > b) continue;
-    const auto it = std::lower_bound(dir.begin(), dir.end(), std::make_pair(std::make_pair(b, a), INT_MIN));
+    const auto it =
+        std::lower_bound(dir.begin(), dir.end(), std::make_pair(std::make_pair(b, a), INT_MIN));
     if (it == dir.end() || it->first != std::make_pair(b, a)) continue;
     v = combine(m.combine, v, m.cost(QuadView{&domain.points(), &domain.z(), a, b, c, it->second}));
     any = true;
@@ -224,7 +227,9 @@ WalkNdResult local_minima_on_walk(const std::vector<double>& z, const std::vecto
                                   const ChordGraph& g, const std::vector<char>& counted) {
   WalkNdResult res;
   if (!g.feasible()) return res;
-  const auto Z = [&](int pos) { return z[static_cast<std::size_t>(bnd[static_cast<std::size_t>(pos)])]; };
+  const auto Z = [&](int pos) {
+    return z[static_cast<std::size_t>(bnd[static_cast<std::size_t>(pos)])];
+  };
   const auto C = [&](int pos) { return counted[static_cast<std::size_t>(pos)] != 0; };
   constexpr int kInf = INT_MAX / 4;
   // State st = 2 * (p_s killed) + (p_t killed).
@@ -241,13 +246,18 @@ WalkNdResult local_minima_on_walk(const std::vector<double>& z, const std::vecto
       const double zq = Z(sp.q);
       const bool q_by_ends = zs <= zq || zt <= zq;
       const int q_counts = C(sp.q) ? 1 : 0;
-      const std::span<const int> ls = sp.left >= 0 ? std::span<const int>(kAll) : std::span<const int>(kEdge);
-      const std::span<const int> rs = sp.right >= 0 ? std::span<const int>(kAll) : std::span<const int>(kEdge);
+      const std::span<const int> ls =
+          sp.left >= 0 ? std::span<const int>(kAll) : std::span<const int>(kEdge);
+      const std::span<const int> rs =
+          sp.right >= 0 ? std::span<const int>(kAll) : std::span<const int>(kEdge);
       for (const int l : ls) {
-        const int fl = sp.left >= 0 ? F[static_cast<std::size_t>(sp.left)][static_cast<std::size_t>(l)] : 0;
+        const int fl =
+            sp.left >= 0 ? F[static_cast<std::size_t>(sp.left)][static_cast<std::size_t>(l)] : 0;
         if (fl >= kInf) continue;
         for (const int r : rs) {
-          const int fr = sp.right >= 0 ? F[static_cast<std::size_t>(sp.right)][static_cast<std::size_t>(r)] : 0;
+          const int fr = sp.right >= 0
+                             ? F[static_cast<std::size_t>(sp.right)][static_cast<std::size_t>(r)]
+                             : 0;
           if (fr >= kInf) continue;
           const bool q_killed = q_by_ends || (l & 1) || (r >> 1);
           const bool s_killed = (l >> 1) || zq <= zs;
@@ -336,7 +346,8 @@ int degree_frontiers(const detail::ChordGraph& g, int D, std::vector<DegEntry>& 
       if (sp.left >= 0) {
         lbase = static_cast<int>(begin[static_cast<std::size_t>(sp.left)]);
         L = ent.data() + lbase;
-        nl = begin[static_cast<std::size_t>(sp.left) + 1] - begin[static_cast<std::size_t>(sp.left)];
+        nl =
+            begin[static_cast<std::size_t>(sp.left) + 1] - begin[static_cast<std::size_t>(sp.left)];
       }
       const DegEntry* R = &kEdgeEntry;
       std::size_t nr = 1;
@@ -344,7 +355,8 @@ int degree_frontiers(const detail::ChordGraph& g, int D, std::vector<DegEntry>& 
       if (sp.right >= 0) {
         rbase = static_cast<int>(begin[static_cast<std::size_t>(sp.right)]);
         R = ent.data() + rbase;
-        nr = begin[static_cast<std::size_t>(sp.right) + 1] - begin[static_cast<std::size_t>(sp.right)];
+        nr = begin[static_cast<std::size_t>(sp.right) + 1] -
+             begin[static_cast<std::size_t>(sp.right)];
       }
       long j = -1;  // last right entry with di <= limit
       for (std::size_t x = 0; x < nl; ++x) {
@@ -468,8 +480,8 @@ SolveResult solve_polygon_max_degree(const Domain& polygon, const OrderK& ok, in
   if (!g.feasible()) return with_lowest(res, polygon, ok, find_lowest_order);
   // An upper bound: any triangulation of the graph; then the least feasible bound.
   const SolveResult any = detail::solve_on_graph(polygon, g, decomposable_measure("min-max-order"));
-  detail::WalkNdResult w =
-      detail::max_degree_on_walk(polygon.boundary(), g, max_vertex_degree(polygon, any.triangulation));
+  detail::WalkNdResult w = detail::max_degree_on_walk(
+      polygon.boundary(), g, max_vertex_degree(polygon, any.triangulation));
   res.triangulation = std::move(w.triangulation);
   res.found = true;
   res.value = max_vertex_degree(polygon, res.triangulation);
@@ -516,10 +528,10 @@ WalkPairResult pairs_on_walk(const std::vector<Point2>& pts, const std::vector<d
       // The triangle (p_s, p_q, p_t) is counter-clockwise: p_t is left of p_s -> p_q and p_s
       // left of p_q -> p_t; the child triangles are on the right. A side without a child is
       // the walk edge s (q = s + 1) or q (t = q + 1).
-      const double lv = sp.left >= 0 ? best_child(sp.left, V(ch.s), V(sp.q), V(ch.t), bl[i])
-                                     : S(ch.s, V(ch.t));
-      const double rv = sp.right >= 0 ? best_child(sp.right, V(sp.q), V(ch.t), V(ch.s), br[i])
-                                      : S(sp.q, V(ch.s));
+      const double lv =
+          sp.left >= 0 ? best_child(sp.left, V(ch.s), V(sp.q), V(ch.t), bl[i]) : S(ch.s, V(ch.t));
+      const double rv =
+          sp.right >= 0 ? best_child(sp.right, V(sp.q), V(ch.t), V(ch.s), br[i]) : S(sp.q, V(ch.s));
       H[i] = combine(m.combine, lv, rv);
     }
   }
@@ -563,10 +575,12 @@ SolveResult solve_polygon_by_name(const Domain& polygon, const OrderK& ok, int k
   switch (m.kind) {
     case MeasureKind::Decomposable:
       return solve_polygon(polygon, ok, k, *m.decomposable, find_lowest_order);
-    case MeasureKind::MaxDegree: return solve_polygon_max_degree(polygon, ok, k, find_lowest_order);
+    case MeasureKind::MaxDegree:
+      return solve_polygon_max_degree(polygon, ok, k, find_lowest_order);
     case MeasureKind::LocalMinima:
       return solve_polygon_local_minima(polygon, ok, k, find_lowest_order);
-    case MeasureKind::Pair: return solve_polygon_pairs(polygon, ok, k, *m.pair, find_lowest_order);
+    case MeasureKind::Pair:
+      return solve_polygon_pairs(polygon, ok, k, *m.pair, find_lowest_order);
   }
   throw InternalError("solve_polygon_by_name: unknown measure kind");
 }
@@ -597,8 +611,10 @@ class RangeCounter {
   }
   std::size_t count(int lo_u, int hi_u, int lo_v, int hi_v) const {
     if (m_ == 0 || lo_u + 1 >= hi_u || lo_v + 1 >= hi_v) return 0;
-    std::size_t l = static_cast<std::size_t>(std::upper_bound(us_.begin(), us_.end(), lo_u) - us_.begin());
-    std::size_t r = static_cast<std::size_t>(std::lower_bound(us_.begin(), us_.end(), hi_u) - us_.begin());
+    std::size_t l =
+        static_cast<std::size_t>(std::upper_bound(us_.begin(), us_.end(), lo_u) - us_.begin());
+    std::size_t r =
+        static_cast<std::size_t>(std::lower_bound(us_.begin(), us_.end(), hi_u) - us_.begin());
     std::size_t c = 0;
     const auto in = [&](const std::vector<int>& v) {
       return static_cast<std::size_t>(std::lower_bound(v.begin(), v.end(), hi_v) -
@@ -635,8 +651,8 @@ CompletionResult complete_polygon(const Domain& polygon,
   ds.reserve(diagonals.size());
   for (std::size_t i = 0; i < diagonals.size(); ++i) {
     const auto [a, b] = diagonals[i];
-    const std::string what = "diagonal " + std::to_string(i) + " (" + std::to_string(a) + ", " +
-                             std::to_string(b) + ")";
+    const std::string what =
+        "diagonal " + std::to_string(i) + " (" + std::to_string(a) + ", " + std::to_string(b) + ")";
     if (a < 0 || b < 0 || a >= n || b >= n)
       throw InputError(what + ": vertex index out of range 0.." + std::to_string(n - 1));
     if (a == b) throw InputError(what + ": both ends are the same vertex");
@@ -658,7 +674,8 @@ CompletionResult complete_polygon(const Domain& polygon,
     std::vector<const D*> by_index(ds.size());
     for (const D& d : ds) by_index[static_cast<std::size_t>(d.index)] = &d;
     for (const D* d : by_index)
-      if (!oracle.is_diagonal(bnd[static_cast<std::size_t>(d->u)], bnd[static_cast<std::size_t>(d->v)])) {
+      if (!oracle.is_diagonal(bnd[static_cast<std::size_t>(d->u)],
+                              bnd[static_cast<std::size_t>(d->v)])) {
         res.status = CompletionResult::Status::NotDiagonal;
         res.culprit = {d->index, -1};
         return res;

@@ -63,7 +63,8 @@ void detail::check_solver_input(const Domain& polygon, const OrderK& ok, int k,
     throw InputError("measure '" + name + "' needs elevations (z) and the input has none");
   check_order_k_fits(polygon, ok, k, "solve_polygon", "polygon");
   if (ok.restricted() && !same_cycle(ok.polygon_boundary(), polygon.boundary()))
-    throw InputError("solve_polygon: the OrderK was built for another polygon (OrderK::for_polygon)");
+    throw InputError(
+        "solve_polygon: the OrderK was built for another polygon (OrderK::for_polygon)");
 }
 
 namespace {

@@ -8,7 +8,6 @@
 #include <CbcModel.hpp>
 #include <CoinPackedMatrix.hpp>
 #include <OsiClpSolverInterface.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -31,12 +30,15 @@ using Edge = std::array<int, 2>;
 
 std::uint64_t key(int a, int b) {
   if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
 }
 
 /// Side of the undirected edge {a, b} that lies left of a -> b: 0 when a < b (left of
 /// min -> max, as OrderK::third_points numbers them), else 1.
-int left_side(int a, int b) { return a < b ? 0 : 1; }
+int left_side(int a, int b) {
+  return a < b ? 0 : 1;
+}
 
 /// A region edge (outer walk or component): per side (left of min -> max, right), whether the
 /// region lies there: 0 no, 1 yes, 2 not known yet (an edge on a cycle of a component: the
@@ -62,12 +64,14 @@ std::unordered_set<std::uint64_t> cycle_edges(const RegionComponent& c) {
   const std::size_t E = c.edges.size();
   if (E < 3) return out;
   const auto id = [&](int v) {
-    return static_cast<int>(std::lower_bound(c.vertices.begin(), c.vertices.end(), v) - c.vertices.begin());
+    return static_cast<int>(std::lower_bound(c.vertices.begin(), c.vertices.end(), v) -
+                            c.vertices.begin());
   };
   std::vector<int> parent(c.vertices.size());
   const auto find = [&](int x) {
     while (parent[static_cast<std::size_t>(x)] != x)
-      x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+      x = parent[static_cast<std::size_t>(x)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
     return x;
   };
   // An edge is on a cycle when its ends are joined by the other edges. O(E^2 alpha), components
@@ -75,16 +79,19 @@ std::unordered_set<std::uint64_t> cycle_edges(const RegionComponent& c) {
   for (std::size_t skip = 0; skip < E; ++skip) {
     std::iota(parent.begin(), parent.end(), 0);
     for (std::size_t i = 0; i < E; ++i)
-      if (i != skip) parent[static_cast<std::size_t>(find(id(c.edges[i][0])))] = find(id(c.edges[i][1]));
+      if (i != skip)
+        parent[static_cast<std::size_t>(find(id(c.edges[i][0])))] = find(id(c.edges[i][1]));
     if (find(id(c.edges[skip][0])) == find(id(c.edges[skip][1])))
       out.insert(key(c.edges[skip][0], c.edges[skip][1]));
   }
   return out;
 }
 
-Program build_program(const std::vector<Point2>& pts, const std::vector<double>& z, const OrderK& ok,
-                      int k, const Measure& m, const std::function<bool(int, int)>& on_boundary,
-                      const std::vector<int>& boundary, const std::vector<RegionComponent>& components) {
+Program build_program(const std::vector<Point2>& pts, const std::vector<double>& z,
+                      const OrderK& ok, int k, const Measure& m,
+                      const std::function<bool(int, int)>& on_boundary,
+                      const std::vector<int>& boundary,
+                      const std::vector<RegionComponent>& components) {
   Program pg;
   std::vector<int> verts = boundary;
   std::vector<Edge> cons;
@@ -132,7 +139,9 @@ Program build_program(const std::vector<Point2>& pts, const std::vector<double>&
   std::unordered_set<std::array<int, 3>, TripleHash> seen_tri;
   std::unordered_set<std::uint64_t> seen_side;  // key * 2 + side of the directed edges pushed
   std::vector<Edge> stack;
-  const auto side_id = [](int a, int b) { return key(a, b) * 2 + static_cast<std::uint64_t>(left_side(a, b)); };
+  const auto side_id = [](int a, int b) {
+    return key(a, b) * 2 + static_cast<std::uint64_t>(left_side(a, b));
+  };
   const auto push = [&](int a, int b) {
     if (seen_side.insert(side_id(a, b)).second) stack.push_back({a, b});
   };
@@ -165,7 +174,8 @@ Program build_program(const std::vector<Point2>& pts, const std::vector<double>&
       if (!seen_tri.insert(srt).second) continue;
       pg.tri.push_back({a, b, c});
       pg.order.push_back(tp.order);
-      TriangleView v{&pts, &z, a, b, c, tp.order, {on_boundary(a, b), on_boundary(b, c), on_boundary(c, a)}};
+      TriangleView v{
+          &pts, &z, a, b, c, tp.order, {on_boundary(a, b), on_boundary(b, c), on_boundary(c, a)}};
       pg.cost.push_back(m.cost(v));
       for (const Edge& d : {Edge{a, b}, Edge{b, c}, Edge{c, a}}) {
         const auto it = redge.find(key(d[0], d[1]));
@@ -207,9 +217,11 @@ Program build_program(const std::vector<Point2>& pts, const std::vector<double>&
       const int s = left_side(u, v);
       const std::uint64_t kk = key(u, v);
       if (redge.count(kk))
-        pg.rows[static_cast<std::size_t>(row(kk * 2 + static_cast<std::uint64_t>(s), 1))].emplace_back(static_cast<int>(t), 1);
+        pg.rows[static_cast<std::size_t>(row(kk * 2 + static_cast<std::uint64_t>(s), 1))]
+            .emplace_back(static_cast<int>(t), 1);
       else
-        pg.rows[static_cast<std::size_t>(row(kk * 2, 0))].emplace_back(static_cast<int>(t), s == 0 ? 1 : -1);
+        pg.rows[static_cast<std::size_t>(row(kk * 2, 0))].emplace_back(static_cast<int>(t),
+                                                                       s == 0 ? 1 : -1);
     }
   }
   for (std::size_t r = 0; r < region_rows; ++r)
@@ -286,8 +298,8 @@ class Lp {
       rlo.push_back(e.lo);
       rhi.push_back(e.hi);
     }
-    std::vector<double> clo(static_cast<std::size_t>(n), 0.0), chi(static_cast<std::size_t>(n), 1.0),
-        obj(static_cast<std::size_t>(n), 0.0);
+    std::vector<double> clo(static_cast<std::size_t>(n), 0.0),
+        chi(static_cast<std::size_t>(n), 1.0), obj(static_cast<std::size_t>(n), 0.0);
     si_.messageHandler()->setLogLevel(0);
     si_.loadProblem(mat, clo.data(), chi.data(), obj.data(), rlo.data(), rhi.data());
     for (int c = 0; c < n; ++c) si_.setInteger(c);
@@ -306,8 +318,10 @@ class Lp {
 
   Solve run(const RegionMilpOptions& opt, double sign, double seconds_left, bool first) {
     Solve out;
-    if (first) si_.initialSolve();
-    else si_.resolve();
+    if (first)
+      si_.initialSolve();
+    else
+      si_.resolve();
     if (si_.isProvenPrimalInfeasible()) return out;
     if (!si_.isProvenOptimal()) {
       // CLP gave up (should not happen on these bounded programs): let CBC decide.
@@ -369,7 +383,8 @@ std::vector<std::size_t> chosen(const Program& pg, const std::vector<double>& x)
     int s = 0;
     for (const auto& [c, v] : pg.rows[r])
       if (on[static_cast<std::size_t>(c)]) s += v;
-    if (s != pg.rhs[r]) throw std::logic_error("solve_region_milp: the solver's solution is not a triangulation");
+    if (s != pg.rhs[r])
+      throw std::logic_error("solve_region_milp: the solver's solution is not a triangulation");
   }
   return out;
 }
@@ -390,7 +405,8 @@ RegionMilpResult solve_region_milp(const std::vector<Point2>& pts, const std::ve
   const auto start = std::chrono::steady_clock::now();
   const auto seconds_left = [&]() -> double {
     if (options.time_limit <= 0) return 0;
-    const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double used =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return std::max(1e-3, options.time_limit - used);
   };
   const Program pg = build_program(pts, z, ok, k, m, on_boundary, boundary, components);
@@ -444,19 +460,22 @@ RegionMilpResult solve_region_milp(const std::vector<Point2>& pts, const std::ve
     thr.erase(std::unique(thr.begin(), thr.end()), thr.end());
     std::vector<int> rank(T);
     for (std::size_t t = 0; t < T; ++t)
-      rank[t] = static_cast<int>(std::lower_bound(thr.begin(), thr.end(), pg.cost[t],
-                                                  [&](double a, double b) { return first_better(m, a, b); }) -
-                                 thr.begin());
+      rank[t] = static_cast<int>(
+          std::lower_bound(thr.begin(), thr.end(), pg.cost[t],
+                           [&](double a, double b) { return first_better(m, a, b); }) -
+          thr.begin());
     Lp lp(pg, 0, {});
     // The LP objective leans on the better triangles (ranks), which makes integral vertices
     // likelier; any objective decides feasibility.
     std::vector<double> c(T);
-    for (std::size_t t = 0; t < T; ++t) c[t] = static_cast<double>(rank[t]) / static_cast<double>(thr.size());
+    for (std::size_t t = 0; t < T; ++t)
+      c[t] = static_cast<double>(rank[t]) / static_cast<double>(thr.size());
     lp.set_objective(c);
     bool first = true;
     bool stopped = false;
     const auto feasible = [&](std::size_t i) -> int {  // 1 yes, 0 no, -1 stopped
-      for (std::size_t t = 0; t < T; ++t) lp.set_upper(static_cast<int>(t), static_cast<std::size_t>(rank[t]) <= i ? 1.0 : 0.0);
+      for (std::size_t t = 0; t < T; ++t)
+        lp.set_upper(static_cast<int>(t), static_cast<std::size_t>(rank[t]) <= i ? 1.0 : 0.0);
       const Solve s = lp.run(options, 1.0, seconds_left(), first);
       first = false;
       ++res.solves;
@@ -489,8 +508,10 @@ RegionMilpResult solve_region_milp(const std::vector<Point2>& pts, const std::ve
         stopped = true;
         break;
       }
-      if (f == 1) hi = mid;
-      else lo = mid + 1;
+      if (f == 1)
+        hi = mid;
+      else
+        lo = mid + 1;
     }
     // The incumbent's value is at most thr[hi]; every threshold before lo is infeasible.
     res.optimal = !stopped;

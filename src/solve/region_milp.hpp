@@ -68,8 +68,8 @@ struct RegionMilpResult {
   bool optimal = false;  ///< proven optimal (within kMilpRelativeGap for a Sum)
   /// Proven: no order-k triangulation of the region exists (found is then false).
   bool infeasible = false;
-  double value = 0;      ///< the measure over `triangles`, recomputed
-  double bound = 0;      ///< proven bound on the optimum (= value when optimal)
+  double value = 0;  ///< the measure over `triangles`, recomputed
+  double bound = 0;  ///< proven bound on the optimum (= value when optimal)
   std::vector<std::array<int, 3>> triangles;  ///< counter-clockwise, input indices
   std::vector<int> orders;
   // Figures: candidate triangles, constraint rows, LP or MILP solves, branch-and-bound nodes.

@@ -21,7 +21,8 @@ std::vector<int> face_walk(const std::vector<Point2>& pts, const std::vector<Edg
   std::sort(verts.begin(), verts.end());
   verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
   const auto id = [&](int v) {
-    return static_cast<std::size_t>(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin());
+    return static_cast<std::size_t>(std::lower_bound(verts.begin(), verts.end(), v) -
+                                    verts.begin());
   };
   std::vector<std::vector<int>> nb(verts.size());
   for (const auto& e : edges) {
@@ -75,8 +76,7 @@ bool WalkChords::operator()(int s, int t) const {
   if (oracle_) return oracle_->is_diagonal(a, b);
   if (std::binary_search(edges_.begin(), edges_.end(), sorted_edge(a, b))) return false;
   for (const int w : verts_)
-    if (w != a && w != b && orient(P(a), P(b), P(w)) == Sign::Zero &&
-        on_segment(P(a), P(b), P(w)))
+    if (w != a && w != b && orient(P(a), P(b), P(w)) == Sign::Zero && on_segment(P(a), P(b), P(w)))
       return false;
   for (const auto& [u, v] : edges_) {
     if (u == a || u == b || v == a || v == b) continue;

@@ -10,19 +10,23 @@
 #include <optional>
 #include <vector>
 
-#include "chord_graph.hpp"
 #include "../detail/orientation.hpp"
 #include "../detail/segments.hpp"
+#include "chord_graph.hpp"
 #include "hodt/predicates.hpp"
 
 namespace hodt::detail {
 
 using Edge = std::array<int, 2>;
 
-inline Edge sorted_edge(int a, int b) { return a < b ? Edge{a, b} : Edge{b, a}; }
+inline Edge sorted_edge(int a, int b) {
+  return a < b ? Edge{a, b} : Edge{b, a};
+}
 
 /// a is higher than b: larger y, then larger x.
-inline bool higher(const Point2& a, const Point2& b) { return a.y > b.y || (a.y == b.y && a.x > b.x); }
+inline bool higher(const Point2& a, const Point2& b) {
+  return a.y > b.y || (a.y == b.y && a.x > b.x);
+}
 
 /// a before b in counter-clockwise angular order around o, from the direction +x (exact).
 inline bool ccw_before(const Point2& o, const Point2& a, const Point2& b) {

@@ -46,7 +46,8 @@ RegionOut solve_small_walk(const Context& cx, const Measure& m, const std::vecto
   std::vector<Sign> own_side_of;
   const bool nested = in_use;
   std::vector<SmallWalkCell>& cells = nested ? own_cells : shared_cells;
-  std::vector<Sign>& side_of = nested ? own_side_of : shared_side_of;  // of walk vertices w.r.t. a chord
+  std::vector<Sign>& side_of =
+      nested ? own_side_of : shared_side_of;  // of walk vertices w.r.t. a chord
   in_use = true;
   struct Release {
     bool nested;
@@ -54,17 +55,21 @@ RegionOut solve_small_walk(const Context& cx, const Measure& m, const std::vecto
       if (!nested) in_use = false;
     }
   } release{nested};
-  cells.assign(static_cast<std::size_t>(L) * static_cast<std::size_t>(L), SmallWalkCell{0, -1, 0, 0, 0.0});
+  cells.assign(static_cast<std::size_t>(L) * static_cast<std::size_t>(L),
+               SmallWalkCell{0, -1, 0, 0, 0.0});
   side_of.resize(static_cast<std::size_t>(L));
   const auto cell = [&](int s, int t) -> SmallWalkCell& {
-    return cells[static_cast<std::size_t>(s) * static_cast<std::size_t>(L) + static_cast<std::size_t>(t)];
+    return cells[static_cast<std::size_t>(s) * static_cast<std::size_t>(L) +
+                 static_cast<std::size_t>(t)];
   };
   const auto P = [&](int v) -> const Point2& { return cx.pts[static_cast<std::size_t>(v)]; };
   const auto W = [&](int i) { return walk[static_cast<std::size_t>((i + L) % L)]; };
   // cx.on_boundary between the vertices at positions s < t, asked once per pair.
   const auto on_boundary = [&](int s, int t) {
     std::int8_t& b = cell(s, t).side;
-    if (b < 0) b = cx.on_boundary(walk[static_cast<std::size_t>(s)], walk[static_cast<std::size_t>(t)]) ? 1 : 0;
+    if (b < 0)
+      b = cx.on_boundary(walk[static_cast<std::size_t>(s)], walk[static_cast<std::size_t>(t)]) ? 1
+                                                                                               : 0;
     return b == 1;
   };
   // WalkChords::operator() for a short walk (the scan), on the walk's own edges and vertices.
@@ -89,7 +94,8 @@ RegionOut solve_small_walk(const Context& cx, const Measure& m, const std::vecto
       const int j = i + 1 == L ? 0 : i + 1;
       const int u = walk[static_cast<std::size_t>(i)], v = walk[static_cast<std::size_t>(j)];
       if (u == a || u == b || v == a || v == b) continue;
-      const Sign o1 = side_of[static_cast<std::size_t>(i)], o2 = side_of[static_cast<std::size_t>(j)];
+      const Sign o1 = side_of[static_cast<std::size_t>(i)],
+                 o2 = side_of[static_cast<std::size_t>(j)];
       if (o1 == Sign::Zero || o2 == Sign::Zero || o1 == o2) continue;
       const Sign o3 = orient(P(u), P(v), P(a)), o4 = orient(P(u), P(v), P(b));
       if (o3 != Sign::Zero && o4 != Sign::Zero && o3 != o4) return false;
@@ -123,7 +129,12 @@ RegionOut solve_small_walk(const Context& cx, const Measure& m, const std::vecto
         if (walk[static_cast<std::size_t>(q)] != tp.c) continue;
         if (q != s + 1 && !self(self, s, q)) continue;
         if (t != q + 1 && !self(self, q, t)) continue;
-        TriangleView v{&cx.pts, &cx.z, a, tp.c, b, tp.order,
+        TriangleView v{&cx.pts,
+                       &cx.z,
+                       a,
+                       tp.c,
+                       b,
+                       tp.order,
                        {on_boundary(s, q), on_boundary(q, t), ab_boundary}};
         double x = m.cost(v);
         if (q != s + 1) x = combine(m, x, cell(s, q).value);
@@ -167,7 +178,9 @@ RegionOut solve_small_walk(const Context& cx, const Measure& m, const std::vecto
 /// A region of four boundary vertices (distinct, no component): one of its two diagonals.
 RegionOut solve_quadrilateral(const Context& cx, const Measure& m, const std::vector<int>& q) {
   RegionOut best;
-  const auto P = [&](int i) -> const Point2& { return cx.pts[static_cast<std::size_t>(q[static_cast<std::size_t>(i % 4)])]; };
+  const auto P = [&](int i) -> const Point2& {
+    return cx.pts[static_cast<std::size_t>(q[static_cast<std::size_t>(i % 4)])];
+  };
   for (int d = 0; d < 2; ++d) {
     // Diagonal q[d] - q[d + 2] of the simple quadrilateral: inside iff both triangles are
     // counter-clockwise (the two other corners convex); and both of order <= k.
@@ -187,8 +200,10 @@ RegionOut solve_quadrilateral(const Context& cx, const Measure& m, const std::ve
           if (tp.c == e && !o2) o2 = tp.order;
         }
     if (!o1 || !o2 || *o1 > cx.k || *o2 > cx.k) continue;
-    TriangleView t1{&cx.pts, &cx.z, a, b, c, *o1, {cx.on_boundary(a, b), cx.on_boundary(b, c), false}};
-    TriangleView t2{&cx.pts, &cx.z, a, c, e, *o2, {false, cx.on_boundary(c, e), cx.on_boundary(e, a)}};
+    TriangleView t1{
+        &cx.pts, &cx.z, a, b, c, *o1, {cx.on_boundary(a, b), cx.on_boundary(b, c), false}};
+    TriangleView t2{
+        &cx.pts, &cx.z, a, c, e, *o2, {false, cx.on_boundary(c, e), cx.on_boundary(e, a)}};
     const double v = combine(m, m.cost(t1), m.cost(t2));
     if (best.found && !better(m, v, best.value)) continue;
     best.found = true;
@@ -237,11 +252,13 @@ RegionOut DecomposableWalks::solve_boundary(const std::vector<int>& bnd, int reg
     out.orders.push_back(*o);
     TriangleView v{&cx.pts, &cx.z, bnd[0], bnd[1], bnd[2], *o, {}};
     for (int i = 0; i < 3; ++i)
-      v.boundary_edge[i] = cx.on_boundary(bnd[static_cast<std::size_t>(i)], bnd[static_cast<std::size_t>((i + 1) % 3)]);
+      v.boundary_edge[i] = cx.on_boundary(bnd[static_cast<std::size_t>(i)],
+                                          bnd[static_cast<std::size_t>((i + 1) % 3)]);
     out.value = m.cost(v);
     return out;
   }
-  if (bnd.size() == 4 && bnd[0] != bnd[2] && bnd[1] != bnd[3]) return solve_quadrilateral(cx, m, bnd);
+  if (bnd.size() == 4 && bnd[0] != bnd[2] && bnd[1] != bnd[3])
+    return solve_quadrilateral(cx, m, bnd);
   return solve(bnd, region);
 }
 

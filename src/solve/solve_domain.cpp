@@ -3,6 +3,8 @@
 // region phase (domain_regions.hpp) with the measure family's walk solver and bound loop. When
 // no order-k triangulation exists, the lowest order that has one is found on OrderKs of
 // doubling order (min-max-order).
+#include "hodt/solve_domain.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -10,11 +12,10 @@
 
 #include "../detail/check_input.hpp"
 #include "domain_regions.hpp"
-#include "region_milp.hpp"
 #include "hodt/error.hpp"
 #include "hodt/nondecomposable.hpp"
 #include "hodt/solve_polygon.hpp"
-#include "hodt/solve_domain.hpp"
+#include "region_milp.hpp"
 
 namespace hodt {
 
@@ -30,9 +31,10 @@ using detail::sorted_edge;
 int check_domain_input(const Domain& domain, const OrderK& ok, int k) {
   k = detail::check_order_k_fits(domain, ok, k, "solve_domain", "domain");
   if (ok.restricted() && !domain.is_simple_polygon())
-    throw InputError("solve_domain: the OrderK was built for a simple polygon "
-                     "(OrderK::for_polygon); a point set or a polygon with points needs the full "
-                     "build");
+    throw InputError(
+        "solve_domain: the OrderK was built for a simple polygon "
+        "(OrderK::for_polygon); a point set or a polygon with points needs the full "
+        "build");
   return k;
 }
 
@@ -40,7 +42,8 @@ int check_domain_input(const Domain& domain, const OrderK& ok, int k) {
 DomainSolveResult polygon_result(SolveResult r) {
   DomainSolveResult res;
   res.regions = 1;
-  res.status = r.found ? DomainSolveResult::Status::Found : DomainSolveResult::Status::NoTriangulation;
+  res.status =
+      r.found ? DomainSolveResult::Status::Found : DomainSolveResult::Status::NoTriangulation;
   res.lower_bound = r.value;
   res.result = std::move(r);
   return res;
@@ -78,8 +81,7 @@ DomainSolveResult no_triangulation(DomainSolveResult res, const Domain& domain, 
 namespace detail {
 
 DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, const Measure& m,
-                               const DomainSolveOptions& options,
-                               const InternalOptions& internal) {
+                               const DomainSolveOptions& options, const InternalOptions& internal) {
   if (!m.cost) throw InputError("measure '" + m.name + "' has no cost function");
   if (m.needs_z && !domain.has_z())
     throw InputError("measure '" + m.name + "' needs elevations (z) and the input has none");
@@ -135,8 +137,10 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
 
 bool DecomposableWalks::take_whole(const RegionIn& r, double combinations) const {
   switch (region_solver) {
-    case RegionSolver::Milp: return true;
-    case RegionSolver::Enumerate: return false;
+    case RegionSolver::Milp:
+      return true;
+    case RegionSolver::Enumerate:
+      return false;
     case RegionSolver::Auto:
       return combinations < 0 ? r.components->size() > max_components
                               : combinations > enumerate_limit;
@@ -152,8 +156,8 @@ RegionOut DecomposableWalks::solve_whole(const RegionIn& r) const {
     o.time_limit = std::max(left, 1e-3);
   }
   RegionMilpResult res = solve_region_milp(
-      cx.pts, cx.z, cx.ok, cx.k, m, [&](int a, int b) { return cx.on_boundary(a, b); },
-      *r.boundary, *r.components, o);
+      cx.pts, cx.z, cx.ok, cx.k, m, [&](int a, int b) { return cx.on_boundary(a, b); }, *r.boundary,
+      *r.components, o);
   RegionOut out;
   out.milp = true;
   out.found = res.found;
@@ -218,9 +222,9 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
   std::sort(fixed.begin(), fixed.end());
   fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
 
-  const bool found = degree ? detail::solve_regions_degree(domain, cx, in, fixed, res, options)
-                            : detail::solve_regions_minima(domain, cx, regions, in, fixed, shared,
-                                                           res, options);
+  const bool found =
+      degree ? detail::solve_regions_degree(domain, cx, in, fixed, res, options)
+             : detail::solve_regions_minima(domain, cx, regions, in, fixed, shared, res, options);
   if (!found) return no_triangulation(std::move(res), domain, k, options);
   res.result.found = true;
   res.result.value = nondecomposable_value(measure, domain, res.result.triangulation);

@@ -3,11 +3,11 @@
 // terrain TIN chosen by vertical error, on CGAL's Delaunay triangulation (exact predicates).
 #include "hodt/select.hpp"
 
+#include <CGAL/Convex_hull_traits_adapter_2.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <CGAL/Convex_hull_traits_adapter_2.h>
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/property_map.h>
 
@@ -49,8 +49,8 @@ double error_in(const Domain& d, const std::vector<P>& pts, Face f, int r) {
   const double lb = (wx * vy - wy * vx) / det, lc = (ux * wy - uy * wx) / det;
   const auto& z = d.z();
   const double za = z[static_cast<std::size_t>(a)];
-  const double interp = za + lb * (z[static_cast<std::size_t>(b)] - za) +
-                        lc * (z[static_cast<std::size_t>(c)] - za);
+  const double interp =
+      za + lb * (z[static_cast<std::size_t>(b)] - za) + lc * (z[static_cast<std::size_t>(c)] - za);
   return std::fabs(z[static_cast<std::size_t>(r)] - interp);
 }
 
@@ -82,7 +82,8 @@ Selection select_points(const Domain& d, const SelectionOptions& o) {
   std::sort(hull.begin(), hull.end());
   if (o.max_points != 0 && o.max_points < hull.size())
     throw InputError("--max-points " + std::to_string(o.max_points) + " is below the " +
-                     std::to_string(hull.size()) + " corners of the convex hull, which are always "
+                     std::to_string(hull.size()) +
+                     " corners of the convex hull, which are always "
                      "chosen");
   std::vector<char> chosen(n, 0);
   Dt dt;
@@ -183,7 +184,8 @@ double max_vertical_error(const Domain& all, const std::vector<int>& chosen,
     x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
   }
   const long side = std::max<long>(1, static_cast<long>(std::sqrt(static_cast<double>(n))));
-  const double cw = (x1 - x0) / static_cast<double>(side), ch = (y1 - y0) / static_cast<double>(side);
+  const double cw = (x1 - x0) / static_cast<double>(side),
+               ch = (y1 - y0) / static_cast<double>(side);
   const auto cell = [&](double v, double lo, double w) {
     if (!(w > 0)) return 0L;
     const double c = std::floor((v - lo) / w);
@@ -204,11 +206,14 @@ double max_vertical_error(const Domain& all, const std::vector<int>& chosen,
   std::vector<char> seen(n, 0);
   double worst = 0;
   for (const auto& tri : t.triangles) {
-    const int a = chosen[static_cast<std::size_t>(tri[0])], b = chosen[static_cast<std::size_t>(tri[1])],
+    const int a = chosen[static_cast<std::size_t>(tri[0])],
+              b = chosen[static_cast<std::size_t>(tri[1])],
               c = chosen[static_cast<std::size_t>(tri[2])];
     const Point2 &pa = all.point(a), &pb = all.point(b), &pc = all.point(c);
-    const long cx0 = cell(std::min({pa.x, pb.x, pc.x}), x0, cw), cx1 = cell(std::max({pa.x, pb.x, pc.x}), x0, cw);
-    const long cy0 = cell(std::min({pa.y, pb.y, pc.y}), y0, ch), cy1 = cell(std::max({pa.y, pb.y, pc.y}), y0, ch);
+    const long cx0 = cell(std::min({pa.x, pb.x, pc.x}), x0, cw),
+               cx1 = cell(std::max({pa.x, pb.x, pc.x}), x0, cw);
+    const long cy0 = cell(std::min({pa.y, pb.y, pc.y}), y0, ch),
+               cy1 = cell(std::max({pa.y, pb.y, pc.y}), y0, ch);
     const double ux = pb.x - pa.x, uy = pb.y - pa.y, vx = pc.x - pa.x, vy = pc.y - pa.y;
     const double det = ux * vy - uy * vx;
     const double za = z[static_cast<std::size_t>(a)];
@@ -218,8 +223,8 @@ double max_vertical_error(const Domain& all, const std::vector<int>& chosen,
         for (std::size_t j = start[k]; j < start[k + 1]; ++j) {
           const std::size_t i = items[j];
           const Point2& p = all.points()[i];
-          if (orientation(pa, pb, p) == Sign::Negative || orientation(pb, pc, p) == Sign::Negative ||
-              orientation(pc, pa, p) == Sign::Negative)
+          if (orientation(pa, pb, p) == Sign::Negative ||
+              orientation(pb, pc, p) == Sign::Negative || orientation(pc, pa, p) == Sign::Negative)
             continue;
           seen[i] = 1;
           const double wx = p.x - pa.x, wy = p.y - pa.y;

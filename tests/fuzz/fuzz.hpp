@@ -7,12 +7,12 @@
 /// input: another exception type (an InternalError is a broken invariant), a crash, a sanitizer
 /// report, a hang, or a harness's own check that fails (fuzz::check).
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
-#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -54,8 +54,8 @@ inline void check_location(const InputError& e, const std::string& name, std::st
               e.what());
     return;
   }
-  check(!other.empty() && e.file() == other, std::string("the error names another file: ") +
-                                                 e.what());
+  check(!other.empty() && e.file() == other,
+        std::string("the error names another file: ") + e.what());
   check(e.line() >= 0 && e.line() <= line_count(other_text),
         "line " + std::to_string(e.line()) + " of " + std::to_string(line_count(other_text)) +
             ": " + e.what());
@@ -87,8 +87,9 @@ inline void check_domain(const Domain& d) {
   check(d.z().empty() || d.z().size() == p.size(), "z of another size than the points");
   for (double z : d.z()) check(std::isfinite(z), "a z not finite");
   std::vector<Point2> sorted = p;
-  std::sort(sorted.begin(), sorted.end(),
-            [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(sorted.begin(), sorted.end(), [](const Point2& a, const Point2& b) {
+    return a.x < b.x || (a.x == b.x && a.y < b.y);
+  });
   check(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end(), "two equal points");
   bool collinear = true;
   for (int i = 2; i < n && collinear; ++i)

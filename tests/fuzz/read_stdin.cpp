@@ -26,13 +26,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                         : "xyz";
   const std::string_view text = hodt::fuzz::bytes(data + 1, size - 1);
   // Standard input is a file holding the text, read from its start.
-  if (ftruncate(memfd, 0) != 0 || pwrite(memfd, text.data(), text.size(), 0) !=
-                                       static_cast<ssize_t>(text.size()))
+  if (ftruncate(memfd, 0) != 0 ||
+      pwrite(memfd, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size()))
     hodt::fuzz::finding("cannot write the memfd");
   if (dup2(memfd, 0) < 0) hodt::fuzz::finding("dup2 failed");
   std::clearerr(stdin);
   std::rewind(stdin);
-  hodt::fuzz::guarded([&] { hodt::fuzz::check_domain(hodt::read_domain("-", format)); }, "-",
-                      text);
+  hodt::fuzz::guarded([&] { hodt::fuzz::check_domain(hodt::read_domain("-", format)); }, "-", text);
   return 0;
 }

@@ -5,9 +5,9 @@
 /// `hodt order --triangulation`, read, then checked against a fixed point set as hodt order
 /// does (the kite of tests/data/cli-kite.xyz), and the orders of a valid one computed.
 
-#include "hodt/triangulation_io.hpp"
 #include "fuzz.hpp"
 #include "hodt/triangulation.hpp"
+#include "hodt/triangulation_io.hpp"
 
 namespace hodt::fuzz {
 

@@ -55,7 +55,9 @@ struct QP {
   mpq_class x, y;
 };
 
-QP to_q(const Point2& p) { return {mpq_class(p.x), mpq_class(p.y)}; }
+QP to_q(const Point2& p) {
+  return {mpq_class(p.x), mpq_class(p.y)};
+}
 
 int orientation(const QP& a, const QP& b, const QP& c) {
   const mpq_class d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
@@ -75,7 +77,8 @@ int circle_side(const QP& a, const QP& b, const QP& c, const QP& d) {
   const mpq_class b1 = b.x - d.x, b2 = b.y - d.y, b3 = b1 * b1 + b2 * b2;
   const mpq_class c1 = c.x - d.x, c2 = c.y - d.y, c3 = c1 * c1 + c2 * c2;
   // 3x3 determinant | a1 a2 a3 ; b1 b2 b3 ; c1 c2 c3 |, positive for d inside a ccw circle.
-  const mpq_class det = a1 * (b2 * c3 - b3 * c2) - a2 * (b1 * c3 - b3 * c1) + a3 * (b1 * c2 - b2 * c1);
+  const mpq_class det =
+      a1 * (b2 * c3 - b3 * c2) - a2 * (b1 * c3 - b3 * c1) + a3 * (b1 * c2 - b2 * c1);
   return sgn(det) * orientation(a, b, c);
 }
 
@@ -97,18 +100,24 @@ int in_polygon(const std::vector<QP>& poly, const QP& p) {
 
 double identity_of(RefCombine c) {
   switch (c) {
-    case RefCombine::Sum: return 0;
-    case RefCombine::Max: return -std::numeric_limits<double>::infinity();
-    case RefCombine::Min: return std::numeric_limits<double>::infinity();
+    case RefCombine::Sum:
+      return 0;
+    case RefCombine::Max:
+      return -std::numeric_limits<double>::infinity();
+    case RefCombine::Min:
+      return std::numeric_limits<double>::infinity();
   }
   return 0;
 }
 
 double combine_with(RefCombine c, double acc, double v) {
   switch (c) {
-    case RefCombine::Sum: return acc + v;
-    case RefCombine::Max: return std::max(acc, v);
-    case RefCombine::Min: return std::min(acc, v);
+    case RefCombine::Sum:
+      return acc + v;
+    case RefCombine::Max:
+      return std::max(acc, v);
+    case RefCombine::Min:
+      return std::min(acc, v);
   }
   return acc;
 }
@@ -149,7 +158,8 @@ BruteDomain::BruteDomain(std::vector<Point2> points, std::vector<int> boundary,
     for (int b = 0; b < n; ++b)
       for (int c = 0; c < n; ++c)
         if (a != b && b != c && a != c)
-          ot[uz((a * n + b) * n + c)] = static_cast<signed char>(orientation(q[uz(a)], q[uz(b)], q[uz(c)]));
+          ot[uz((a * n + b) * n + c)] =
+              static_cast<signed char>(orientation(q[uz(a)], q[uz(b)], q[uz(c)]));
   auto O = [&](int a, int b, int c) { return static_cast<int>(ot[uz((a * n + b) * n + c)]); };
   {
     bool any = false;
@@ -159,7 +169,8 @@ BruteDomain::BruteDomain(std::vector<Point2> points, std::vector<int> boundary,
   // Some other point on the closed segment ab.
   auto blocked = [&](int a, int b) {
     for (int c = 0; c < n; ++c)
-      if (c != a && c != b && O(a, b, c) == 0 && on_segment(q[uz(a)], q[uz(b)], q[uz(c)])) return true;
+      if (c != a && c != b && O(a, b, c) == 0 && on_segment(q[uz(a)], q[uz(b)], q[uz(c)]))
+        return true;
     return false;
   };
   // Relative interiors of ab and cd cross in one point (no endpoint involved).
@@ -190,14 +201,16 @@ BruteDomain::BruteDomain(std::vector<Point2> points, std::vector<int> boundary,
     // The hull edges must form one cycle through each hull point once.
     std::vector<int> next(uz(n), -1);
     for (const auto& e : outer_) {
-      if (next[uz(e[0])] != -1) throw std::logic_error("BruteDomain: hull vertex with two out-edges");
+      if (next[uz(e[0])] != -1)
+        throw std::logic_error("BruteDomain: hull vertex with two out-edges");
       next[uz(e[0])] = e[1];
     }
     std::size_t len = 0;
     int v = outer_.at(0)[0];
     do {
       v = next[uz(v)];
-      if (v < 0 || ++len > outer_.size()) throw std::logic_error("BruteDomain: hull is not a cycle");
+      if (v < 0 || ++len > outer_.size())
+        throw std::logic_error("BruteDomain: hull is not a cycle");
     } while (v != outer_[0][0]);
     if (len != outer_.size()) throw std::logic_error("BruteDomain: hull is not one cycle");
   } else {
@@ -205,7 +218,8 @@ BruteDomain::BruteDomain(std::vector<Point2> points, std::vector<int> boundary,
     if (h < 3) throw std::invalid_argument("BruteDomain: boundary needs 3 vertices");
     std::vector<char> on_b(uz(n), 0);
     for (int v : boundary) {
-      if (v < 0 || v >= n || on_b[uz(v)]) throw std::invalid_argument("BruteDomain: bad boundary index");
+      if (v < 0 || v >= n || on_b[uz(v)])
+        throw std::invalid_argument("BruteDomain: bad boundary index");
       on_b[uz(v)] = 1;
     }
     mpq_class area2 = 0;
@@ -238,9 +252,11 @@ BruteDomain::BruteDomain(std::vector<Point2> points, std::vector<int> boundary,
         throw std::invalid_argument("BruteDomain: bad segment");
       if (blocked(s[0], s[1])) throw std::invalid_argument("BruteDomain: a point on a segment");
       for (const auto& e : outer_)
-        if (proper(s[0], s[1], e[0], e[1])) throw std::invalid_argument("BruteDomain: segment crosses boundary");
+        if (proper(s[0], s[1], e[0], e[1]))
+          throw std::invalid_argument("BruteDomain: segment crosses boundary");
       for (const auto& t : segments)
-        if (proper(s[0], s[1], t[0], t[1])) throw std::invalid_argument("BruteDomain: segments cross");
+        if (proper(s[0], s[1], t[0], t[1]))
+          throw std::invalid_argument("BruteDomain: segments cross");
       const QP mid{(q[uz(s[0])].x + q[uz(s[1])].x) / 2, (q[uz(s[0])].y + q[uz(s[1])].y) / 2};
       if (in_polygon(polyq, mid) != 1) throw std::invalid_argument("BruteDomain: segment outside");
     }
@@ -272,9 +288,11 @@ BruteDomain::BruteDomain(std::vector<Point2> points, std::vector<int> boundary,
             if (proper(t[i], t[(i + 1) % 3], s[0], s[1])) ok = false;
         if (!ok) continue;
         if (!point_set_) {
-          const QP g{(q[uz(a)].x + q[uz(b)].x + q[uz(c)].x) / 3, (q[uz(a)].y + q[uz(b)].y + q[uz(c)].y) / 3};
+          const QP g{(q[uz(a)].x + q[uz(b)].x + q[uz(c)].x) / 3,
+                     (q[uz(a)].y + q[uz(b)].y + q[uz(c)].y) / 3};
           const int side = in_polygon(polyq, g);
-          if (side == 0) throw std::logic_error("BruteDomain: centroid of a candidate on the boundary");
+          if (side == 0)
+            throw std::logic_error("BruteDomain: centroid of a candidate on the boundary");
           if (side < 0) continue;
         }
         RefTriangle r{};
@@ -284,11 +302,13 @@ BruteDomain::BruteDomain(std::vector<Point2> points, std::vector<int> boundary,
         r.empty = true;
         r.order = 0;
         for (int d = 0; d < n; ++d)
-          if (d != a && d != b && d != c && circle_side(q[uz(a)], q[uz(b)], q[uz(c)], q[uz(d)]) > 0) ++r.order;
+          if (d != a && d != b && d != c && circle_side(q[uz(a)], q[uz(b)], q[uz(c)], q[uz(d)]) > 0)
+            ++r.order;
         for (int i = 0; i < 3; ++i) {
           const int u = t[i], v = t[(i + 1) % 3];
           r.boundary_edge[i] = outer[uz(u * n + v)] != 0;
-          if (outer[uz(v * n + u)]) throw std::logic_error("BruteDomain: candidate outside the domain");
+          if (outer[uz(v * n + u)])
+            throw std::logic_error("BruteDomain: candidate outside the domain");
         }
         cand_.push_back(r);
         const QP& p0 = q[uz(t[0])];
@@ -385,13 +405,16 @@ BruteDomain::BruteDomain(std::vector<Point2> points, std::vector<int> boundary,
       key.push_back(sorted3(s[0], s[1], s[2]));
       mo = std::max(mo, cand_[t].order);
     }
-    if (area2 != domain_area2) throw std::logic_error("BruteDomain: triangles do not cover the domain");
+    if (area2 != domain_area2)
+      throw std::logic_error("BruteDomain: triangles do not cover the domain");
     for (const auto& c : constraints)
-      if (!edge[uz(c[0] * n + c[1])]) throw std::logic_error("BruteDomain: a constraint is not an edge");
+      if (!edge[uz(c[0] * n + c[1])])
+        throw std::logic_error("BruteDomain: a constraint is not an edge");
     for (int v = 0; v < n; ++v)
       if (!used[uz(v)]) throw std::logic_error("BruteDomain: a point is not a vertex");
     std::sort(key.begin(), key.end());
-    if (!seen.emplace(key, tris_.size()).second) throw std::logic_error("BruteDomain: listed twice");
+    if (!seen.emplace(key, tris_.size()).second)
+      throw std::logic_error("BruteDomain: listed twice");
     tris_.push_back(std::move(tri));
     keys_.push_back(std::move(key));
     max_order_.push_back(mo);
@@ -470,7 +493,8 @@ std::string domain_as_code(const std::vector<Point2>& points, const std::vector<
   s += "}";
   if (!boundary.empty()) {
     s += ", boundary {";
-    for (std::size_t i = 0; i < boundary.size(); ++i) s += (i ? ", " : "") + std::to_string(boundary[i]);
+    for (std::size_t i = 0; i < boundary.size(); ++i)
+      s += (i ? ", " : "") + std::to_string(boundary[i]);
     s += "}";
   }
   if (!segments.empty()) {

@@ -40,12 +40,12 @@ namespace hodt::reference {
 
 /// Answer of the domain reference for one (measure, k).
 struct DomainOptimum {
-  bool found = false;     ///< an order-k triangulation exists
-  double value = 0;       ///< when found: the optimum value
+  bool found = false;                      ///< an order-k triangulation exists
+  double value = 0;                        ///< when found: the optimum value
   std::vector<RefTriangle> triangulation;  ///< when found: one optimal triangulation
-  int lowest_order = 0;   ///< the lowest k with a triangulation of that order (always filled)
-  std::size_t order_k_count = 0;   ///< number of order-k triangulations
-  std::size_t optimal_count = 0;   ///< how many of them are optimal (values within 1e-9 rel.)
+  int lowest_order = 0;  ///< the lowest k with a triangulation of that order (always filled)
+  std::size_t order_k_count = 0;  ///< number of order-k triangulations
+  std::size_t optimal_count = 0;  ///< how many of them are optimal (values within 1e-9 rel.)
 };
 
 /// Every triangulation of a point set or of a polygon with points / segments inside, with
@@ -112,7 +112,8 @@ bool exact_on_segment(const hodt::Point2& a, const hodt::Point2& b, const hodt::
 
 /// The domain as C++ source (for failure messages): points (exact hexadecimal floating
 /// coordinates), boundary and segments.
-std::string domain_as_code(const std::vector<hodt::Point2>& points, const std::vector<int>& boundary,
+std::string domain_as_code(const std::vector<hodt::Point2>& points,
+                           const std::vector<int>& boundary,
                            const std::vector<std::array<int, 2>>& segments);
 
 }  // namespace hodt::reference

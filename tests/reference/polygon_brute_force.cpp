@@ -82,10 +82,12 @@ bool strictly_inside(const std::vector<Q2>& poly, const Q2& p) {
   return in;
 }
 
-double len(const Point2& p, const Point2& q) { return std::hypot(q.x - p.x, q.y - p.y); }
+double len(const Point2& p, const Point2& q) {
+  return std::hypot(q.x - p.x, q.y - p.y);
+}
 
 struct Shape {
-  double l[3];   // edge lengths: corner i to corner i + 1
+  double l[3];  // edge lengths: corner i to corner i + 1
   double area;
   double ang[3];  // degrees, at corner i
   double radius;
@@ -109,8 +111,12 @@ Shape shape(const std::vector<Point2>& pts, const RefTriangle& t) {
   return s;
 }
 
-double max3(const double* v) { return std::max(v[0], std::max(v[1], v[2])); }
-double min3(const double* v) { return std::min(v[0], std::min(v[1], v[2])); }
+double max3(const double* v) {
+  return std::max(v[0], std::max(v[1], v[2]));
+}
+double min3(const double* v) {
+  return std::min(v[0], std::min(v[1], v[2]));
+}
 
 std::vector<RefMeasure> make_measures() {
   using P = const std::vector<Point2>&;
@@ -122,16 +128,20 @@ std::vector<RefMeasure> make_measures() {
                  for (int i = 0; i < 3; ++i) w += t.boundary_edge[i] ? s.l[i] : s.l[i] / 2;
                  return w;
                }});
-  m.push_back({"min-max-edge", RefCombine::Max, false, [](P p, T t) { return max3(shape(p, t).l); }});
-  m.push_back({"max-min-edge", RefCombine::Min, true, [](P p, T t) { return min3(shape(p, t).l); }});
-  m.push_back({"max-min-angle", RefCombine::Min, true, [](P p, T t) { return min3(shape(p, t).ang); }});
-  m.push_back({"min-max-angle", RefCombine::Max, false, [](P p, T t) { return max3(shape(p, t).ang); }});
+  m.push_back(
+      {"min-max-edge", RefCombine::Max, false, [](P p, T t) { return max3(shape(p, t).l); }});
+  m.push_back(
+      {"max-min-edge", RefCombine::Min, true, [](P p, T t) { return min3(shape(p, t).l); }});
+  m.push_back(
+      {"max-min-angle", RefCombine::Min, true, [](P p, T t) { return min3(shape(p, t).ang); }});
+  m.push_back(
+      {"min-max-angle", RefCombine::Max, false, [](P p, T t) { return max3(shape(p, t).ang); }});
   m.push_back({"min-max-area", RefCombine::Max, false, [](P p, T t) { return shape(p, t).area; }});
   m.push_back({"max-min-area", RefCombine::Min, true, [](P p, T t) { return shape(p, t).area; }});
   m.push_back({"min-max-circumradius", RefCombine::Max, false,
                [](P p, T t) { return shape(p, t).radius; }});
-  m.push_back({"max-min-circumradius", RefCombine::Min, true,
-               [](P p, T t) { return shape(p, t).radius; }});
+  m.push_back(
+      {"max-min-circumradius", RefCombine::Min, true, [](P p, T t) { return shape(p, t).radius; }});
   m.push_back({"min-max-radius-edge", RefCombine::Max, false, [](P p, T t) {
                  const Shape s = shape(p, t);
                  return s.radius / min3(s.l);
@@ -143,18 +153,24 @@ std::vector<RefMeasure> make_measures() {
 
 double combine(RefCombine c, double acc, double v) {
   switch (c) {
-    case RefCombine::Sum: return acc + v;
-    case RefCombine::Max: return std::max(acc, v);
-    case RefCombine::Min: return std::min(acc, v);
+    case RefCombine::Sum:
+      return acc + v;
+    case RefCombine::Max:
+      return std::max(acc, v);
+    case RefCombine::Min:
+      return std::min(acc, v);
   }
   return acc;
 }
 
 double identity(RefCombine c) {
   switch (c) {
-    case RefCombine::Sum: return 0;
-    case RefCombine::Max: return -std::numeric_limits<double>::infinity();
-    case RefCombine::Min: return std::numeric_limits<double>::infinity();
+    case RefCombine::Sum:
+      return 0;
+    case RefCombine::Max:
+      return -std::numeric_limits<double>::infinity();
+    case RefCombine::Min:
+      return std::numeric_limits<double>::infinity();
   }
   return 0;
 }
@@ -194,7 +210,8 @@ BrutePolygon::BrutePolygon(std::vector<Point2> polygon) : pts_(std::move(polygon
   std::vector<int> ord(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) ord[static_cast<std::size_t>(i)] = sgn(area2) > 0 ? i : n - 1 - i;
   std::vector<Q2> cq(static_cast<std::size_t>(n));
-  for (int r = 0; r < n; ++r) cq[static_cast<std::size_t>(r)] = q[static_cast<std::size_t>(ord[static_cast<std::size_t>(r)])];
+  for (int r = 0; r < n; ++r)
+    cq[static_cast<std::size_t>(r)] = q[static_cast<std::size_t>(ord[static_cast<std::size_t>(r)])];
   auto at = [&](int r) -> const Q2& { return cq[static_cast<std::size_t>(r)]; };
   auto adjacent = [&](int a, int b) { return (a + 1) % n == b || (b + 1) % n == a; };
 

@@ -30,10 +30,10 @@ namespace hodt::reference {
 
 /// A triangle of a polygon triangulation, as the reference sees it.
 struct RefTriangle {
-  int a, b, c;             ///< corners, counter-clockwise, input indices
-  int order;               ///< vertices strictly inside the circumcircle
-  bool empty;              ///< no vertex in the closed triangle other than the corners
-  bool boundary_edge[3];   ///< edge i (corner i to corner (i + 1) % 3) is a polygon edge
+  int a, b, c;            ///< corners, counter-clockwise, input indices
+  int order;              ///< vertices strictly inside the circumcircle
+  bool empty;             ///< no vertex in the closed triangle other than the corners
+  bool boundary_edge[3];  ///< edge i (corner i to corner (i + 1) % 3) is a polygon edge
 };
 
 enum class RefCombine { Sum, Max, Min };
@@ -57,10 +57,10 @@ const RefMeasure& reference_measure(const std::string& name);
 
 /// Answer of the reference for one (measure, k).
 struct BruteResult {
-  bool found = false;        ///< an order-k triangulation exists
-  double value = 0;          ///< when found: the optimum value
+  bool found = false;                      ///< an order-k triangulation exists
+  double value = 0;                        ///< when found: the optimum value
   std::vector<RefTriangle> triangulation;  ///< when found: one optimal triangulation
-  int lowest_order = 0;      ///< the lowest k with an order-k triangulation (always filled)
+  int lowest_order = 0;  ///< the lowest k with an order-k triangulation (always filled)
 };
 
 /// Every triangulation of a simple polygon, with exact orders. Enumerates by recursion on the

@@ -13,7 +13,9 @@ namespace hodt::reference {
 
 namespace {
 
-std::array<int, 2> key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+std::array<int, 2> key(int a, int b) {
+  return {std::min(a, b), std::max(a, b)};
+}
 
 /// Twice the signed area of (a, b, c), exact.
 mpq_class area2(const Point2& a, const Point2& b, const Point2& c) {
@@ -21,7 +23,9 @@ mpq_class area2(const Point2& a, const Point2& b, const Point2& c) {
   return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
 }
 
-const Point2& at(const std::vector<Point2>& pts, int i) { return pts[static_cast<std::size_t>(i)]; }
+const Point2& at(const std::vector<Point2>& pts, int i) {
+  return pts[static_cast<std::size_t>(i)];
+}
 
 }  // namespace
 
@@ -101,8 +105,8 @@ double ref_max_area_ratio(const std::vector<Point2>& pts, const RefTriangulation
   return best.get_d();
 }
 
-bool ref_lifted_below(const std::vector<Point2>& pts, const std::vector<double>& z, int a,
-                      int b, int c, int d) {
+bool ref_lifted_below(const std::vector<Point2>& pts, const std::vector<double>& z, int a, int b,
+                      int c, int d) {
   const Point2 &pa = at(pts, a), &pb = at(pts, b), &pc = at(pts, c), &pd = at(pts, d);
   // d = la a + lb b + lc c with barycentric la = [d b c] / [a b c], lb = [a d c] / [a b c],
   // lc = [a b d] / [a b c]; the plane's height over d is la za + lb zb + lc zc.
@@ -181,8 +185,8 @@ std::vector<double> ref_all_values(const BrutePolygon& brute,
   return v;
 }
 
-RefOptimum ref_optimum(const BrutePolygon& brute, const std::vector<double>& values,
-                       bool maximise, std::optional<int> k) {
+RefOptimum ref_optimum(const BrutePolygon& brute, const std::vector<double>& values, bool maximise,
+                       std::optional<int> k) {
   RefOptimum r;
   r.lowest_order = brute.lowest_order();
   const auto& all = brute.triangulations();

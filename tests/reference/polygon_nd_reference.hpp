@@ -59,8 +59,8 @@ int ref_max_degree(std::size_t n, const RefTriangulation& t);
 double ref_max_area_ratio(const std::vector<Point2>& pts, const RefTriangulation& t);
 /// True when the lifted d is strictly below the plane through the lifted a, b, c (a, b, c not
 /// collinear in the plane). Exact.
-bool ref_lifted_below(const std::vector<Point2>& pts, const std::vector<double>& z, int a,
-                      int b, int c, int d);
+bool ref_lifted_below(const std::vector<Point2>& pts, const std::vector<double>& z, int a, int b,
+                      int c, int d);
 /// Number of convex interior edges of t (see the file comment). Exact.
 int ref_convex_edges(const std::vector<Point2>& pts, const std::vector<double>& z,
                      const RefTriangulation& t);
@@ -97,12 +97,12 @@ int ref_max_order(const RefTriangulation& t);
 
 /// Answer of the reference for one (measure, k).
 struct RefOptimum {
-  bool found = false;          ///< an order-k triangulation exists
-  double value = 0;            ///< when found: the optimum
-  std::size_t best = 0;        ///< when found: index (in triangulations()) of the first optimum
+  bool found = false;             ///< an order-k triangulation exists
+  double value = 0;               ///< when found: the optimum
+  std::size_t best = 0;           ///< when found: index (in triangulations()) of the first optimum
   std::size_t optimal_count = 0;  ///< when found: number of triangulations with the optimum
-  std::size_t eligible = 0;    ///< number of order-k triangulations
-  int lowest_order = 0;        ///< the polygon's lowest order (always filled)
+  std::size_t eligible = 0;       ///< number of order-k triangulations
+  int lowest_order = 0;           ///< the polygon's lowest order (always filled)
 };
 
 /// The value of every triangulation of `brute` under `value` (index as triangulations()).
@@ -110,8 +110,8 @@ std::vector<double> ref_all_values(const BrutePolygon& brute,
                                    const std::function<double(const RefTriangulation&)>& value);
 /// Optimum over the triangulations of order <= k (k = nullopt: all) given their values.
 /// Values are compared exactly (callers compute them deterministically).
-RefOptimum ref_optimum(const BrutePolygon& brute, const std::vector<double>& values,
-                       bool maximise, std::optional<int> k);
+RefOptimum ref_optimum(const BrutePolygon& brute, const std::vector<double>& values, bool maximise,
+                       std::optional<int> k);
 
 /// Answer of the completion reference.
 struct RefCompletion {

@@ -56,9 +56,9 @@ TEST_F(TerrainCli, JsonSelectionAndCrs) {
 TEST_F(TerrainCli, GeoPackageReadBack) {
   const json j = tin();
   const std::string out = out_path("t.gpkg");
-  const CliRun r = run("triangulate " + quote(raster()) +
-                       " --k 2 --measure min-weight --a_srs EPSG:32614 --max-error 0.5 -o " +
-                       quote(out));
+  const CliRun r =
+      run("triangulate " + quote(raster()) +
+          " --k 2 --measure min-weight --a_srs EPSG:32614 --max-error 0.5 -o " + quote(out));
   ASSERT_EQ(r.status, 0) << r.err;
   GDALAllRegister();
   GDALDatasetUniquePtr ds(GDALDataset::Open(out.c_str(), GDAL_OF_VECTOR));
@@ -92,10 +92,16 @@ TEST_F(TerrainCli, GeoPackageReadBack) {
   }
   for (const char* f : {"shp", "geojson", "fgb"}) {
     const std::string o = out_path(std::string("t.") + f);
-    ASSERT_EQ(run("triangulate " + quote(raster()) + " --k 1 --measure min-weight --a_srs "
-                  "EPSG:32614 --max-error 0.5 -o " + quote(o)).status, 0) << f;
+    ASSERT_EQ(run("triangulate " + quote(raster()) +
+                  " --k 1 --measure min-weight --a_srs "
+                  "EPSG:32614 --max-error 0.5 -o " +
+                  quote(o))
+                  .status,
+              0)
+        << f;
     GDALDatasetUniquePtr a(GDALDataset::Open(o.c_str(), GDAL_OF_VECTOR));
-    GDALDatasetUniquePtr b(GDALDataset::Open(out_path(std::string("t_vertices.") + f).c_str(), GDAL_OF_VECTOR));
+    GDALDatasetUniquePtr b(
+        GDALDataset::Open(out_path(std::string("t_vertices.") + f).c_str(), GDAL_OF_VECTOR));
     ASSERT_TRUE(a && b) << f;
     EXPECT_EQ(a->GetLayer(0)->GetFeatureCount(), static_cast<GIntBig>(j["triangles"].size())) << f;
     EXPECT_EQ(b->GetLayer(0)->GetFeatureCount(), static_cast<GIntBig>(j["vertices"].size())) << f;
@@ -109,8 +115,9 @@ TEST_F(TerrainCli, MeshesReadBack) {
   const auto& T = j["triangles"];
   const auto run_to = [&](const std::string& name) {
     const std::string o = out_path(name);
-    const CliRun r = run("triangulate " + quote(raster()) +
-                         " --k 2 --measure min-weight --a_srs EPSG:32614 --max-error 0.5 -o " + quote(o));
+    const CliRun r =
+        run("triangulate " + quote(raster()) +
+            " --k 2 --measure min-weight --a_srs EPSG:32614 --max-error 0.5 -o " + quote(o));
     EXPECT_EQ(r.status, 0) << r.err;
     return slurp(o);
   };
@@ -251,7 +258,8 @@ TEST_F(TerrainCli, BadInputs) {
     std::ofstream f(out_path("empty.asc"));
     f << "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\nNODATA_value -1\n-1 -1\n-1 -1\n";
     f.close();
-    bad("triangulate " + quote(out_path("empty.asc")) + " --k 1 --measure min-weight -o " + quote(o),
+    bad("triangulate " + quote(out_path("empty.asc")) + " --k 1 --measure min-weight -o " +
+            quote(o),
         "no points");
   }
   {  // The window and the stride through the command line: 3 x 2 cells of the 9 x 7.
@@ -264,20 +272,24 @@ TEST_F(TerrainCli, BadInputs) {
     std::ofstream f(out_path("far.xyz"));
     f << "1.2345678901234567e300 0 0\n-1.2345678901234567e300 1 1\n0 1.2345678901234567e300 2\n";
     const std::string stl = out_path("far.stl");
-    const CliRun r = run("triangulate " + quote(out_path("far.xyz")) + " --k 0 --measure min-max-edge -o " + quote(stl));
+    const CliRun r = run("triangulate " + quote(out_path("far.xyz")) +
+                         " --k 0 --measure min-max-edge -o " + quote(stl));
     expect_error(r, "hodt: error: ", "stl");
     EXPECT_FALSE(fs::exists(stl));
   }
-  EXPECT_EQ(run("triangulate " + quote(dem) + " --k 1 --measure min-weight --a_srs EPSG:4326 "
-                "--allow-geographic").status, 0);
+  EXPECT_EQ(run("triangulate " + quote(dem) +
+                " --k 1 --measure min-weight --a_srs EPSG:4326 "
+                "--allow-geographic")
+                .status,
+            0);
 }
 
 TEST_F(TerrainCli, AnalyzeGeoPackage) {
   const std::string dem = raster();
   const json j = run_json("analyze " + quote(dem) + " --k 2 --a_srs EPSG:32614 --regions");
   const std::string o = out_path("a.gpkg");
-  const CliRun r = run("analyze " + quote(dem) + " --k 2 --a_srs EPSG:32614 --format gpkg -o " +
-                       quote(o));
+  const CliRun r =
+      run("analyze " + quote(dem) + " --k 2 --a_srs EPSG:32614 --format gpkg -o " + quote(o));
   ASSERT_EQ(r.status, 0) << r.err;
   GDALAllRegister();
   GDALDatasetUniquePtr ds(GDALDataset::Open(o.c_str(), GDAL_OF_VECTOR));

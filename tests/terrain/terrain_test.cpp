@@ -54,11 +54,12 @@ void write_raster(const std::string& path, const char* driver, int w, int h,
   }
   GDALRasterBand* b = ds->GetRasterBand(1);
   if (nodata) b->SetNoDataValue(*nodata);
-  ASSERT_EQ(b->RasterIO(GF_Write, 0, 0, w, h, const_cast<double*>(v.data()), w, h, GDT_Float64,
-                        0, 0, nullptr),
+  ASSERT_EQ(b->RasterIO(GF_Write, 0, 0, w, h, const_cast<double*>(v.data()), w, h, GDT_Float64, 0,
+                        0, nullptr),
             CE_None);
   GDALDriver* out = GetGDALDriverManager()->GetDriverByName(driver);
-  GDALDatasetUniquePtr copy(out->CreateCopy(path.c_str(), ds.get(), FALSE, nullptr, nullptr, nullptr));
+  GDALDatasetUniquePtr copy(
+      out->CreateCopy(path.c_str(), ds.get(), FALSE, nullptr, nullptr, nullptr));
   ASSERT_TRUE(copy);
 }
 
@@ -139,7 +140,9 @@ TEST(TerrainDuplicates, EveryRule) {
   ReadInfo info;
   EXPECT_THROW(read(s.path("p.xyz"), {}, info), InputError);
   const std::vector<std::pair<Duplicates, std::array<double, 2>>> cases = {
-      {Duplicates::First, {5, 1}}, {Duplicates::Lowest, {2, 1}}, {Duplicates::Highest, {8, 7}},
+      {Duplicates::First, {5, 1}},
+      {Duplicates::Lowest, {2, 1}},
+      {Duplicates::Highest, {8, 7}},
       {Duplicates::Mean, {5, 4}}};
   for (const auto& [rule, z] : cases) {
     ReadOptions o;
@@ -389,14 +392,17 @@ TEST(TerrainLas, EveryVersionAndFormat) {
   for (int i = 0; i < 40; ++i) {
     const unsigned of = 1 + rng() % 3;
     pts.push_back({static_cast<std::int32_t>(rng() % 100000) - 50000,
-                   static_cast<std::int32_t>(rng() % 100000), static_cast<std::int32_t>(rng() % 9000),
-                   static_cast<unsigned>(i % 3 == 0 ? 2 : 1 + rng() % 6), 1 + static_cast<unsigned>(rng() % of), of});
+                   static_cast<std::int32_t>(rng() % 100000),
+                   static_cast<std::int32_t>(rng() % 9000),
+                   static_cast<unsigned>(i % 3 == 0 ? 2 : 1 + rng() % 6),
+                   1 + static_cast<unsigned>(rng() % of), of});
   }
   const std::string wkt = "PROJCS[\"test\"]";
   for (unsigned minor = 0; minor <= 4; ++minor)
     for (unsigned fmt = 0; fmt <= 10; ++fmt) {
       if (minor < 4 && fmt > 5) continue;
-      const std::string f = write_file(s, "p.las", las_bytes(minor, fmt, pts, wkt, fmt % 2 ? 3 : 0));
+      const std::string f =
+          write_file(s, "p.las", las_bytes(minor, fmt, pts, wkt, fmt % 2 ? 3 : 0));
       for (int mode = 0; mode < 4; ++mode) {
         ReadOptions o;
         o.duplicates = Duplicates::First;
@@ -486,8 +492,11 @@ TEST(TerrainRaster, JacksboroDem) {
   Scratch s;
   const std::string tif = s.path("j.tif");
   const std::string cmd = "/usr/bin/python3 " HODT_SOURCE_DIR "/examples/jacksboro_to_geotiff.py " +
-                          npz + " " + tif + " && /usr/bin/python3 -c \"import numpy as np; "
-                          "e=np.load('" + npz + "')['elevation']; print(float(e.min()), "
+                          npz + " " + tif +
+                          " && /usr/bin/python3 -c \"import numpy as np; "
+                          "e=np.load('" +
+                          npz +
+                          "')['elevation']; print(float(e.min()), "
                           "float(e.max()), float(e[0,0]), float(e[343,402]))\" > " +
                           s.path("v.txt");
   ASSERT_EQ(std::system(cmd.c_str()), 0);
