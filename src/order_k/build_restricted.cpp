@@ -26,8 +26,8 @@
 // boundary edges other than the root (a quarter of the polygon pairs at k = 3, read by no solver)
 // and diagonals met only from the far side of a chord are never evaluated. The pencils are
 // evaluated by the graph search (search_pencil) alone: a polygon point has about two pairs, too few
-// to pay for gathering its neighbourhood (evaluate_local), measured 12.9 -> 11.2 ms per build
-// at n = 2000, k = 3. The closure is the least set closed under the rule, so it does not depend on
+// to pay for gathering its neighbourhood (evaluate_local; bench/RESULTS.md, session 6, has the
+// measurement). The closure is the least set closed under the rule, so it does not depend on
 // the order in which pairs are taken: each pair of it is evaluated exactly once (by the one task
 // owning its smaller point in that round, which skips the partners evaluated before), and the
 // results are merged sorted by (a, b), so the structure is identical for every processing order and
