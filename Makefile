@@ -83,7 +83,7 @@ FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' '*.h')
 format: deps
 	clang-format -i $(FORMAT_FILES)
 format-check: deps
-	clang-format --dry-run -Werror $(FORMAT_FILES)
+	@clang-format --dry-run -Werror $(FORMAT_FILES) && echo "format-check: $(words $(FORMAT_FILES)) files follow .clang-format"
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-release $(BUILD)-clang $(BUILD)-fuzz demo-out
