@@ -431,14 +431,8 @@ RegionMilpResult solve_region_milp(const std::vector<Point2>& pts, const std::ve
     res.value = v;
   };
   const double sign = m.sense == Sense::Minimize ? 1.0 : -1.0;  // CBC minimises sign * objective
-  res.lp_integral = true;
-  const bool bottleneck = (m.combine == Combine::Max && m.sense == Sense::Minimize) ||
-                          (m.combine == Combine::Min && m.sense == Sense::Maximize);
-  if (m.combine == Combine::Sum) {
-    Lp lp(pg, 0, {});
-    std::vector<double> c(T);
-    for (std::size_t t = 0; t < T; ++t) c[t] = sign * pg.cost[t];
-    lp.set_objective(c);
+  // One solve of the whole program (a sum, or a max of maxima): its solution, or why none.
+  const auto solve_once = [&](Lp& lp) {
     const Solve s = lp.run(options, sign, seconds_left(), true);
     ++res.solves;
     res.nodes += s.nodes;
@@ -451,6 +445,16 @@ RegionMilpResult solve_region_milp(const std::vector<Point2>& pts, const std::ve
     res.optimal = s.status == Solve::Status::Optimal;
     res.bound = res.optimal ? res.value : sign * s.bound;
     return res;
+  };
+  res.lp_integral = true;
+  const bool bottleneck = (m.combine == Combine::Max && m.sense == Sense::Minimize) ||
+                          (m.combine == Combine::Min && m.sense == Sense::Maximize);
+  if (m.combine == Combine::Sum) {
+    Lp lp(pg, 0, {});
+    std::vector<double> c(T);
+    for (std::size_t t = 0; t < T; ++t) c[t] = sign * pg.cost[t];
+    lp.set_objective(c);
+    return solve_once(lp);
   }
   if (bottleneck) {
     // Distinct costs, best first; feasible(i): a triangulation with every cost at least as
@@ -533,18 +537,7 @@ RegionMilpResult solve_region_milp(const std::vector<Point2>& pts, const std::ve
   std::vector<double> c(2 * T, 0.0);
   for (std::size_t t = 0; t < T; ++t) c[T + t] = sign * pg.cost[t];
   lp.set_objective(c);
-  const Solve s = lp.run(options, sign, seconds_left(), true);
-  ++res.solves;
-  res.nodes += s.nodes;
-  res.lp_integral = s.lp_integral;
-  if (s.status == Solve::Status::Infeasible) {
-    res.infeasible = true;
-    return res;
-  }
-  if (s.has_solution) finish(s.x);
-  res.optimal = s.status == Solve::Status::Optimal;
-  res.bound = res.optimal ? res.value : sign * s.bound;
-  return res;
+  return solve_once(lp);
 }
 
 }  // namespace hodt::detail
