@@ -106,8 +106,8 @@ inline void check_domain(const Domain& d) {
 /// A directory of the harness's own for the files it reads from disk, removed at exit.
 inline const std::string& scratch_dir() {
   static const std::string* dir = [] {  // never destroyed: the exit handler reads it
-    char tmpl[] = "/tmp/hodt-fuzz-XXXXXX";
-    if (!mkdtemp(tmpl)) finding("mkdtemp failed");
+    std::string tmpl = (std::filesystem::temp_directory_path() / "hodt-fuzz-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) finding("mkdtemp failed");
     std::atexit([] {
       std::error_code ec;
       std::filesystem::remove_all(scratch_dir(), ec);
