@@ -13,6 +13,8 @@
 #include <cpl_error.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
+
+#include "gdal_message.hpp"
 #endif
 
 namespace hodt {
@@ -35,17 +37,7 @@ RawPoints read_raster(const std::string& path, const ReadOptions&) {
 }
 #else
 
-namespace {
-
-/// GDAL's last error message on one line, or `fallback`.
-std::string gdal_message(const std::string& fallback) {
-  std::string m = CPLGetLastErrorMsg();
-  for (char& c : m)
-    if (c == '\n' || c == '\r') c = ' ';
-  return m.empty() ? fallback : m;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 RawPoints read_raster(const std::string& path, const ReadOptions& o) {
   GDALAllRegister();

@@ -19,6 +19,8 @@
 #include <ogr_geometry.h>
 #include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
+
+#include "gdal_message.hpp"
 #endif
 
 namespace hodt {
@@ -59,12 +61,7 @@ std::vector<OutputBytes> write_analysis_layers(const std::string& format, const 
 
 namespace {
 
-std::string gdal_message(const std::string& fallback) {
-  std::string m = CPLGetLastErrorMsg();
-  for (char& c : m)
-    if (c == '\n' || c == '\r') c = ' ';
-  return m.empty() ? fallback : m;
-}
+using detail::gdal_message;
 
 struct Quiet {
   Quiet() {
