@@ -273,31 +273,30 @@ class Lp {
   };
   Lp(const Program& pg, int extra_cols, const std::vector<ExtraRow>& extra) {
     const int n = static_cast<int>(pg.tri.size()) + extra_cols;
-    CoinPackedMatrix mat(false, 0, 0);
-    mat.setDimensions(0, n);
-    std::vector<double> rlo, rhi;
-    for (std::size_t r = 0; r < pg.rows.size(); ++r) {
-      std::vector<int> idx;
-      std::vector<double> val;
-      for (const auto& [c, v] : pg.rows[r]) {
+    // The rows in compressed form, given to CLP at once: appending them one by one makes
+    // CoinPackedMatrix copy itself again and again (quadratic: a region of 18,000 Delaunay
+    // triangles at k = 10 spent minutes there).
+    std::vector<CoinBigIndex> start{0};
+    std::vector<int> idx;
+    std::vector<double> val, rlo, rhi;
+    const auto add_row = [&](const auto& coef, double lo, double hi) {
+      for (const auto& [c, v] : coef) {
         idx.push_back(c);
-        val.push_back(v);
+        val.push_back(static_cast<double>(v));
       }
-      mat.appendRow(static_cast<int>(idx.size()), idx.data(), val.data());
-      rlo.push_back(pg.rhs[r]);
-      rhi.push_back(pg.rhs[r]);
-    }
-    for (const auto& e : extra) {
-      std::vector<int> idx;
-      std::vector<double> val;
-      for (const auto& [c, v] : e.coef) {
-        idx.push_back(c);
-        val.push_back(v);
-      }
-      mat.appendRow(static_cast<int>(idx.size()), idx.data(), val.data());
-      rlo.push_back(e.lo);
-      rhi.push_back(e.hi);
-    }
+      start.push_back(static_cast<CoinBigIndex>(idx.size()));
+      rlo.push_back(lo);
+      rhi.push_back(hi);
+    };
+    for (std::size_t r = 0; r < pg.rows.size(); ++r) add_row(pg.rows[r], pg.rhs[r], pg.rhs[r]);
+    for (const auto& e : extra) add_row(e.coef, e.lo, e.hi);
+    const int m = static_cast<int>(rlo.size());
+    std::vector<int> len(static_cast<std::size_t>(m));
+    for (int r = 0; r < m; ++r)
+      len[static_cast<std::size_t>(r)] = static_cast<int>(start[static_cast<std::size_t>(r) + 1] -
+                                                          start[static_cast<std::size_t>(r)]);
+    const CoinPackedMatrix mat(false, n, m, static_cast<CoinBigIndex>(idx.size()), val.data(),
+                               idx.data(), start.data(), len.data());
     std::vector<double> clo(static_cast<std::size_t>(n), 0.0),
         chi(static_cast<std::size_t>(n), 1.0), obj(static_cast<std::size_t>(n), 0.0);
     si_.messageHandler()->setLogLevel(0);
