@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "hodt/domain.hpp"
+#include "hodt/generate.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/regions.hpp"
@@ -387,3 +388,57 @@ TEST(RegionMilp, FixedEdgeRegionsMatchTheEnumeration) {
 }
 
 }  // namespace
+
+/// Large regions of uniform points at high k, whose components have cycles with edges
+/// inside them (another region's): every region has a triangulation (its Delaunay triangles),
+/// so the MILP must find one, no worse than the Delaunay triangles for min-weight, and the
+/// joined result is a triangulation of the hull. (A component edge inside one of its own
+/// cycles was once taken as facing the region on both sides: 4000 points at k = 10 had "no
+/// triangulation".)
+TEST(RegionMilp, EveryRegionOfLargeSetsAtHighOrderIsSolved) {
+  std::size_t cyclic = 0, inner_edges = 0;
+  for (const std::uint64_t seed : {15u, 16u}) {
+    const std::vector<Point2> pts = hodt::random_points(4000, seed);
+    const hodt::Domain dom = hodt::Domain::point_set(pts);
+    const int k = 10;
+    const hodt::OrderK ok(pts, k);
+    const hodt::FixedEdgePartition part(ok);
+    std::vector<Seg> hull;
+    const auto& hv = ok.delaunay().hull;
+    for (std::size_t j = 0; j < hv.size(); ++j)
+      hull.push_back(
+          {std::min(hv[j], hv[(j + 1) % hv.size()]), std::max(hv[j], hv[(j + 1) % hv.size()])});
+    std::sort(hull.begin(), hull.end());
+    const auto on_boundary = [&](int a, int b) {
+      return std::binary_search(hull.begin(), hull.end(), Seg{std::min(a, b), std::max(a, b)});
+    };
+    const hodt::Measure& m = hodt::decomposable_measure("min-weight");
+    hodt::Triangulation t;
+    for (const auto& r : part.regions(k)) {
+      for (const auto& c : r.components) {
+        if (c.edges.size() < c.vertices.size()) continue;
+        ++cyclic;
+        // Its outer walk takes fewer sides than 2 per edge when an edge lies inside a cycle
+        // on both sides; count components with more edges than a plain cycle has.
+        if (c.edges.size() > c.vertices.size()) ++inner_edges;
+      }
+      static const std::vector<double> no_z;
+      const auto got = hodt::detail::solve_region_milp(pts, no_z, ok, k, m, on_boundary, r.boundary,
+                                                       r.components);
+      ASSERT_TRUE(got.found) << "seed " << seed << " region of " << r.boundary.size()
+                             << " walk vertices, " << r.components.size() << " components";
+      ASSERT_TRUE(got.optimal);
+      t.triangles.insert(t.triangles.end(), got.triangles.begin(), got.triangles.end());
+      t.orders.insert(t.orders.end(), got.orders.begin(), got.orders.end());
+    }
+    for (const int o : t.orders) t.max_order = std::max(t.max_order, o);
+    ASSERT_NO_THROW(hodt::validate_triangulation(dom, t.triangles)) << "seed " << seed;
+    EXPECT_LE(t.max_order, k);
+    hodt::Triangulation del;
+    del.triangles = ok.delaunay().triangles;
+    const double dv = hodt::measure_value(m, dom, del), v = hodt::measure_value(m, dom, t);
+    EXPECT_LE(v, dv * (1 + 1e-9)) << "seed " << seed;
+  }
+  EXPECT_GT(cyclic, 0u);
+  EXPECT_GT(inner_edges, 0u);
+}

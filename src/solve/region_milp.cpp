@@ -14,13 +14,13 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <numeric>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "chord_graph.hpp"
 #include "hodt/error.hpp"
+#include "region_walk.hpp"
 
 namespace hodt::detail {
 
@@ -41,8 +41,7 @@ int left_side(int a, int b) {
 }
 
 /// A region edge (outer walk or component): per side (left of min -> max, right), whether the
-/// region lies there: 0 no, 1 yes, 2 not known yet (an edge on a cycle of a component: the
-/// side the flood reaches it from).
+/// region lies there: 0 no, 1 yes.
 struct RegionEdge {
   std::int8_t side[2] = {0, 0};
 };
@@ -58,35 +57,6 @@ struct Program {
   bool infeasible = false;  // a region side no candidate covers
 };
 
-/// The edges of each component lying on a cycle of it (not bridges), as keys.
-std::unordered_set<std::uint64_t> cycle_edges(const RegionComponent& c) {
-  std::unordered_set<std::uint64_t> out;
-  const std::size_t E = c.edges.size();
-  if (E < 3) return out;
-  const auto id = [&](int v) {
-    return static_cast<int>(std::lower_bound(c.vertices.begin(), c.vertices.end(), v) -
-                            c.vertices.begin());
-  };
-  std::vector<int> parent(c.vertices.size());
-  const auto find = [&](int x) {
-    while (parent[static_cast<std::size_t>(x)] != x)
-      x = parent[static_cast<std::size_t>(x)] =
-          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-    return x;
-  };
-  // An edge is on a cycle when its ends are joined by the other edges. O(E^2 alpha), components
-  // are small.
-  for (std::size_t skip = 0; skip < E; ++skip) {
-    std::iota(parent.begin(), parent.end(), 0);
-    for (std::size_t i = 0; i < E; ++i)
-      if (i != skip)
-        parent[static_cast<std::size_t>(find(id(c.edges[i][0])))] = find(id(c.edges[i][1]));
-    if (find(id(c.edges[skip][0])) == find(id(c.edges[skip][1])))
-      out.insert(key(c.edges[skip][0], c.edges[skip][1]));
-  }
-  return out;
-}
-
 Program build_program(const std::vector<Point2>& pts, const std::vector<double>& z,
                       const OrderK& ok, int k, const Measure& m,
                       const std::function<bool(int, int)>& on_boundary,
@@ -101,12 +71,30 @@ Program build_program(const std::vector<Point2>& pts, const std::vector<double>&
     const int a = boundary[i], b = boundary[(i + 1) % L];
     redge[key(a, b)].side[left_side(a, b)] = 1;
   }
+  // A component's edge faces the region on the sides its outer face walk takes (both sides of
+  // a bridge on the outer face, one side of an edge on a cycle around it), and on no side
+  // when it lies inside one of the component's own cycles (that is another region). The walk
+  // starts at the lowest vertex (least y, then least x), on the edge to its first neighbour
+  // counter-clockwise from +x walked backwards: the outer face lies on its left.
   for (const auto& c : components) {
     verts.insert(verts.end(), c.vertices.begin(), c.vertices.end());
-    const auto cyc = cycle_edges(c);
+    if (c.edges.empty()) continue;
+    for (const auto& e : c.edges) redge[key(e[0], e[1])] = RegionEdge{};
+    int v0 = c.vertices.front();
+    for (const int v : c.vertices)
+      if (higher(pts[static_cast<std::size_t>(v0)], pts[static_cast<std::size_t>(v)])) v0 = v;
+    int w1 = -1;
     for (const auto& e : c.edges) {
-      const std::int8_t s = cyc.count(key(e[0], e[1])) ? 2 : 1;
-      redge[key(e[0], e[1])] = RegionEdge{{s, s}};
+      if (e[0] != v0 && e[1] != v0) continue;
+      const int w = e[0] == v0 ? e[1] : e[0];
+      if (w1 < 0 || ccw_before(pts[static_cast<std::size_t>(v0)], pts[static_cast<std::size_t>(w)],
+                               pts[static_cast<std::size_t>(w1)]))
+        w1 = w;
+    }
+    const std::vector<int> walk = face_walk(pts, c.edges, w1, v0);
+    for (std::size_t i = 0; i < walk.size(); ++i) {
+      const int a = walk[i], b = walk[(i + 1) % walk.size()];
+      redge[key(a, b)].side[left_side(a, b)] = 1;
     }
   }
   for (const auto& [kk, e] : redge) {
@@ -183,13 +171,8 @@ Program build_program(const std::vector<Point2>& pts, const std::vector<double>&
           push(d[1], d[0]);  // a free edge: the other side is in the region too
           continue;
         }
-        auto& sd = it->second.side;
-        const int here = left_side(d[0], d[1]);
-        if (sd[here] == 2) {  // an edge on a component's cycle: the region is on this side only
-          sd[here] = 1;
-          sd[1 - here] = 0;
-        }
-        if (sd[1 - here] == 1) push(d[1], d[0]);
+        const auto& sd = it->second.side;
+        if (sd[1 - left_side(d[0], d[1])] == 1) push(d[1], d[0]);
       }
     }
   }
@@ -203,9 +186,8 @@ Program build_program(const std::vector<Point2>& pts, const std::vector<double>&
     }
     return it->second;
   };
-  // A side on a component's cycle that the flood never reached borders another face (inside
-  // the cycle) or has no candidate: no row (in the second case the covering argument of the
-  // header leaves the program infeasible by itself).
+  // Every side facing the region has its row; one that no candidate reached leaves it empty
+  // (no triangulation: every triangulation of the region has a triangle on that side).
   for (const auto& [kk, e] : redge)
     for (int s = 0; s < 2; ++s)
       if (e.side[s] == 1) row(kk * 2 + static_cast<std::uint64_t>(s), 1);
