@@ -103,6 +103,7 @@ add_library(hodt
   src/solve/nondecomposable.cpp
   src/solve/region_walk.cpp
   src/solve/domain_regions.cpp
+  src/solve/domain_fixed_edges.cpp
   src/solve/small_walk_dp.cpp
   src/solve/domain_degree.cpp
   src/solve/domain_minima.cpp

@@ -20,11 +20,12 @@
 // edges are updated incrementally, so a combination's connections are known to be pairwise
 // non-crossing in O(1) instead of O(h^2) segment tests.
 //
-// Polygons with points, segments and holes: every face of the constraint graph (a
-// constrained Delaunay triangulation labels them) is a region; faces with a hole point are left
-// out. Point sets: fixed edges are in every order-k triangulation, so an order-k triangulation is
-// the union of order-k triangulations of the regions, which are independent; orders count
-// every input point (the OrderK's), triangle sides on the convex hull are the domain boundary.
+// Regions: fixed edges are in every order-k triangulation, so an order-k triangulation is the
+// union of order-k triangulations of the regions, which are independent; orders count every
+// input point (the OrderK's). Point sets: the regions of FixedEdgePartition, triangle sides on
+// the convex hull are the domain boundary. Polygons with points, segments and holes: every
+// face of the segments (those of the holes left out) cut by the domain's own fixed order-k
+// edges (domain_fixed_edges.hpp).
 #include "domain_regions.hpp"
 
 #include <tbb/blocked_range.h>
@@ -35,8 +36,8 @@
 #include <mutex>
 #include <numeric>
 
-#include "../detail/cdt_faces.hpp"
 #include "connections.hpp"
+#include "domain_fixed_edges.hpp"
 #include "hodt/error.hpp"
 
 namespace hodt::detail {
@@ -48,113 +49,6 @@ int highest(const std::vector<Point2>& pts, const RegionComponent& c) {
   for (const int v : c.vertices)
     if (higher(pts[static_cast<std::size_t>(v)], pts[static_cast<std::size_t>(u)])) u = v;
   return u;
-}
-
-/// The faces of a polygon domain's constraint graph (the boundary and the interior segments):
-/// every face inside the boundary that holds no hole point becomes a region, with its outer
-/// walk and its components (segment pieces and points strictly inside it). A constrained
-/// Delaunay triangulation of all points labels its triangles by face (a flood across the
-/// unconstrained edges); `domain_boundary` gets the edges with the domain on one side only.
-std::vector<Region> constraint_faces(const Domain& d, std::vector<Edge>& domain_boundary) {
-  using K = cdt::K;
-  using CDT = cdt::CDT;  // face label, -1 outside
-  const auto& pts = d.points();
-  CDT cdt;
-  std::vector<std::pair<K::Point_2, int>> input;
-  for (std::size_t i = 0; i < pts.size(); ++i)
-    input.emplace_back(K::Point_2(pts[i].x, pts[i].y), static_cast<int>(i));
-  cdt.insert(input.begin(), input.end());
-  std::vector<CDT::Vertex_handle> vh(pts.size());
-  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
-    vh[static_cast<std::size_t>(v->info())] = v;
-  std::vector<Edge> cons;
-  const auto& b = d.boundary();
-  for (std::size_t i = 0; i < b.size(); ++i)
-    cons.push_back(sorted_edge(b[i], b[(i + 1) % b.size()]));
-  for (const auto& [u, v] : d.segments()) cons.push_back(sorted_edge(u, v));
-  for (const auto& [u, v] : cons)
-    cdt.insert_constraint(vh[static_cast<std::size_t>(u)], vh[static_cast<std::size_t>(v)]);
-  HODT_ASSERT(cdt.number_of_vertices() == pts.size());
-  // Label faces: flood fills across unconstrained edges; the outside first (label -1).
-  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -2;
-  const auto flood = [&](CDT::Face_handle start, int label) { cdt::flood_faces(start, label, -2); };
-  flood(cdt.infinite_face(), -1);
-  for (const Point2& h : d.holes()) {
-    const CDT::Face_handle f = cdt.locate(K::Point_2(h.x, h.y));
-    if (f->info() == -2) flood(f, -1);  // a hole point on a segment is rejected by Domain
-  }
-  int faces = 0;
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
-    if (f->info() == -2) flood(f, faces++);
-  // Per face: its constrained edges (with the face on the left, for the walk), its vertices.
-  std::vector<std::vector<std::pair<int, int>>> sides(static_cast<std::size_t>(faces));
-  std::vector<std::vector<int>> verts(static_cast<std::size_t>(faces));
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    const int label = f->info();
-    if (label < 0) continue;
-    for (int i = 0; i < 3; ++i) {
-      verts[static_cast<std::size_t>(label)].push_back(f->vertex(i)->info());
-      if (!f->is_constrained(i)) continue;
-      const int a = f->vertex(CDT::ccw(i))->info(), c = f->vertex(CDT::cw(i))->info();
-      sides[static_cast<std::size_t>(label)].emplace_back(a, c);  // a -> c has f on its left
-      if (f->neighbor(i)->info() < 0) domain_boundary.push_back(sorted_edge(a, c));
-    }
-  }
-  std::vector<Region> out;
-  for (int label = 0; label < faces; ++label) {
-    auto& vs = verts[static_cast<std::size_t>(label)];
-    std::sort(vs.begin(), vs.end());
-    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
-    const auto& sd = sides[static_cast<std::size_t>(label)];
-    std::vector<Edge> edges;
-    for (const auto& [a, c] : sd) edges.push_back(sorted_edge(a, c));
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    // The lowest-leftmost vertex is on the outer walk; start there, the face on the left.
-    const auto lower = [&](int x, int y) {
-      const Point2 &p = pts[static_cast<std::size_t>(x)], &q = pts[static_cast<std::size_t>(y)];
-      return p.x < q.x || (p.x == q.x && p.y < q.y);
-    };
-    const int v0 = *std::min_element(vs.begin(), vs.end(), lower);
-    const auto st =
-        std::find_if(sd.begin(), sd.end(), [&](const auto& e) { return e.first == v0; });
-    HODT_ASSERT(st != sd.end());
-    Region r;
-    r.boundary = face_walk(pts, edges, st->first, st->second);
-    // Components: the other pieces of the face's constrained edges, and its free vertices.
-    std::vector<int> parent(vs.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    const auto id = [&](int v) {
-      return static_cast<int>(std::lower_bound(vs.begin(), vs.end(), v) - vs.begin());
-    };
-    const auto find = [&](int x) {
-      while (parent[static_cast<std::size_t>(x)] != x)
-        x = parent[static_cast<std::size_t>(x)] =
-            parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-      return x;
-    };
-    for (const auto& e : edges) parent[static_cast<std::size_t>(find(id(e[0])))] = find(id(e[1]));
-    const int outer = find(id(v0));
-    std::vector<int> slot(vs.size(), -1);
-    for (std::size_t i = 0; i < vs.size(); ++i) {
-      const int root = find(static_cast<int>(i));
-      if (root == outer) continue;
-      if (slot[static_cast<std::size_t>(root)] < 0) {
-        slot[static_cast<std::size_t>(root)] = static_cast<int>(r.components.size());
-        r.components.emplace_back();
-      }
-      r.components[static_cast<std::size_t>(slot[static_cast<std::size_t>(root)])]
-          .vertices.push_back(vs[i]);
-    }
-    for (const auto& e : edges) {
-      const int root = find(id(e[0]));
-      if (root != outer)
-        r.components[static_cast<std::size_t>(slot[static_cast<std::size_t>(root)])]
-            .edges.push_back(e);
-    }
-    out.push_back(std::move(r));
-  }
-  return out;
 }
 
 /// The OrderK neighbours of the vertices `need`: edges of order-<=k triangles; for a point set
@@ -279,7 +173,12 @@ bool prepare_regions(const Domain& domain, Context& cx, std::vector<Region>& reg
       cx.domain_boundary.push_back(sorted_edge(hull[i], hull[(i + 1) % hull.size()]));
     with_threads(options.threads, [&] { regions = FixedEdgePartition(cx.ok).regions(cx.k); });
   } else {
-    regions = constraint_faces(domain, cx.domain_boundary);
+    // Each face of the segments cut by the domain's own fixed edges (domain_fixed_edges.hpp).
+    with_threads(options.threads, [&] {
+      DomainPartition p = domain_partition(domain, cx.ok, cx.k);
+      regions = std::move(p.regions);
+      cx.domain_boundary = std::move(p.domain_boundary);
+    });
   }
   for (const auto& r : regions)
     in.push_back({&r.boundary, &r.components, static_cast<int>(in.size())});
