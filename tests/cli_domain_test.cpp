@@ -62,9 +62,10 @@ TEST_F(CliDomain, PointSetAgreesWithTheLibrary) {
 }
 
 TEST_F(CliDomain, NonDecomposableMeasuresOnATerrainPointSet) {
-  // The binary against solve_domain_nondecomposable: same value; "optimal":false and the
-  // lower bound exactly when the library cannot prove the value optimal (then also a note on
-  // stderr).
+  // The binary against solve_domain_nondecomposable: the same value, proven optimal (no bound,
+  // no note on stderr), at least as good as the fast path's (DomainSolveOptions::exact false)
+  // and within its bound; the file has cases where the fast path alone is unproven (the
+  // coupled 0/1 program decides them).
   const std::string file = data("terrain-150.xyz");
   const hodt::Domain d = hodt::read_domain(file);
   ASSERT_TRUE(d.is_point_set() && d.has_z());
@@ -79,30 +80,29 @@ TEST_F(CliDomain, NonDecomposableMeasuresOnATerrainPointSet) {
       const json j = json::parse(r.out);
       const hodt::DomainSolveResult lib = hodt::solve_domain_nondecomposable(d, ok, k, m);
       ASSERT_EQ(lib.status, hodt::DomainSolveResult::Status::Found) << args;
+      EXPECT_TRUE(lib.proven_optimal) << args;
       EXPECT_EQ(j["value"].get<double>(), lib.result.value) << args;
       const hodt::Triangulation t = hodt::make_triangulation(d.points(), triangles_of(j));
       EXPECT_NO_THROW(hodt::validate_triangulation(d, t.triangles)) << args;
       EXPECT_LE(t.max_order, k) << args;
-      EXPECT_EQ(j.contains("optimal"), !lib.proven_optimal) << args;
-      EXPECT_EQ(j.contains("lower_bound"), !lib.proven_optimal) << args;
-      EXPECT_EQ(Contains(r.err, "is not proven optimal"), !lib.proven_optimal) << args;
-      if (!lib.proven_optimal) {
-        ++unproven;
-        EXPECT_EQ(j["optimal"], false) << args;
-        EXPECT_EQ(j["lower_bound"].get<double>(), lib.lower_bound) << args;
-        EXPECT_LT(lib.lower_bound, lib.result.value) << args;
-      }
+      EXPECT_EQ(j["value"].get<double>(), hodt::nondecomposable_value(m, d, t)) << args;
+      EXPECT_FALSE(j.contains("lower_bound")) << args;
+      EXPECT_FALSE(Contains(r.err, "is not proven optimal")) << args;
+      hodt::DomainSolveOptions fast;
+      fast.exact = false;
+      const hodt::DomainSolveResult f = hodt::solve_domain_nondecomposable(d, ok, k, m, fast);
+      EXPECT_LE(lib.result.value, f.result.value) << args;
+      EXPECT_GE(lib.result.value, f.lower_bound) << args;
+      unproven += !f.proven_optimal;
     }
-  EXPECT_GT(unproven, 0u) << "this file has unproven cases (the JSON fields are tested)";
-  EXPECT_LT(unproven, 8u);
+  EXPECT_GT(unproven, 0u) << "this file has cases the fast path cannot prove";
 }
 
 TEST_F(CliDomain, PairMeasuresOnATerrainPointSetAndAPolygonWithPoints) {
   // The measures of adjacent triangles on a point set and on a polygon with points and
   // segments: exit 0, a valid order-k triangulation whose recomputed value is the JSON's, the
-  // library's answer, and "optimal":false with the bound (on the right side of the value)
-  // exactly when the library cannot prove it.
-  std::size_t unproven = 0;
+  // library's answer, proven optimal (no bound, no note), on the right side of the fast
+  // path's bound.
   for (const std::string name : {"terrain-150.xyz", "interior-segments.poly"}) {
     const std::string file = data(name);
     const hodt::Domain d = hodt::read_domain(file);
@@ -121,27 +121,22 @@ TEST_F(CliDomain, PairMeasuresOnATerrainPointSetAndAPolygonWithPoints) {
         EXPECT_EQ(j["value"].get<double>(), hodt::nondecomposable_value(m, d, t)) << args;
         const hodt::DomainSolveResult lib = hodt::solve_domain_nondecomposable(d, ok, k, m);
         ASSERT_EQ(lib.status, hodt::DomainSolveResult::Status::Found) << args;
+        EXPECT_TRUE(lib.proven_optimal) << args;
         EXPECT_EQ(j["value"].get<double>(), lib.result.value) << args;
-        EXPECT_EQ(j.contains("optimal"), !lib.proven_optimal) << args;
-        EXPECT_EQ(Contains(r.err, "is not proven optimal"), !lib.proven_optimal) << args;
-        if (!lib.proven_optimal) {
-          ++unproven;
-          EXPECT_EQ(j["optimal"], false) << args;
-          const bool up = m == "max-convex-edges";  // a maximised measure: bound from above
-          EXPECT_EQ(j.contains("upper_bound"), up) << args;
-          EXPECT_EQ(j.contains("lower_bound"), !up) << args;
-          EXPECT_EQ(j[up ? "upper_bound" : "lower_bound"].get<double>(), lib.lower_bound) << args;
-          if (up) {
-            EXPECT_GT(lib.lower_bound, lib.result.value) << args;
-            EXPECT_TRUE(Contains(r.err, "the optimum is at most")) << args;
-          } else {
-            EXPECT_LT(lib.lower_bound, lib.result.value) << args;
-            EXPECT_TRUE(Contains(r.err, "the optimum is at least")) << args;
-          }
+        EXPECT_FALSE(j.contains("lower_bound") || j.contains("upper_bound")) << args;
+        EXPECT_FALSE(Contains(r.err, "is not proven optimal")) << args;
+        hodt::DomainSolveOptions fast;
+        fast.exact = false;
+        const hodt::DomainSolveResult f = hodt::solve_domain_nondecomposable(d, ok, k, m, fast);
+        if (m == "max-convex-edges") {
+          EXPECT_GE(lib.result.value, f.result.value) << args;
+          EXPECT_LE(lib.result.value, f.lower_bound) << args;
+        } else {
+          EXPECT_LE(lib.result.value, f.result.value) << args;
+          EXPECT_GE(lib.result.value, f.lower_bound) << args;
         }
       }
   }
-  EXPECT_GT(unproven, 0u) << "some unproven cases (the JSON fields are tested)";
 }
 
 TEST_F(CliDomain, ThreadsDoNotChangeTheResult) {

@@ -8,9 +8,11 @@
 // order-k one; the returned triangulation is valid (validate_triangulation, one of the brute
 // force's), of order <= k, and its reference value is the returned value; the lower bound is
 // at most the true optimum, the value at least; and a result said to be optimal has the
-// optimum's value. The tests also require that nearly all answers are proven optimal
-// (measured: every min-local-minima answer; min-max-degree 98 % on point sets, 92 % on
-// polygons with points), so that a weaker bound fails them.
+// optimum's value. Each case twice: the fast path alone (DomainSolveOptions::exact false),
+// whose answers must nearly all be proven optimal (measured: every min-local-minima answer;
+// min-max-degree 98 % on point sets, 92 % on polygons with points), so that a weaker bound
+// fails them; and the default, exact (the coupled 0/1 program when the fast path is unproven),
+// which must be proven optimal with the optimum's value on every case.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,6 +40,7 @@ using hodt::reference::BruteDomain;
 struct Tally {
   std::size_t cases = 0, found = 0, proven = 0, multi_region = 0, gap = 0;
   std::size_t proven_degree = 0, proven_minima = 0;
+  std::size_t coupled = 0;  // exact answers that needed the coupled program
 };
 
 std::string code(const std::vector<Point2>& p, const std::vector<double>& z,
@@ -81,34 +84,47 @@ void compare(const std::vector<Point2>& p, const std::vector<double>& z,
         if (!any || v < opt) opt = v;
         any = true;
       }
-      hodt::DomainSolveOptions options;
-      options.threads = 1;
-      const hodt::DomainSolveResult r =
-          hodt::solve_domain_nondecomposable(domain, ok, k, measure, options);
-      ++tally.cases;
-      tally.multi_region += r.regions > 1;
-      ASSERT_EQ(r.status == hodt::DomainSolveResult::Status::Found, any);
-      if (!any) continue;
-      ++tally.found;
-      const auto& t = r.result.triangulation;
-      ASSERT_NO_THROW(hodt::validate_triangulation(domain, t.triangles));
-      const auto idx = brute.find(t.triangles);
-      ASSERT_TRUE(idx.has_value()) << "not one of the brute force's triangulations";
-      EXPECT_LE(brute.max_order(*idx), kk);
-      EXPECT_EQ(t.max_order, brute.max_order(*idx));
-      const double v = hodt::reference::ref_nd_value(measure, p, z, brute.triangulations()[*idx]);
-      EXPECT_EQ(v, r.result.value);
-      EXPECT_LE(r.lower_bound, opt) << "the lower bound is above the optimum";
-      EXPECT_GE(r.result.value, opt);
-      if (r.proven_optimal) {
-        ++tally.proven;
-        ++(measure == std::string("min-max-degree") ? tally.proven_degree : tally.proven_minima);
-        EXPECT_EQ(r.result.value, opt) << "said optimal, but the optimum is " << opt;
-        EXPECT_EQ(r.lower_bound, r.result.value);
-      } else {
-        EXPECT_LT(r.lower_bound, r.result.value);
+      for (const bool exact : {false, true}) {
+        SCOPED_TRACE(exact ? "exact (the coupled program when unproven)" : "fast path only");
+        hodt::DomainSolveOptions options;
+        options.threads = 1;
+        options.exact = exact;
+        const hodt::DomainSolveResult r =
+            hodt::solve_domain_nondecomposable(domain, ok, k, measure, options);
+        if (exact) ++tally.cases;
+        if (exact) tally.multi_region += r.regions > 1;
+        ASSERT_EQ(r.status == hodt::DomainSolveResult::Status::Found, any);
+        if (!any) continue;
+        const auto& t = r.result.triangulation;
+        ASSERT_NO_THROW(hodt::validate_triangulation(domain, t.triangles));
+        const auto idx = brute.find(t.triangles);
+        ASSERT_TRUE(idx.has_value()) << "not one of the brute force's triangulations";
+        EXPECT_LE(brute.max_order(*idx), kk);
+        EXPECT_EQ(t.max_order, brute.max_order(*idx));
+        const double v = hodt::reference::ref_nd_value(measure, p, z, brute.triangulations()[*idx]);
+        EXPECT_EQ(v, r.result.value);
+        EXPECT_LE(r.lower_bound, opt) << "the lower bound is above the optimum";
+        EXPECT_GE(r.result.value, opt);
+        if (r.proven_optimal) {
+          EXPECT_EQ(r.result.value, opt) << "said optimal, but the optimum is " << opt;
+          EXPECT_EQ(r.lower_bound, r.result.value);
+        } else {
+          EXPECT_LT(r.lower_bound, r.result.value);
+        }
+        if (exact) {
+          // Every answer proven optimal.
+          ++tally.found;
+          EXPECT_TRUE(r.proven_optimal);
+          EXPECT_EQ(r.result.value, opt);
+          tally.coupled += r.milp_regions > 0;
+        } else {
+          tally.proven += r.proven_optimal;
+          if (r.proven_optimal)
+            ++(measure == std::string("min-max-degree") ? tally.proven_degree
+                                                        : tally.proven_minima);
+          tally.gap += r.result.value != opt;
+        }
       }
-      tally.gap += r.result.value != opt;
     }
   }
 }
@@ -123,9 +139,10 @@ std::vector<double> elevations(std::size_t n, std::uint64_t seed) {
 
 void report(const char* what, const Tally& t) {
   std::printf(
-      "[domain nd] %s: %zu cases, %zu found, %zu proven optimal (%zu degree, %zu minima), "
-      "%zu in several regions, %zu not optimal\n",
-      what, t.cases, t.found, t.proven, t.proven_degree, t.proven_minima, t.multi_region, t.gap);
+      "[domain nd] %s: %zu cases, %zu found, fast path: %zu proven optimal (%zu degree, %zu "
+      "minima), %zu not optimal; %zu in several regions, %zu solved by the coupled program\n",
+      what, t.cases, t.found, t.proven, t.proven_degree, t.proven_minima, t.gap, t.multi_region,
+      t.coupled);
 }
 
 TEST(DomainNdTest, RandomPointSets) {
@@ -175,6 +192,45 @@ TEST(DomainNdTest, HullPolygonsWithPointsInside) {
   report("hull polygons with points", tally);
   EXPECT_GT(tally.cases, 100u);
   EXPECT_GT(tally.proven, tally.found * 9 / 10);
+}
+
+TEST(DomainNdTest, IssueFifteenDegreeOnAPolygonWithPointsAndASegment) {
+  // Issue 15: min-max-degree on a 9-point polygon (6 boundary vertices) with 3 points and a
+  // segment inside, k = 3. The regions' bound is 5 and their triangulation has degree 6
+  // (measured when found); the optimum is 5 (the brute force), and the answer must be it,
+  // proven.
+  const std::vector<Point2> p = {{7.75, 1.5},  {2.75, 8.5}, {-4, 4.5}, {-7, -0.5}, {-2.75, -7.5},
+                                 {4.75, -6.5}, {-4, 3},     {4, -3},   {1, 1}};
+  std::vector<std::pair<int, int>> segs;
+  std::vector<int> boundary;
+  for (int i = 0; i < 6; ++i) {
+    segs.emplace_back(i, (i + 1) % 6);
+    boundary.push_back(i);
+  }
+  segs.emplace_back(6, 7);
+  const hodt::Domain d = hodt::Domain::from_segments(p, {}, segs, {});
+  const BruteDomain brute(p, boundary, {{6, 7}});
+  double opt = 1e9;
+  for (std::size_t i = 0; i < brute.triangulations().size(); ++i)
+    if (brute.max_order(i) <= 3)
+      opt = std::min(
+          opt, hodt::reference::ref_nd_value("min-max-degree", p, {}, brute.triangulations()[i]));
+  EXPECT_EQ(opt, 5);
+  const hodt::OrderK ok(p, 3);
+  const auto r = hodt::solve_domain_nondecomposable(d, ok, 3, "min-max-degree");
+  ASSERT_EQ(r.status, hodt::DomainSolveResult::Status::Found);
+  EXPECT_TRUE(r.proven_optimal);
+  EXPECT_EQ(r.result.value, opt);
+  EXPECT_EQ(r.lower_bound, opt);
+  EXPECT_NO_THROW(hodt::validate_triangulation(d, r.result.triangulation.triangles));
+  EXPECT_LE(r.result.triangulation.max_order, 3);
+  EXPECT_EQ(hodt::max_vertex_degree(d, r.result.triangulation), 5);
+  hodt::DomainSolveOptions fast;
+  fast.exact = false;
+  const auto f = hodt::solve_domain_nondecomposable(d, ok, 3, "min-max-degree", fast);
+  std::printf("[domain nd] issue 15 polygon: fast path %g (bound %g), exact %g (%zu programs)\n",
+              f.result.value, f.lower_bound, r.result.value, r.milp_regions);
+  EXPECT_LE(f.lower_bound, opt);
 }
 
 TEST(DomainNdTest, SimplePolygonsAreExact) {

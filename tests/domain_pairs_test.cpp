@@ -322,4 +322,55 @@ TEST(DomainPairsTest, TerrainBoundAndValue) {
   }
 }
 
+/// n points in 6 clusters (squares of side 0.1 around random centres in the unit square),
+/// from the seeded 64-bit Mersenne twister (the same on every machine: exact arithmetic on
+/// multiples of 2^-53, then one rounding per coordinate).
+std::vector<hodt::Point2> clustered_points(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const auto unit = [&] { return static_cast<double>(rng() >> 11) * 0x1p-53; };
+  std::vector<hodt::Point2> centres;
+  for (int c = 0; c < 6; ++c) {
+    const double x = unit(), y = unit();
+    centres.push_back({x, y});
+  }
+  std::vector<hodt::Point2> p;
+  while (p.size() < n) {
+    const hodt::Point2 c = centres[rng() % centres.size()];
+    const double dx = (unit() - 0.5) * 0.1, dy = (unit() - 0.5) * 0.1;
+    p.push_back({c.x + dx, c.y + dy});
+  }
+  return p;
+}
+
+TEST(DomainPairsTest, IssueFifteenConvexEdgesOnAClusteredSet) {
+  // Issue 15: max-convex-edges on 120 clustered points, k = 1. Seed 8: the regions'
+  // triangulation has 178 convex edges and their (Lagrangian) bound is 179 (measured when
+  // pinned); the exact answer must have 179 and be proven: the fast path's own bound certifies
+  // it independently of the 0/1 program. Seed 70 the other way: 177 with bound 178, where the
+  // program proves 177 optimal.
+  for (const auto& [seed, want] : {std::pair<std::uint64_t, double>{8, 179}, {70, 177}}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto p = clustered_points(120, seed);
+    const hodt::Domain d = hodt::Domain::point_set(p, hodt::terrain_elevations(p, seed));
+    const hodt::OrderK ok(p, 1);
+    const hodt::PairMeasure& m = hodt::pair_measure("max-convex-edges");
+    hodt::DomainSolveOptions fast;
+    fast.exact = false;
+    const auto f = hodt::solve_domain_pairs(d, ok, 1, m, fast);
+    const auto r = hodt::solve_domain_pairs(d, ok, 1, m);
+    ASSERT_EQ(r.status, hodt::DomainSolveResult::Status::Found);
+    EXPECT_TRUE(r.proven_optimal);
+    EXPECT_EQ(r.result.value, want);
+    EXPECT_EQ(r.lower_bound, want);
+    EXPECT_NO_THROW(hodt::validate_triangulation(d, r.result.triangulation.triangles));
+    EXPECT_LE(r.result.triangulation.max_order, 1);
+    EXPECT_EQ(hodt::pair_measure_value(m, d, r.result.triangulation), want);
+    EXPECT_GE(r.result.value, f.result.value);
+    EXPECT_LE(r.result.value, f.lower_bound);
+    std::printf("[domain pairs] issue 15 clustered seed %llu: fast path %g (bound %g), exact %g\n",
+                static_cast<unsigned long long>(seed), f.result.value, f.lower_bound,
+                r.result.value);
+  }
+}
+
 }  // namespace

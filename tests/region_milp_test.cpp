@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -34,6 +35,7 @@
 #include "hodt/triangulation.hpp"
 #include "reference/domain_brute_force.hpp"
 #include "reference/polygon_brute_force.hpp"
+#include "reference/polygon_nd_reference.hpp"
 
 namespace {
 
@@ -385,6 +387,112 @@ TEST(RegionMilp, FixedEdgeRegionsMatchTheEnumeration) {
   EXPECT_GT(compared, 80u);
   std::printf("regions %zu with >1 component %zu (max %zu), compared %zu\n", regions, multi,
               max_components, compared);
+}
+
+/// Small whole numbers: many ties (a neighbour as high leaves a vertex no minimum).
+std::vector<double> small_heights(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<double> z(n);
+  for (auto& v : z) v = static_cast<double>(rng() % 4);
+  return z;
+}
+
+TEST(RegionMilp, CoupledProgramMatchesTheBruteForce) {
+  // The coupled program of the non-decomposable measures (solve_coupled_milp) over a whole
+  // small domain as one region, with an incumbent worse than every triangulation and a trivial
+  // bound: it must find the optimum itself. Then with the optimum as the incumbent: it must
+  // prove it (no better triangulation).
+  std::size_t cases = 0, found = 0, index = 0;
+  for (const Case& c : small_cases()) {
+    const auto z = small_heights(c.pts.size(), 77 + index++);
+    const hodt::reference::BruteDomain brute(c.pts, c.boundary, c.segs);
+    const int n = static_cast<int>(c.pts.size());
+    const hodt::OrderK ok(c.pts, n - 3);
+    std::vector<int> walk = c.boundary;
+    if (walk.empty()) walk = ok.delaunay().hull;
+    const WholeRegion w = whole_region(c.pts, walk, c.segs);
+    hodt::Domain dom = domain_of(c);
+    {
+      std::vector<std::pair<int, int>> segs;
+      if (c.boundary.empty()) {
+        dom = hodt::Domain::point_set(c.pts, z);
+      } else {
+        for (std::size_t i = 0; i < c.boundary.size(); ++i)
+          segs.emplace_back(c.boundary[i], c.boundary[(i + 1) % c.boundary.size()]);
+        for (const auto& sg : c.segs) segs.emplace_back(sg[0], sg[1]);
+        dom = hodt::Domain::from_segments(c.pts, z, segs, {});
+      }
+    }
+    hodt::detail::CoupledMilpInput in;
+    in.regions.push_back({&w.boundary, &w.components});
+    for (const auto& e : w.outer) in.fixed.push_back(e);
+    for (const auto& comp : w.components)
+      for (const auto& e : comp.edges) in.fixed.push_back(e);
+    std::sort(in.fixed.begin(), in.fixed.end());
+    const auto on_boundary = [&](int a, int b) {
+      return std::binary_search(w.outer.begin(), w.outer.end(),
+                                Seg{std::min(a, b), std::max(a, b)});
+    };
+    for (const std::string& name : hodt::reference::ref_nd_names()) {
+      const bool maximise = hodt::reference::ref_nd_maximise(name);
+      for (int k = 0; k <= 4; ++k) {
+        const int kk = std::min(k, n - 3);
+        bool any = false;
+        double opt = 0;
+        for (std::size_t i = 0; i < brute.triangulations().size(); ++i) {
+          if (brute.max_order(i) > kk) continue;
+          const double v = hodt::reference::ref_nd_value(name, c.pts, z, brute.triangulations()[i]);
+          if (!any || (maximise ? v > opt : v < opt)) opt = v;
+          any = true;
+        }
+        if (!any) continue;  // (no triangulation: the coupled program's precondition fails)
+        const std::string what = c.label + " " + name + " k=" + std::to_string(kk) + "\n" +
+                                 hodt::reference::domain_as_code(c.pts, c.boundary, c.segs);
+        ++cases;
+        if (name == "min-max-degree") {
+          in.measure = hodt::detail::CoupledMeasure::MaxDegree;
+          in.incumbent = n + 1, in.bound = 0;
+        } else if (name == "min-local-minima") {
+          in.measure = hodt::detail::CoupledMeasure::LocalMinima;
+          in.incumbent = n + 1, in.bound = 0;
+        } else {
+          in.measure = hodt::detail::CoupledMeasure::Pair;
+          in.pair = &hodt::pair_measure(name);
+          in.incumbent = maximise ? -1 : std::numeric_limits<double>::infinity();
+          in.bound = maximise ? 3.0 * n : 0;
+        }
+        const auto got = hodt::detail::solve_coupled_milp(c.pts, z, ok, kk, on_boundary, in);
+        ASSERT_TRUE(got.optimal) << what;
+        if (n == 3 && in.measure == hodt::detail::CoupledMeasure::Pair) continue;  // no edge
+        if (!got.improved && in.measure == hodt::detail::CoupledMeasure::LocalMinima) {
+          // Every vertex has a fixed edge to one at most as high: no program, no minimum.
+          EXPECT_EQ(opt, 0) << what;
+          continue;
+        }
+        ASSERT_TRUE(got.improved) << what;
+        hodt::Triangulation t;
+        t.triangles = got.triangles;
+        t.orders = got.orders;
+        for (const int o : t.orders) t.max_order = std::max(t.max_order, o);
+        ASSERT_NO_THROW(hodt::validate_triangulation(dom, t.triangles)) << what;
+        EXPECT_LE(t.max_order, kk) << what;
+        const double v = hodt::nondecomposable_value(name, dom, t);
+        // (The reference computes area ratios in its own way: equal up to rounding.)
+        EXPECT_TRUE(close(v, opt)) << what << " value " << v << " optimum " << opt;
+        EXPECT_EQ(got.bound, v) << what;
+        ++found;
+        // The optimum as the incumbent: proven, nothing better.
+        hodt::detail::CoupledMilpInput again = in;
+        again.incumbent = v;
+        const auto proof = hodt::detail::solve_coupled_milp(c.pts, z, ok, kk, on_boundary, again);
+        EXPECT_TRUE(proof.optimal) << what;
+        EXPECT_FALSE(proof.improved) << what;
+        EXPECT_EQ(proof.bound, v) << what;
+      }
+    }
+  }
+  std::printf("coupled program: %zu cases, %zu solved\n", cases, found);
+  EXPECT_GT(found, 800u);
 }
 
 }  // namespace

@@ -69,6 +69,15 @@ struct DomainSolveOptions {
   int pair_bound_rounds = 8;
   /// Called now and then with (regions done, regions in all); may be empty.
   std::function<void(std::size_t, std::size_t)> progress;
+  /// The non-decomposable measures (solve_domain_nondecomposable, solve_domain_pairs): when
+  /// the regions' bound does not prove their joined triangulation optimal, solve the coupled
+  /// regions exactly as one 0/1 program (COIN-OR CBC; src/solve/region_milp.hpp). False: the
+  /// fast path alone (proven_optimal false with its bound when unproven).
+  bool exact = true;
+  /// Called now and then during that program with (incumbent, bound) in the measure's units
+  /// (the incumbent NaN before the program has its first solution); may be empty; may throw
+  /// to cancel (the exception leaves the solve).
+  std::function<void(double incumbent, double bound)> milp_progress;
 };
 
 /// Outcome of solve_domain.

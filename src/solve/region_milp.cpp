@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -164,7 +165,7 @@ Program build_program(const std::vector<Point2>& pts, const std::vector<double>&
       pg.order.push_back(tp.order);
       TriangleView v{
           &pts, &z, a, b, c, tp.order, {on_boundary(a, b), on_boundary(b, c), on_boundary(c, a)}};
-      pg.cost.push_back(m.cost(v));
+      pg.cost.push_back(m.cost ? m.cost(v) : 0.0);  // the coupled program: no triangle costs
       for (const Edge& d : {Edge{a, b}, Edge{b, c}, Edge{c, a}}) {
         const auto it = redge.find(key(d[0], d[1]));
         if (it == redge.end()) {
@@ -211,17 +212,27 @@ Program build_program(const std::vector<Point2>& pts, const std::vector<double>&
   return pg;
 }
 
-/// Stops CBC on a cancel or reports its progress.
+/// Stops CBC on a cancel or reports its progress. CBC keeps a clone: what the progress
+/// callback throws is kept in `*error` (shared by the clones) and rethrown after the solve.
 class Events : public CbcEventHandler {
  public:
-  Events(const RegionMilpOptions& o, double sign) : o_(o), sign_(sign) {}
+  Events(const RegionMilpOptions& o, double sign, std::exception_ptr* error)
+      : o_(o), sign_(sign), error_(error) {}
   CbcAction event(CbcEvent which) override {
+    if (*error_) return stop;
     if (o_.cancel && o_.cancel->load(std::memory_order_relaxed)) return stop;
     if (o_.progress && (which == node || which == solution) && model_) {
       const auto now = std::chrono::steady_clock::now();
-      if (now - last_ >= std::chrono::seconds(1) || which == solution) {
+      if (now - last_ >= std::chrono::milliseconds(200) || which == solution) {
         last_ = now;
-        o_.progress(sign_ * model_->getObjValue(), sign_ * model_->getBestPossibleObjValue());
+        const double inc = model_->bestSolution() ? sign_ * model_->getObjValue()
+                                                  : std::numeric_limits<double>::quiet_NaN();
+        try {
+          o_.progress(inc, sign_ * model_->getBestPossibleObjValue());
+        } catch (...) {
+          *error_ = std::current_exception();
+          return stop;
+        }
       }
     }
     return noAction;
@@ -231,6 +242,7 @@ class Events : public CbcEventHandler {
  private:
   const RegionMilpOptions& o_;
   double sign_;
+  std::exception_ptr* error_;
   std::chrono::steady_clock::time_point last_{};
 };
 
@@ -296,6 +308,7 @@ class Lp {
   int columns() const { return n_; }
   void set_objective(const std::vector<double>& c) { si_.setObjective(c.data()); }
   void set_upper(int col, double u) { si_.setColUpper(col, u); }
+  void set_lower(int col, double l) { si_.setColLower(col, l); }
 
   Solve run(const RegionMilpOptions& opt, double sign, double seconds_left, bool first) {
     Solve out;
@@ -327,9 +340,11 @@ class Lp {
     model.setAllowableGap(0);
     model.setIntegerTolerance(1e-9);
     if (seconds_left > 0) model.setMaximumSeconds(seconds_left);
-    Events ev(opt, sign);
+    std::exception_ptr error;
+    Events ev(opt, sign, &error);
     model.passInEventHandler(&ev);
     model.branchAndBound();
+    if (error) std::rethrow_exception(error);
     out.nodes = static_cast<std::size_t>(model.getNodeCount());
     if (model.bestSolution()) {
       out.has_solution = true;
@@ -519,6 +534,326 @@ RegionMilpResult solve_region_milp(const std::vector<Point2>& pts, const std::ve
   for (std::size_t t = 0; t < T; ++t) c[T + t] = sign * pg.cost[t];
   lp.set_objective(c);
   return solve_once(lp);
+}
+
+CoupledMilpResult solve_coupled_milp(const std::vector<Point2>& pts, const std::vector<double>& z,
+                                     const OrderK& ok, int k,
+                                     const std::function<bool(int, int)>& on_boundary,
+                                     const CoupledMilpInput& in, const RegionMilpOptions& options) {
+  CoupledMilpResult res;
+  res.bound = in.bound;
+  const auto start = std::chrono::steady_clock::now();
+  const auto seconds_left = [&]() -> double {
+    if (options.time_limit <= 0) return 0;
+    const double used =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::max(1e-3, options.time_limit - used);
+  };
+  const auto out_of_time = [&] {
+    return (options.cancel && options.cancel->load()) ||
+           (options.time_limit > 0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
+                options.time_limit);
+  };
+  const auto report = [&](double incumbent, double bound) {
+    if (options.progress) options.progress(incumbent, bound);
+  };
+  report(std::numeric_limits<double>::quiet_NaN(), in.bound);
+  // Every region's program over one set of columns.
+  Program pg;
+  const Measure no_cost;
+  for (const CoupledRegion& r : in.regions) {
+    Program p = build_program(pts, z, ok, k, no_cost, on_boundary, *r.boundary, *r.components);
+    if (p.infeasible || p.tri.empty())
+      throw std::logic_error("solve_coupled_milp: a region has no triangulation");
+    const int offset = static_cast<int>(pg.tri.size());
+    pg.tri.insert(pg.tri.end(), p.tri.begin(), p.tri.end());
+    pg.order.insert(pg.order.end(), p.order.begin(), p.order.end());
+    pg.cost.insert(pg.cost.end(), p.cost.begin(), p.cost.end());
+    for (auto& row : p.rows) {
+      for (auto& cv : row) cv.first += offset;
+      pg.rows.push_back(std::move(row));
+    }
+    pg.rhs.insert(pg.rhs.end(), p.rhs.begin(), p.rhs.end());
+  }
+  const std::size_t T = pg.tri.size();
+  res.candidates = T;
+  // Candidate edges: the triangles on each side (left of min -> max, right).
+  struct Sides {
+    std::vector<int> side[2];
+  };
+  std::unordered_map<std::uint64_t, Sides> edges;
+  for (std::size_t t = 0; t < T; ++t)
+    for (int i = 0; i < 3; ++i) {
+      const int u = pg.tri[t][static_cast<std::size_t>(i)],
+                v = pg.tri[t][static_cast<std::size_t>((i + 1) % 3)];
+      edges[key(u, v)].side[left_side(u, v)].push_back(static_cast<int>(t));
+    }
+  const auto is_fixed = [&](int a, int b) {
+    const std::array<int, 2> e{std::min(a, b), std::max(a, b)};
+    return std::binary_search(in.fixed.begin(), in.fixed.end(), e);
+  };
+  const auto ends = [](std::uint64_t kk) {
+    return std::pair<int, int>{static_cast<int>(kk >> 32), static_cast<int>(kk & 0xffffffffu)};
+  };
+  const std::size_t n = pts.size();
+  // The triangulation of a solution, its figures.
+  const auto take = [&](const std::vector<double>& x) {
+    res.triangles.clear();
+    res.orders.clear();
+    for (const std::size_t t : chosen(pg, x)) {
+      res.triangles.push_back(pg.tri[t]);
+      res.orders.push_back(pg.order[t]);
+    }
+    res.improved = true;
+  };
+  const auto count = [&](const Solve& sv) {
+    ++res.solves;
+    res.nodes += sv.nodes;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+
+  if (in.measure == CoupledMeasure::MaxDegree || in.measure == CoupledMeasure::LocalMinima) {
+    const bool degree = in.measure == CoupledMeasure::MaxDegree;
+    // Whole-number measures: better than the incumbent by 1, not better than the bound.
+    const double lo = std::ceil(in.bound - 1e-9), hi = in.incumbent - 1;
+    if (hi < lo) {
+      res.optimal = true;
+      res.bound = in.incumbent;
+      return res;
+    }
+    // Per vertex: the free edges' left-side triangles at it (the edge's variable), and its
+    // fixed edges (degree: all; minima: those to a vertex at most as high).
+    std::vector<std::vector<std::pair<int, double>>> at(n);
+    std::vector<int> fixed_at(n, 0);
+    std::vector<char> present(n, 0);
+    for (const auto& tr : pg.tri)
+      for (const int v : tr) present[static_cast<std::size_t>(v)] = 1;
+    const auto counts = [&](int v, int u) {  // edge v-u counts for v
+      return degree || z[static_cast<std::size_t>(u)] <= z[static_cast<std::size_t>(v)];
+    };
+    for (const auto& [a, b] : in.fixed) {
+      if (counts(a, b)) ++fixed_at[static_cast<std::size_t>(a)];
+      if (counts(b, a)) ++fixed_at[static_cast<std::size_t>(b)];
+    }
+    for (const auto& [kk, sd] : edges) {
+      const auto [a, b] = ends(kk);
+      if (is_fixed(a, b)) continue;
+      for (const auto& [v, u] : {std::pair<int, int>{a, b}, std::pair<int, int>{b, a}})
+        if (counts(v, u))
+          for (const int t : sd.side[0]) at[static_cast<std::size_t>(v)].emplace_back(t, 1.0);
+    }
+    std::vector<Lp::ExtraRow> extra;
+    int extra_cols = 0;
+    std::vector<double> c;
+    if (degree) {
+      // fixed_at[v] + sum(edge variables at v) <= D, D in [lo, hi].
+      extra_cols = 1;
+      const int D = static_cast<int>(T);
+      for (std::size_t v = 0; v < n; ++v) {
+        if (!present[v]) continue;
+        auto coef = at[v];
+        coef.emplace_back(D, -1.0);
+        extra.push_back({std::move(coef), -inf, -static_cast<double>(fixed_at[v])});
+      }
+      c.assign(T + 1, 0.0);
+      c[T] = 1;
+    } else {
+      // m_v + sum(edge variables down from v) >= 1 for v with no fixed edge down; sum m <= hi.
+      Lp::ExtraRow cut{{}, -inf, hi};
+      for (std::size_t v = 0; v < n; ++v) {
+        if (!present[v] || fixed_at[v] > 0) continue;
+        const int col = static_cast<int>(T) + extra_cols++;
+        auto coef = at[v];
+        coef.emplace_back(col, 1.0);
+        extra.push_back({std::move(coef), 1.0, inf});
+        cut.coef.emplace_back(col, 1.0);
+      }
+      if (cut.coef.empty()) {  // every vertex has a lower neighbour in every triangulation
+        res.optimal = true;
+        res.bound = in.incumbent;
+        return res;
+      }
+      extra.push_back(std::move(cut));
+      c.assign(T + static_cast<std::size_t>(extra_cols), 0.0);
+      for (int j = 0; j < extra_cols; ++j) c[T + static_cast<std::size_t>(j)] = 1;
+    }
+    Lp lp(pg, extra_cols, extra);
+    if (degree) {
+      lp.set_lower(static_cast<int>(T), lo);
+      lp.set_upper(static_cast<int>(T), hi);
+    }
+    lp.set_objective(c);
+    const Solve sv = lp.run(options, 1.0, seconds_left(), true);
+    count(sv);
+    if (sv.has_solution) take(sv.x);
+    if (sv.status == Solve::Status::Infeasible) {
+      res.optimal = true;
+      res.bound = in.incumbent;
+    } else if (sv.status == Solve::Status::Optimal) {
+      res.optimal = true;
+      res.bound = std::round(sv.objective);
+    } else {
+      res.bound = std::max(in.bound, std::ceil(sv.bound - 1e-6));
+    }
+    return res;
+  }
+
+  // Pair measures: a column per pair of triangles across a candidate edge.
+  const PairMeasure& m = *in.pair;
+  struct Pair {
+    int s, t;
+    double cost;
+  };
+  std::vector<Pair> pairs;
+  std::vector<Lp::ExtraRow> extra;
+  for (const auto& [kk, sd] : edges) {
+    if (sd.side[0].empty() || sd.side[1].empty()) continue;
+    const auto [a, b] = ends(kk);
+    const auto apex = [&](int t) {
+      for (const int v : pg.tri[static_cast<std::size_t>(t)])
+        if (v != a && v != b) return v;
+      return -1;
+    };
+    const int first = static_cast<int>(T + pairs.size());
+    const std::size_t L = sd.side[0].size(), R = sd.side[1].size();
+    for (const int s : sd.side[0])
+      for (const int t : sd.side[1])
+        pairs.push_back({s, t, m.cost(QuadView{&pts, &z, a, b, apex(s), apex(t)})});
+    // sum_t w_st = x_s, sum_s w_st = x_t
+    for (std::size_t i = 0; i < L; ++i) {
+      Lp::ExtraRow r{{{sd.side[0][i], -1.0}}, 0, 0};
+      for (std::size_t j = 0; j < R; ++j)
+        r.coef.emplace_back(first + static_cast<int>(i * R + j), 1.0);
+      extra.push_back(std::move(r));
+    }
+    for (std::size_t j = 0; j < R; ++j) {
+      Lp::ExtraRow r{{{sd.side[1][j], -1.0}}, 0, 0};
+      for (std::size_t i = 0; i < L; ++i)
+        r.coef.emplace_back(first + static_cast<int>(i * R + j), 1.0);
+      extra.push_back(std::move(r));
+    }
+  }
+  res.pairs = pairs.size();
+  const std::size_t P = pairs.size();
+  const auto better = [&](double a, double b) {
+    return m.sense == Sense::Minimize ? a < b : a > b;
+  };
+  // The value of a solution over its chosen pairs (every interior edge has one).
+  const auto value_of = [&](const std::vector<double>& x) {
+    double v = identity(m.combine);
+    for (std::size_t p = 0; p < P; ++p)
+      if (x[T + p] > 0.5) v = combine(m.combine, v, pairs[p].cost);
+    return v;
+  };
+  if (m.combine == Combine::Sum) {
+    const double sign = m.sense == Sense::Minimize ? 1.0 : -1.0;
+    if (m.integral) {
+      // sign * sum <= sign * incumbent - 1, and not better than the bound.
+      const double b =
+          m.sense == Sense::Minimize ? std::ceil(in.bound - 1e-9) : std::floor(in.bound + 1e-9);
+      if (!better(b, in.incumbent)) {
+        res.optimal = true;
+        res.bound = in.incumbent;
+        return res;
+      }
+      Lp::ExtraRow cut{{}, -inf, sign * in.incumbent - 1};
+      for (std::size_t p = 0; p < P; ++p) cut.coef.emplace_back(static_cast<int>(T + p), sign);
+      extra.push_back(std::move(cut));
+    }
+    Lp lp(pg, static_cast<int>(P), extra);
+    std::vector<double> c(T + P, 0.0);
+    for (std::size_t p = 0; p < P; ++p) c[T + p] = sign * pairs[p].cost;
+    lp.set_objective(c);
+    const Solve sv = lp.run(options, sign, seconds_left(), true);
+    count(sv);
+    if (sv.has_solution && better(value_of(sv.x), in.incumbent)) take(sv.x);
+    const double best = res.improved ? value_of(sv.x) : in.incumbent;
+    if (sv.status == Solve::Status::Infeasible) {
+      res.optimal = m.integral;  // without the cut, "infeasible" cannot happen
+      res.bound = in.incumbent;
+    } else if (sv.status == Solve::Status::Optimal) {
+      res.optimal = true;
+      res.bound = best;
+    } else {
+      double b = sign * sv.bound;
+      if (m.integral) b = m.sense == Sense::Minimize ? std::ceil(b - 1e-6) : std::floor(b + 1e-6);
+      res.bound = better(b, in.bound) ? in.bound : b;  // the tighter of the two
+    }
+    return res;
+  }
+  const bool bottleneck = (m.combine == Combine::Max && m.sense == Sense::Minimize) ||
+                          (m.combine == Combine::Min && m.sense == Sense::Maximize);
+  if (!bottleneck) return res;  // a max of maxima: not handled (see the header)
+  // Thresholds: the distinct pair costs better than the incumbent and not better than the
+  // bound, best first; feasible(i): no chosen pair worse than thr[i].
+  std::vector<double> thr;
+  for (const Pair& p : pairs)
+    if (better(p.cost, in.incumbent) && !better(p.cost, in.bound)) thr.push_back(p.cost);
+  std::sort(thr.begin(), thr.end(), better);
+  thr.erase(std::unique(thr.begin(), thr.end()), thr.end());
+  if (thr.empty()) {
+    res.optimal = true;
+    res.bound = in.incumbent;
+    return res;
+  }
+  const auto rank = [&](double cost) {  // index of the first threshold not better than cost
+    return static_cast<std::size_t>(std::lower_bound(thr.begin(), thr.end(), cost, better) -
+                                    thr.begin());
+  };
+  Lp lp(pg, static_cast<int>(P), extra);
+  std::vector<double> c(T + P, 0.0);
+  for (std::size_t p = 0; p < P; ++p)
+    c[T + p] = static_cast<double>(std::min(rank(pairs[p].cost), thr.size())) /
+               static_cast<double>(thr.size());
+  lp.set_objective(c);
+  RegionMilpOptions quiet = options;  // the objective is no value: progress between solves
+  quiet.progress = nullptr;
+  bool first = true;
+  double best = in.incumbent;
+  const auto feasible = [&](std::size_t i) -> int {  // 1 yes, 0 no, -1 stopped
+    for (std::size_t p = 0; p < P; ++p)
+      lp.set_upper(static_cast<int>(T + p), better(thr[i], pairs[p].cost) ? 0.0 : 1.0);
+    const Solve sv = lp.run(quiet, 1.0, seconds_left(), first);
+    first = false;
+    count(sv);
+    if (sv.has_solution) {
+      const double v = value_of(sv.x);
+      if (better(v, best)) {
+        best = v;
+        take(sv.x);
+      }
+    }
+    if (sv.status == Solve::Status::Stopped) return sv.has_solution ? 1 : -1;
+    return sv.status == Solve::Status::Optimal ? 1 : 0;
+  };
+  std::size_t lo = 0, hi = thr.size() - 1;  // thr[lo - 1] infeasible (by the bound for 0)
+  report(best, thr[lo]);
+  const int top = feasible(hi);
+  if (top == 0) {
+    res.optimal = true;
+    res.bound = in.incumbent;
+    return res;
+  }
+  if (top < 0) {
+    res.bound = thr[lo];
+    return res;
+  }
+  hi = std::min(hi, rank(best));  // best == thr[rank(best)]
+  while (lo < hi) {
+    report(best, thr[lo]);
+    if (out_of_time()) break;
+    const std::size_t mid = lo + (hi - lo) / 2;
+    const int f = feasible(mid);
+    if (f < 0) break;
+    if (f == 1)
+      hi = std::min(mid, rank(best));
+    else
+      lo = mid + 1;
+  }
+  res.optimal = lo >= hi;
+  res.bound = res.optimal ? best : thr[lo];
+  return res;
 }
 
 }  // namespace hodt::detail

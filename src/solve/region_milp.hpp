@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "hodt/measure.hpp"
+#include "hodt/nondecomposable.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/predicates.hpp"
 #include "hodt/regions.hpp"
@@ -56,8 +57,10 @@ struct RegionMilpOptions {
   double time_limit = 0;
   /// Set (by another thread) to stop the solve: then like a time limit.
   const std::atomic<bool>* cancel = nullptr;
-  /// Called now and then during a long branch and bound with (incumbent value, bound); may
-  /// be empty. Called from the solving thread.
+  /// Called now and then during a long branch and bound with (incumbent value, bound) in the
+  /// measure's units (the incumbent is NaN before the first solution); may be empty. Called
+  /// from the solving thread. It may throw (to cancel): CBC is then stopped and the exception
+  /// rethrown from the solve.
   std::function<void(double incumbent, double bound)> progress;
   /// Tests: every solve through CBC's branch and bound, even when the LP optimum is integral.
   bool branch_always = false;
@@ -89,5 +92,68 @@ RegionMilpResult solve_region_milp(const std::vector<Point2>& pts, const std::ve
                                    const std::vector<int>& boundary,
                                    const std::vector<RegionComponent>& components,
                                    const RegionMilpOptions& options = {});
+
+// ---- the coupled program of the non-decomposable measures on a domain's regions ----
+//
+// Every region's program (the rows above) over one set of columns: a solution is any
+// triangulation of the domain that keeps its regions' sides (every triangulation does: they
+// are edges all of them have). On top, the measure's coupling, exactly:
+//  - an edge's variable: a fixed edge (`fixed`: region sides and component edges) is 1; any
+//    other candidate edge has both sides in one region and is chosen iff the chosen triangles
+//    on its left (which equal those on its right) sum to 1, so it is that sum;
+//  - min-max-degree: per vertex, its fixed edges plus its other edges' variables <= D (the
+//    degree is the number of edges at the vertex, boundary edges included), D an integer
+//    column minimised, in [ceil(bound), incumbent - 1];
+//  - min-local-minima: per vertex with no fixed edge to a vertex at most as high, a column
+//    m_v >= 1 - (its edges to a vertex at most as high), their sum minimised and at most
+//    incumbent - 1;
+//  - a pair measure: per candidate edge with triangles on both sides, a column w_st per pair
+//    (s on the left, t on the right) with sum_t w_st = x_s and sum_s w_st = x_t: for 0/1 x
+//    exactly the product x_s x_t (one triangle on each side when the edge is chosen, none
+//    otherwise). A Sum is the linear objective (a count: better than the incumbent by 1); a
+//    bottleneck (Max minimised, Min maximised) by a search over the distinct pair costs
+//    between the bound and the incumbent, with the worse pairs' columns fixed to 0 in
+//    feasibility solves. A max of maxima (min of minima) is not handled (improved = false,
+//    optimal = false).
+// The answer: a triangulation better than the incumbent, or the proof that none is (then the
+// incumbent is optimal).
+
+enum class CoupledMeasure { MaxDegree, LocalMinima, Pair };
+
+struct CoupledRegion {
+  const std::vector<int>* boundary;
+  const std::vector<RegionComponent>* components;
+};
+
+struct CoupledMilpInput {
+  CoupledMeasure measure = CoupledMeasure::MaxDegree;
+  const PairMeasure* pair = nullptr;  ///< measure Pair
+  std::vector<CoupledRegion> regions;
+  std::vector<std::array<int, 2>> fixed;  ///< sorted (a < b): the edges every triangulation has
+  double incumbent = 0;                   ///< the value of a known triangulation of the domain
+  double bound = 0;                       ///< a proven bound on the optimum
+};
+
+struct CoupledMilpResult {
+  bool improved = false;  ///< `triangles` is a triangulation better than the incumbent
+  /// Proven: no triangulation is better than the returned one (`triangles` when improved,
+  /// else the incumbent).
+  bool optimal = false;
+  double bound = 0;  ///< proven bound on the optimum (valid also when not optimal)
+  std::vector<std::array<int, 3>> triangles;  ///< improved: counter-clockwise, input indices
+  std::vector<int> orders;
+  // Figures: candidate triangles, pair columns, LP or MILP solves, branch-and-bound nodes.
+  std::size_t candidates = 0, pairs = 0, solves = 0, nodes = 0;
+};
+
+/// The coupled program of the file comment over the regions of `in`, on the empty
+/// order-<=k triangles of `ok`. Progress reports the incumbent and the bound in the measure's
+/// units; time_limit / cancel stop it (optimal = false, the bound so far).
+/// \pre the regions tile the domain; the incumbent is the value of a triangulation of it
+CoupledMilpResult solve_coupled_milp(const std::vector<Point2>& pts, const std::vector<double>& z,
+                                     const OrderK& ok, int k,
+                                     const std::function<bool(int, int)>& on_boundary,
+                                     const CoupledMilpInput& in,
+                                     const RegionMilpOptions& options = {});
 
 }  // namespace hodt::detail

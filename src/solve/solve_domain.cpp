@@ -76,6 +76,63 @@ DomainSolveResult no_triangulation(DomainSolveResult res, const Domain& domain, 
   return res;
 }
 
+/// The edges every triangulation of the prepared regions has: region sides and component
+/// edges, sorted.
+std::vector<Edge> fixed_edges(const std::vector<Region>& regions) {
+  std::vector<Edge> fixed;
+  for (const Region& r : regions) {
+    for (std::size_t j = 0; j < r.boundary.size(); ++j)
+      fixed.push_back(sorted_edge(r.boundary[j], r.boundary[(j + 1) % r.boundary.size()]));
+    for (const auto& c : r.components) fixed.insert(fixed.end(), c.edges.begin(), c.edges.end());
+  }
+  std::sort(fixed.begin(), fixed.end());
+  fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+  return fixed;
+}
+
+/// The fast path's answer in `res` (found, value, lower_bound) made exact when it is not
+/// proven: every region in one coupled 0/1 program (region_milp.hpp), which either finds a
+/// better triangulation or proves the fast path's optimal. Under a time limit the better of the
+/// two with the tighter bound (proven_optimal false when stopped).
+void prove_coupled(const Domain& domain, const Context& cx, const std::vector<Region>& regions,
+                   detail::CoupledMeasure kind, const PairMeasure* pair, const std::string& measure,
+                   const std::vector<Edge>& fixed, DomainSolveResult& res,
+                   const DomainSolveOptions& options) {
+  res.proven_optimal = res.result.value == res.lower_bound;
+  if (res.proven_optimal) return;
+  detail::CoupledMilpInput in;
+  in.measure = kind;
+  in.pair = pair;
+  for (const Region& r : regions) in.regions.push_back({&r.boundary, &r.components});
+  in.fixed = fixed;
+  in.incumbent = res.result.value;
+  in.bound = res.lower_bound;
+  detail::RegionMilpOptions o;
+  o.time_limit = options.time_limit;
+  o.progress = options.milp_progress;
+  const detail::CoupledMilpResult c = detail::solve_coupled_milp(
+      cx.pts, cx.z, cx.ok, cx.k, [&](int a, int b) { return cx.on_boundary(a, b); }, in, o);
+  ++res.milp_regions;
+  if (c.improved) {
+    Triangulation t;
+    t.triangles = c.triangles;
+    t.orders = c.orders;
+    t.max_order = t.orders.empty() ? 0 : *std::max_element(t.orders.begin(), t.orders.end());
+    const double v =
+        pair ? pair_measure_value(*pair, domain, t) : nondecomposable_value(measure, domain, t);
+    const Sense sense = pair ? pair->sense : nondecomposable_sense(measure);
+    const bool better = sense == Sense::Minimize ? v < res.result.value : v > res.result.value;
+    if (better) {
+      res.result.triangulation = std::move(t);
+      res.result.value = v;
+    } else if (c.optimal) {
+      throw InternalError("solve_domain: the coupled program's triangulation is not better");
+    }
+  }
+  res.lower_bound = c.optimal ? res.result.value : c.bound;
+  res.proven_optimal = c.optimal;
+}
+
 }  // namespace
 
 namespace detail {
@@ -196,10 +253,9 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
   std::vector<RegionIn> in;
   if (!detail::prepare_regions(domain, cx, regions, in, res, options)) return res;
   // Vertices of more than one region, and the edges every triangulation has (region sides and
-  // component edges) per vertex.
+  // component edges).
   const std::size_t n = domain.size();
   std::vector<int> seen_in(n, -1), regions_of(n, 0);
-  std::vector<Edge> fixed;
   for (std::size_t i = 0; i < regions.size(); ++i) {
     const Region& r = regions[i];
     const auto touch = [&](int v) {
@@ -208,19 +264,13 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
         ++regions_of[static_cast<std::size_t>(v)];
       }
     };
-    for (std::size_t j = 0; j < r.boundary.size(); ++j) {
-      touch(r.boundary[j]);
-      fixed.push_back(sorted_edge(r.boundary[j], r.boundary[(j + 1) % r.boundary.size()]));
-    }
-    for (const auto& c : r.components) {
+    for (const int v : r.boundary) touch(v);
+    for (const auto& c : r.components)
       for (const int v : c.vertices) touch(v);
-      fixed.insert(fixed.end(), c.edges.begin(), c.edges.end());
-    }
   }
   std::vector<char> shared(n, 0);
   for (std::size_t v = 0; v < n; ++v) shared[v] = regions_of[v] > 1;
-  std::sort(fixed.begin(), fixed.end());
-  fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+  const std::vector<Edge> fixed = fixed_edges(regions);
 
   const bool found =
       degree ? detail::solve_regions_degree(domain, cx, in, fixed, res, options)
@@ -228,8 +278,13 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
   if (!found) return no_triangulation(std::move(res), domain, k, options);
   res.result.found = true;
   res.result.value = nondecomposable_value(measure, domain, res.result.triangulation);
-  res.proven_optimal = res.result.value == res.lower_bound;
   res.status = DomainSolveResult::Status::Found;
+  if (options.exact)
+    prove_coupled(domain, cx, regions,
+                  degree ? detail::CoupledMeasure::MaxDegree : detail::CoupledMeasure::LocalMinima,
+                  nullptr, measure, fixed, res, options);
+  else
+    res.proven_optimal = res.result.value == res.lower_bound;
   return res;
 }
 
@@ -248,6 +303,9 @@ DomainSolveResult solve_domain_pairs(const Domain& domain, const OrderK& ok, int
   if (!detail::prepare_regions(domain, cx, regions, in, res, options)) return res;
   if (!detail::solve_regions_pairs(domain, cx, m, in, res, options))
     return no_triangulation(std::move(res), domain, k, options);
+  if (options.exact)
+    prove_coupled(domain, cx, regions, detail::CoupledMeasure::Pair, &m, m.name,
+                  fixed_edges(regions), res, options);
   return res;
 }
 
