@@ -16,7 +16,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <random>
 #include <sstream>
 #include <string>
@@ -192,6 +195,121 @@ TEST(DomainNdTest, HullPolygonsWithPointsInside) {
   report("hull polygons with points", tally);
   EXPECT_GT(tally.cases, 100u);
   EXPECT_GT(tally.proven, tally.found * 9 / 10);
+}
+
+/// Every non-decomposable measure of the contract on one polygon with points and segments
+/// inside, k = 0..4, exact (the default): the brute force's existence, and its optimum proven
+/// (within 1e-12 relative for min-max-area-ratio, whose reference computes the ratio in its own
+/// way). Adds the cases to `cases`, and those the coupled program decided to `coupled`.
+void compare_all_measures(const std::vector<Point2>& p, const std::vector<double>& z,
+                          const std::vector<int>& boundary,
+                          const std::vector<std::array<int, 2>>& inner, std::size_t& cases,
+                          std::size_t& coupled) {
+  const BruteDomain brute(p, boundary, inner);
+  std::vector<std::pair<int, int>> segs;
+  for (std::size_t i = 0; i < boundary.size(); ++i)
+    segs.emplace_back(boundary[i], boundary[(i + 1) % boundary.size()]);
+  for (const auto& e : inner) segs.emplace_back(e[0], e[1]);
+  const hodt::Domain domain = hodt::Domain::from_segments(p, z, segs, {});
+  const int n = static_cast<int>(p.size());
+  const hodt::OrderK ok(p, 4);
+  for (const std::string& measure : hodt::reference::ref_nd_names()) {
+    const bool maximise = hodt::reference::ref_nd_maximise(measure);
+    for (int k = 0; k <= 4; ++k) {
+      const int kk = std::min(k, n - 3);
+      SCOPED_TRACE(code(p, z, boundary) + " segments " + std::to_string(inner.size()) +
+                   " measure " + measure + " k " + std::to_string(k));
+      bool any = false;
+      double opt = 0;
+      for (std::size_t i = 0; i < brute.triangulations().size(); ++i) {
+        if (brute.max_order(i) > kk) continue;
+        const double v = hodt::reference::ref_nd_value(measure, p, z, brute.triangulations()[i]);
+        if (!any || (maximise ? v > opt : v < opt)) opt = v;
+        any = true;
+      }
+      hodt::DomainSolveOptions options;
+      options.threads = 1;
+      options.find_lowest_order = false;
+      const auto r = hodt::solve_domain_nondecomposable(domain, ok, k, measure, options);
+      ++cases;
+      ASSERT_EQ(r.status == hodt::DomainSolveResult::Status::Found, any);
+      if (!any) continue;
+      const auto& t = r.result.triangulation;
+      ASSERT_NO_THROW(hodt::validate_triangulation(domain, t.triangles));
+      ASSERT_TRUE(brute.find(t.triangles).has_value());
+      EXPECT_LE(t.max_order, kk);
+      EXPECT_TRUE(r.proven_optimal);
+      EXPECT_EQ(r.lower_bound, r.result.value);
+      EXPECT_EQ(r.result.value, hodt::nondecomposable_value(measure, domain, t));
+      EXPECT_LE(std::fabs(r.result.value - opt), 1e-12 * std::max(1.0, std::fabs(opt)))
+          << "value " << r.result.value << " optimum " << opt;
+      coupled += r.milp_regions > 0;
+    }
+  }
+}
+
+TEST(DomainNdTest, PolygonsWithPointsAndSegmentsEveryMeasure) {
+  // Convex, concave and random Delaunay outlines (4-8 vertices) with 1-4 points inside (on an
+  // integer grid: collinear and cocircular points) and up to two segments between them.
+  const std::vector<std::vector<Point2>> outlines = {
+      {{0, 0}, {8, 0}, {8, 8}, {0, 8}},
+      {{0, 0}, {10, 0}, {10, 10}, {5, 4}, {0, 10}},
+      {{0, 0}, {6, 0}, {9, 4}, {6, 8}, {0, 8}, {-3, 4}},
+      {{0, 0}, {4, 2}, {8, 0}, {7, 5}, {8, 9}, {4, 7}, {0, 9}, {1, 5}},
+  };
+  std::mt19937_64 rng(1515);
+  std::size_t cases = 0, coupled = 0, with_segments = 0;
+  for (int i = 0; i < 160; ++i) {
+    const auto& poly = outlines[static_cast<std::size_t>(i) % outlines.size()];
+    std::vector<Point2> p = poly;
+    const std::size_t want = poly.size() + 1 + static_cast<std::size_t>(i / 4 % 4);
+    std::uniform_int_distribution<int> d(0, 9);
+    for (int tries = 0; tries < 400 && p.size() < std::min<std::size_t>(want, 10); ++tries) {
+      const Point2 q{static_cast<double>(d(rng)), static_cast<double>(d(rng))};
+      if (std::find(p.begin(), p.end(), q) != p.end()) continue;
+      if (hodt::reference::exact_point_in_polygon(poly, q) != 1) continue;
+      p.push_back(q);
+    }
+    const int h = static_cast<int>(poly.size()), n = static_cast<int>(p.size());
+    std::vector<int> boundary(static_cast<std::size_t>(h));
+    std::iota(boundary.begin(), boundary.end(), 0);
+    // Segments between inner points (interior segments may not touch the boundary), when
+    // clean.
+    std::vector<std::array<int, 2>> inner;
+    for (int a = h; a + 1 < n && inner.size() < static_cast<std::size_t>(i % 3); ++a) {
+      const int b = a + 1;
+      bool ok = true;
+      for (int v = 0; v < n && ok; ++v)
+        if (v != a && v != b &&
+            hodt::reference::exact_on_segment(p[static_cast<std::size_t>(a)],
+                                              p[static_cast<std::size_t>(b)],
+                                              p[static_cast<std::size_t>(v)]))
+          ok = false;
+      for (int j = 0; j < h && ok; ++j)
+        if (hodt::reference::exact_segments_meet(
+                p[static_cast<std::size_t>(a)], p[static_cast<std::size_t>(b)],
+                poly[static_cast<std::size_t>(j)], poly[static_cast<std::size_t>((j + 1) % h)]))
+          ok = false;
+      for (const auto& e : inner)
+        if (ok && e[0] != a && e[1] != a && e[0] != b && e[1] != b &&
+            hodt::reference::exact_segments_meet(
+                p[static_cast<std::size_t>(a)], p[static_cast<std::size_t>(b)],
+                p[static_cast<std::size_t>(e[0])], p[static_cast<std::size_t>(e[1])]))
+          ok = false;
+      if (ok) inner.push_back({std::min(a, b), std::max(a, b)});
+    }
+    with_segments += !inner.empty();
+    const auto z = elevations(p.size(), 50 + static_cast<std::uint64_t>(i));
+    compare_all_measures(p, z, boundary, inner, cases, coupled);
+    if (HasFatalFailure()) return;
+  }
+  std::printf(
+      "[domain nd] polygons with points and segments, every measure: %zu cases, %zu by "
+      "the coupled program, %zu inputs with segments\n",
+      cases, coupled, with_segments);
+  EXPECT_GT(cases, 3000u);
+  EXPECT_GT(coupled, 15u);
+  EXPECT_GT(with_segments, 60u);
 }
 
 TEST(DomainNdTest, IssueFifteenDegreeOnAPolygonWithPointsAndASegment) {

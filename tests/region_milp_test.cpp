@@ -8,6 +8,10 @@
 //  - the fixed-edge regions of seeded random and grid point sets (n = 20..60, k = 1..7), each
 //    region solved by the MILP and joined, against solve_domain (the Theorem 5 enumeration
 //    and the walk DP), every measure: the same existence and value (1e-9 relative).
+//  - the coupled program of the non-decomposable measures (solve_coupled_milp) on the same
+//    whole small domains with z, every measure of the contract, k = 0..4: from an incumbent
+//    worse than everything it finds the brute force's optimum, and from the optimum it proves
+//    that nothing is better.
 // Each returned triangulation is checked by validate_triangulation with its value recomputed.
 
 #include "../src/solve/region_milp.hpp"
