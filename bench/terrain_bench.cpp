@@ -2,7 +2,8 @@
 // The terrain targets of issue 17, each ratio from one process:
 //   hodt_bench_terrain select FILE E    reads FILE (a raster, LAS or point list), times the
 //       greedy selection (--max-error E) and CGAL's Delaunay triangulation of the chosen
-//       points; prints "chosen N select S delaunay D ratio S/D" (CPU seconds).
+//       points; prints "chosen N select S delaunay D ratio S/D" (CPU seconds), a digest of
+//       the chosen indices and the selection's final error.
 //   hodt_bench_terrain las N OUT.las    writes a LAS 1.4 file of N points (format 6), then
 //       times reading it with hodt's reader (the points, before the Domain's validation).
 #include <cstdint>
@@ -47,8 +48,14 @@ int main(int argc, char** argv) {
       const double t2 = now();
       hodt::time_cgal_delaunay(pts);
       const double t3 = now();
-      std::printf("input %zu chosen %zu select %.3f delaunay %.3f ratio %.2f\n", d.size(),
-                  s.chosen.size(), t1 - t0, t3 - t2, (t1 - t0) / (t3 - t2));
+      // FNV-1a of the chosen indices: equal digests, equal selections (before/after a change).
+      std::uint64_t digest = 1469598103934665603ULL;
+      for (int i : s.chosen) digest = (digest ^ static_cast<std::uint32_t>(i)) * 1099511628211ULL;
+      std::printf(
+          "input %zu chosen %zu select %.3f delaunay %.3f ratio %.2f digest %016llx error "
+          "%.17g\n",
+          d.size(), s.chosen.size(), t1 - t0, t3 - t2, (t1 - t0) / (t3 - t2),
+          static_cast<unsigned long long>(digest), s.max_error_delaunay);
       return 0;
     }
     if (mode == "las" && argc == 4) {

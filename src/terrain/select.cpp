@@ -38,21 +38,26 @@ using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Dt = CGAL::Delaunay_triangulation_2<K, Tds>;
 using Face = Dt::Face_handle;
 
-/// The vertical distance of input point r to the plane of the lifted face f.
-double error_in(const Domain& d, const std::vector<P>& pts, Face f, int r) {
-  const int a = f->vertex(0)->info(), b = f->vertex(1)->info(), c = f->vertex(2)->info();
-  const P &pa = pts[static_cast<std::size_t>(a)], &pb = pts[static_cast<std::size_t>(b)],
-          &pc = pts[static_cast<std::size_t>(c)], &pr = pts[static_cast<std::size_t>(r)];
-  const double ux = pb.x() - pa.x(), uy = pb.y() - pa.y(), vx = pc.x() - pa.x(),
-               vy = pc.y() - pa.y(), wx = pr.x() - pa.x(), wy = pr.y() - pa.y();
-  const double det = ux * vy - uy * vx;
-  const double lb = (wx * vy - wy * vx) / det, lc = (ux * wy - uy * wx) / det;
-  const auto& z = d.z();
-  const double za = z[static_cast<std::size_t>(a)];
-  const double interp =
-      za + lb * (z[static_cast<std::size_t>(b)] - za) + lc * (z[static_cast<std::size_t>(c)] - za);
-  return std::fabs(z[static_cast<std::size_t>(r)] - interp);
-}
+/// The lifted plane of a face, for the vertical distance of the points inside it: the
+/// barycentric formula of the face's corners in CGAL's order, its constants computed once.
+struct Plane {
+  double ax, ay, ux, uy, vx, vy, det, za, dzb, dzc;
+  Plane(const std::vector<double>& z, Face f) {
+    const P &pa = f->vertex(0)->point(), &pb = f->vertex(1)->point(), &pc = f->vertex(2)->point();
+    ax = pa.x(), ay = pa.y();
+    ux = pb.x() - ax, uy = pb.y() - ay, vx = pc.x() - ax, vy = pc.y() - ay;
+    det = ux * vy - uy * vx;
+    za = z[static_cast<std::size_t>(f->vertex(0)->info())];
+    dzb = z[static_cast<std::size_t>(f->vertex(1)->info())] - za;
+    dzc = z[static_cast<std::size_t>(f->vertex(2)->info())] - za;
+  }
+  /// The vertical distance of the point (x, y, zr) to the plane.
+  double error(double x, double y, double zr) const {
+    const double wx = x - ax, wy = y - ay;
+    const double lb = (wx * vy - wy * vx) / det, lc = (ux * wy - uy * wx) / det;
+    return std::fabs(zr - (za + lb * dzb + lc * dzc));
+  }
+};
 
 struct Entry {
   double err;
@@ -92,16 +97,19 @@ Selection select_points(const Domain& d, const SelectionOptions& o) {
     chosen[static_cast<std::size_t>(h)] = 1;
   }
   std::size_t count = hull.size();
+  const std::vector<double>& z = d.z();
   std::uint64_t stamp = 0;
   std::priority_queue<Entry> pq;
-  // Sets the face's worst point and queues it.
+  // Queues the face's worst point (ties: the smallest index), found over its points.
   const auto rank = [&](Face f) {
     f->info().stamp = ++stamp;
     if (f->info().pts.empty()) return;
+    const Plane plane(z, f);
     double worst = -1;
     int at = -1;
     for (int r : f->info().pts) {
-      const double e = error_in(d, pts, f, r);
+      const auto ur = static_cast<std::size_t>(r);
+      const double e = plane.error(pts[ur].x(), pts[ur].y(), z[ur]);
       if (e > worst || (e == worst && r < at)) worst = e, at = r;
     }
     pq.push({worst, at, f, f->info().stamp});
@@ -122,7 +130,18 @@ Selection select_points(const Domain& d, const SelectionOptions& o) {
   }
   Selection out;
   std::vector<int> pool;
-  std::vector<Face> star;
+  // The finite faces around the inserted vertex v in CGAL's counter-clockwise order: each
+  // with its corners after v (a, then b), its plane and its worst point so far.
+  struct Fan {
+    Face face;
+    const P* a;
+    const P* b;
+    bool follows;  // a is the previous fan face's b (no infinite face between them)
+    Plane plane;
+    double worst;
+    int at;
+  };
+  std::vector<Fan> fan;
   const K::Orientation_2 orient = K().orientation_2_object();
   while (!pq.empty()) {
     const Entry top = pq.top();
@@ -132,7 +151,6 @@ Selection select_points(const Domain& d, const SelectionOptions& o) {
     }
     if (o.max_error >= 0 && top.err <= o.max_error) break;
     if (o.max_points != 0 && count >= o.max_points) break;
-    out.max_error_delaunay = 0;
     pq.pop();
     const Dt::Vertex_handle v = dt.insert(pts[static_cast<std::size_t>(top.index)], top.face);
     v->info() = top.index;
@@ -140,32 +158,51 @@ Selection select_points(const Domain& d, const SelectionOptions& o) {
     ++count;
     // Every face around v is new or was rebuilt by the insertion's flips, and every face the
     // insertion destroyed is one of them (CGAL reuses faces): their points are re-bucketed.
-    star.clear();
+    fan.clear();
     pool.clear();
     auto fc = dt.incident_faces(v), done = fc;
+    bool after_finite = false;
     do {
       Face f = fc;
-      for (int r : f->info().pts)
-        if (!chosen[static_cast<std::size_t>(r)]) pool.push_back(r);
+      pool.insert(pool.end(), f->info().pts.begin(), f->info().pts.end());
       f->info().pts.clear();
-      if (!dt.is_infinite(f)) star.push_back(f);
+      if (dt.is_infinite(f)) {
+        after_finite = false;
+        continue;
+      }
+      const int j = f->index(v);
+      fan.push_back({f, &f->vertex(Dt::ccw(j))->point(), &f->vertex(Dt::cw(j))->point(),
+                     after_finite, Plane(z, f), -1.0, -1});
+      after_finite = true;
     } while (++fc != done);
+    const P& pv = v->point();
     for (int r : pool) {
-      const P& pr = pts[static_cast<std::size_t>(r)];
-      bool placed = false;
-      for (Face f : star) {
-        const P &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
-        if (orient(a, b, pr) != CGAL::RIGHT_TURN && orient(b, c, pr) != CGAL::RIGHT_TURN &&
-            orient(c, a, pr) != CGAL::RIGHT_TURN) {
-          f->info().pts.push_back(r);
-          placed = true;
+      const auto ur = static_cast<std::size_t>(r);
+      if (top.index == r) continue;  // the other points of a destroyed face are not chosen
+      const P& pr = pts[ur];
+      // r lies in the union of the fan's closed faces (the insertion's cavity) and is not v,
+      // so it lies in the closed face (v, a, b) exactly when it lies in the closed wedge
+      // between the rays v->a and v->b (less than a half-turn): r goes to the first such face
+      // of the fan, as to the first closed face containing it.
+      Fan* home = nullptr;
+      CGAL::Orientation at_b = CGAL::COLLINEAR;
+      for (Fan& w : fan) {
+        const CGAL::Orientation at_a = w.follows ? at_b : orient(pv, *w.a, pr);
+        at_b = orient(pv, *w.b, pr);
+        if (at_a != CGAL::RIGHT_TURN && at_b != CGAL::LEFT_TURN) {
+          home = &w;
           break;
         }
       }
-      HODT_ASSERT(placed);
-      (void)placed;
+      HODT_ASSERT(home != nullptr);
+      const double e = home->plane.error(pr.x(), pr.y(), z[ur]);
+      if (e > home->worst || (e == home->worst && r < home->at)) home->worst = e, home->at = r;
+      home->face->info().pts.push_back(r);
     }
-    for (Face f : star) rank(f);
+    for (Fan& w : fan) {
+      w.face->info().stamp = ++stamp;
+      if (w.at >= 0) pq.push({w.worst, w.at, w.face, w.face->info().stamp});
+    }
   }
   while (!pq.empty() && pq.top().face->info().stamp != pq.top().stamp) pq.pop();
   out.max_error_delaunay = pq.empty() ? 0.0 : pq.top().err;
