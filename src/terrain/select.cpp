@@ -132,17 +132,37 @@ Selection select_points(const Domain& d, const SelectionOptions& o) {
   std::vector<int> pool;
   // The finite faces around the inserted vertex v in CGAL's counter-clockwise order: each
   // with its corners after v (a, then b), its plane and its worst point so far.
+  // A ray from v to a fan corner q: which side of it a point lies on, by CGAL's semi-static
+  // filter for Orientation_2 (the same differences, products and error bound) with the ray's
+  // differences computed once, and CGAL's exact predicate when the filter cannot decide.
+  struct Ray {
+    const P* q;
+    double dx, dy, adx, ady;
+  };
+  const K::Orientation_2 orient = K().orientation_2_object();
+  const auto side = [&orient](const P& pv, const Ray& ray, const P& pr) {
+    const double prx = pr.x() - pv.x(), pry = pr.y() - pv.y();
+    const double det = ray.dx * pry - prx * ray.dy;
+    double maxx = std::max(ray.adx, std::fabs(prx)), maxy = std::max(ray.ady, std::fabs(pry));
+    if (maxx > maxy) std::swap(maxx, maxy);
+    if (maxx >= 1e-146 && maxy < 1e153) {
+      const double eps = 8.8872057372592798e-16 * maxx * maxy;
+      if (det > eps) return CGAL::LEFT_TURN;
+      if (det < -eps) return CGAL::RIGHT_TURN;
+    }
+    return orient(pv, *ray.q, pr);
+  };
+  // The finite faces around the inserted vertex v in CGAL's counter-clockwise order: each
+  // with its corners after v (a, then b), its plane and its worst point so far.
   struct Fan {
     Face face;
-    const P* a;
-    const P* b;
+    Ray a, b;
     bool follows;  // a is the previous fan face's b (no infinite face between them)
     Plane plane;
     double worst;
     int at;
   };
   std::vector<Fan> fan;
-  const K::Orientation_2 orient = K().orientation_2_object();
   while (!pq.empty()) {
     const Entry top = pq.top();
     if (top.face->info().stamp != top.stamp) {
@@ -160,40 +180,68 @@ Selection select_points(const Domain& d, const SelectionOptions& o) {
     // insertion destroyed is one of them (CGAL reuses faces): their points are re-bucketed.
     fan.clear();
     pool.clear();
+    const P& pv = v->point();
+    const auto ray = [&pv](const P& q) {
+      const double dx = q.x() - pv.x(), dy = q.y() - pv.y();
+      return Ray{&q, dx, dy, std::fabs(dx), std::fabs(dy)};
+    };
     auto fc = dt.incident_faces(v), done = fc;
-    bool after_finite = false;
+    bool after_finite = false, closed = true;
     do {
       Face f = fc;
       pool.insert(pool.end(), f->info().pts.begin(), f->info().pts.end());
       f->info().pts.clear();
       if (dt.is_infinite(f)) {
-        after_finite = false;
+        after_finite = false, closed = false;
         continue;
       }
       const int j = f->index(v);
-      fan.push_back({f, &f->vertex(Dt::ccw(j))->point(), &f->vertex(Dt::cw(j))->point(),
+      fan.push_back({f, ray(f->vertex(Dt::ccw(j))->point()), ray(f->vertex(Dt::cw(j))->point()),
                      after_finite, Plane(z, f), -1.0, -1});
       after_finite = true;
     } while (++fc != done);
-    const P& pv = v->point();
-    for (int r : pool) {
+    const std::size_t m = fan.size();
+    std::size_t last = 0;  // the face of the previous point: the next is often in it too
+    for (std::size_t k = 0; k < pool.size(); ++k) {
+      if (k + 16 < pool.size()) {
+        const auto ahead = static_cast<std::size_t>(pool[k + 16]);
+        __builtin_prefetch(&pts[ahead]);
+        __builtin_prefetch(&z[ahead]);
+      }
+      const int r = pool[k];
       const auto ur = static_cast<std::size_t>(r);
       if (top.index == r) continue;  // the other points of a destroyed face are not chosen
       const P& pr = pts[ur];
       // r lies in the union of the fan's closed faces (the insertion's cavity) and is not v,
       // so it lies in the closed face (v, a, b) exactly when it lies in the closed wedge
       // between the rays v->a and v->b (less than a half-turn): r goes to the first such face
-      // of the fan, as to the first closed face containing it.
+      // of the fan, as to the first closed face containing it. The previous point's face is
+      // tried first; r on its ray a also lies in the face before it, which then comes first
+      // (with no infinite face, the first face's ray a is the last face's ray b).
       Fan* home = nullptr;
-      CGAL::Orientation at_b = CGAL::COLLINEAR;
-      for (Fan& w : fan) {
-        const CGAL::Orientation at_a = w.follows ? at_b : orient(pv, *w.a, pr);
-        at_b = orient(pv, *w.b, pr);
-        if (at_a != CGAL::RIGHT_TURN && at_b != CGAL::LEFT_TURN) {
-          home = &w;
-          break;
+      if (const CGAL::Orientation at_a = side(pv, fan[last].a, pr); at_a != CGAL::RIGHT_TURN) {
+        if (const CGAL::Orientation at_b = side(pv, fan[last].b, pr); at_b != CGAL::LEFT_TURN) {
+          std::size_t at = last;
+          if (at_a == CGAL::COLLINEAR && last > 0 && fan[last].follows)
+            at = last - 1;
+          else if (at_b == CGAL::COLLINEAR && closed && last == m - 1)
+            at = 0;
+          home = &fan[at];
         }
       }
+      if (home == nullptr) {
+        CGAL::Orientation at_b = CGAL::COLLINEAR;
+        for (std::size_t i = 0; i < m; ++i) {
+          const Fan& w = fan[i];
+          const CGAL::Orientation at_a = w.follows ? at_b : side(pv, w.a, pr);
+          at_b = side(pv, w.b, pr);
+          if (at_a != CGAL::RIGHT_TURN && at_b != CGAL::LEFT_TURN) {
+            home = &fan[i];
+            break;
+          }
+        }
+      }
+      last = static_cast<std::size_t>(home - fan.data());
       HODT_ASSERT(home != nullptr);
       const double e = home->plane.error(pr.x(), pr.y(), z[ur]);
       if (e > home->worst || (e == home->worst && r < home->at)) home->worst = e, home->at = r;
