@@ -31,8 +31,12 @@ using hodt::Point2;
 using hodt::Sign;
 using Edge = std::array<int, 2>;
 
-int sgn(Sign s) { return static_cast<int>(s); }
-Point2 scaled(const Point2& p, double f) { return {p.x * f, p.y * f}; }
+int sgn(Sign s) {
+  return static_cast<int>(s);
+}
+Point2 scaled(const Point2& p, double f) {
+  return {p.x * f, p.y * f};
+}
 
 /// +1 strictly inside the closed polygon `poly` (points, in order), 0 on it, -1 outside;
 /// exact (orientation predicates and coordinate comparisons).
@@ -246,7 +250,8 @@ std::optional<Case> random_case(std::uint64_t seed, std::size_t grid, std::size_
     for (int v : cyc) tri.push_back(c.pts[static_cast<std::size_t>(v)]);
     bool empty = true;
     for (int x = 0; x < n; ++x)
-      if (x != a && x != b && x != d && point_in_polygon(tri, c.pts[static_cast<std::size_t>(x)]) >= 0)
+      if (x != a && x != b && x != d &&
+          point_in_polygon(tri, c.pts[static_cast<std::size_t>(x)]) >= 0)
         empty = false;
     for (const auto& hc : c.hole_cycles)
       for (int v : hc)
@@ -329,20 +334,23 @@ TEST(DomainFixedEdgesTest, AgreesWithBruteForce) {
 /// The polygon of the convex hull of `p` (every hull point a vertex, collinear ones too).
 hodt::Domain hull_polygon(const std::vector<Point2>& p, const std::vector<int>& hull) {
   std::vector<std::pair<int, int>> segs;
-  for (std::size_t i = 0; i < hull.size(); ++i) segs.push_back({hull[i], hull[(i + 1) % hull.size()]});
+  for (std::size_t i = 0; i < hull.size(); ++i)
+    segs.push_back({hull[i], hull[(i + 1) % hull.size()]});
   return hodt::Domain::from_segments(p, {}, segs, {});
 }
 
 std::vector<Point2> grid_points(std::size_t g) {
   std::vector<Point2> p;
   for (std::size_t i = 0; i < g; ++i)
-    for (std::size_t j = 0; j < g; ++j) p.push_back({static_cast<double>(i), static_cast<double>(j)});
+    for (std::size_t j = 0; j < g; ++j)
+      p.push_back({static_cast<double>(i), static_cast<double>(j)});
   return p;
 }
 
 TEST(DomainFixedEdgesTest, HullPolygonHasThePointSetsFixedEdges) {
-  std::vector<std::vector<Point2>> sets = {hodt::random_points(300, 1), hodt::random_points(2000, 2),
-                                           grid_points(12), hodt::random_disk_points(500, 3)};
+  std::vector<std::vector<Point2>> sets = {hodt::random_points(300, 1),
+                                           hodt::random_points(2000, 2), grid_points(12),
+                                           hodt::random_disk_points(500, 3)};
   {  // a grid with random points missing (collinear hull sides, cocircular quadruples)
     std::mt19937_64 rng(4);
     std::vector<Point2> g;

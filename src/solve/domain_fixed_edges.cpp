@@ -38,8 +38,8 @@ struct Cdt {
   std::vector<std::array<int, 3>> v, nb;  // nb: -1 on the convex hull
   std::vector<std::array<char, 3>> cons;
   std::vector<char> kept;
-  std::vector<int> twin;                  // per half-edge, -1 on the convex hull
-  std::vector<int> vt_begin, vt;          // triangles at each vertex (CSR)
+  std::vector<int> twin;          // per half-edge, -1 on the convex hull
+  std::vector<int> vt_begin, vt;  // triangles at each vertex (CSR)
   std::size_t size() const { return v.size(); }
 };
 
@@ -126,7 +126,8 @@ Cdt build_cdt(const Domain& d) {
   c.vt.resize(static_cast<std::size_t>(c.vt_begin.back()));
   std::vector<int> pos(c.vt_begin.begin(), c.vt_begin.end() - 1);
   for (std::size_t t = 0; t < T; ++t)
-    for (const int x : c.v[t]) c.vt[static_cast<std::size_t>(pos[static_cast<std::size_t>(x)]++)] = static_cast<int>(t);
+    for (const int x : c.v[t])
+      c.vt[static_cast<std::size_t>(pos[static_cast<std::size_t>(x)]++)] = static_cast<int>(t);
   return c;
 }
 
@@ -151,15 +152,17 @@ EdgeWalk walk(const Cdt& c, const std::vector<Point2>& pts, int a, int b,
   const Point2 &pa = pts[static_cast<std::size_t>(a)], &pb = pts[static_cast<std::size_t>(b)];
   const auto kept = [&](int t) { return t >= 0 && c.kept[static_cast<std::size_t>(t)]; };
   int t = -1, i = -1, L = -1, R = -1;
-  for (int j = c.vt_begin[static_cast<std::size_t>(a)]; j < c.vt_begin[static_cast<std::size_t>(a) + 1];
-       ++j) {
+  for (int j = c.vt_begin[static_cast<std::size_t>(a)];
+       j < c.vt_begin[static_cast<std::size_t>(a) + 1]; ++j) {
     const int f = c.vt[static_cast<std::size_t>(j)];
     const auto& tv = c.v[static_cast<std::size_t>(f)];
     const int ia = index_of(tv, a);
-    const int p = tv[static_cast<std::size_t>((ia + 1) % 3)], q = tv[static_cast<std::size_t>((ia + 2) % 3)];
+    const int p = tv[static_cast<std::size_t>((ia + 1) % 3)],
+              q = tv[static_cast<std::size_t>((ia + 2) % 3)];
     if (p == b) {  // side a -> p is side (ia + 2) of f, f on its left
       r.left_kept = kept(f);
-      r.right_kept = kept(c.nb[static_cast<std::size_t>(f)][static_cast<std::size_t>((ia + 2) % 3)]);
+      r.right_kept =
+          kept(c.nb[static_cast<std::size_t>(f)][static_cast<std::size_t>((ia + 2) % 3)]);
       return r;
     }
     if (q == b) {  // side q -> a is side (ia + 1) of f, f on the right of a -> q
@@ -455,8 +458,7 @@ DomainPartition domain_partition(const Domain& d, const OrderK& ok, int k) {
               parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
         return x;
       };
-      for (const auto& e : edges)
-        parent[static_cast<std::size_t>(find(id(e[0])))] = find(id(e[1]));
+      for (const auto& e : edges) parent[static_cast<std::size_t>(find(id(e[0])))] = find(id(e[1]));
       const int outer = find(id(v0));
       slot.assign(vs.size(), -1);
       for (std::size_t i = 0; i < vs.size(); ++i) {
