@@ -784,6 +784,12 @@ Domain read_domain(const std::string& path, const std::string& format_name,
     return make_point_set(std::move(raw.points), std::move(raw.z), std::move(raw.src),
                           std::move(raw.crs));
   }
+  // A polygon's segments name its vertices by number: merging two would change the boundary.
+  if (format == InputFormat::Poly && options.duplicates != Duplicates::Error)
+    throw InputError(
+        "--duplicates merges the points of a point input (.node, .xyz, .txt, .csv, a raster, "
+        "LAS), not the vertices of a polygon (.poly), whose segments name them",
+        path, 0);
   return read_domain(path, format_name, info.files);
 }
 

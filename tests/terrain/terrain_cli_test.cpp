@@ -254,6 +254,14 @@ TEST_F(TerrainCli, BadInputs) {
         "signature");
   }
   bad(t + " --stride 0", "--stride");
+  {  // --duplicates is for point inputs: a .poly with it is refused, duplicate or not.
+    std::ofstream(out_path("sq.poly")) << "4 2 0 0\n0 0 0\n1 1 0\n2 1 1\n3 0 1\n4 0\n0 0 1\n"
+                                          "1 1 2\n2 2 3\n3 3 0\n0\n";
+    const std::string p =
+        "triangulate " + quote(out_path("sq.poly")) + " --k 0 --measure min-weight";
+    bad(p + " --duplicates first -o " + quote(o), "not the vertices of a polygon (.poly)");
+    EXPECT_EQ(run(p + " --duplicates error").status, 0);  // the default rule: allowed
+  }
   {  // Every cell nodata: no points.
     std::ofstream f(out_path("empty.asc"));
     f << "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\nNODATA_value -1\n-1 -1\n-1 -1\n";
