@@ -134,16 +134,15 @@ struct TriangulateCmd {
         "--max-components of them per face); a point set (.xyz, .node, ...: its convex hull,\n"
         "cut by the fixed order-k edges into regions solved in parallel and joined). On the\n"
         "last two, K = inf is k = n - 3 (no triangle has more points inside; few edges are\n"
-        "fixed then, so only small inputs stay within --max-components), the decomposable\n"
-        "measures exactly, and the others with a\n"
-        "proven bound: the regions share the vertices and edges on their sides, which couples\n"
-        "them for min-max-degree and min-local-minima (vertices) and for the measures of\n"
-        "adjacent triangles (the edges between regions), so each region is solved on a\n"
-        "relaxation that bounds the optimum (from below; max-convex-edges from above), then\n"
-        "improved region by region with the others fixed. The answer is a valid order-k\n"
-        "triangulation with its exact value; when it is not proven optimal, stderr says so and\n"
-        "the JSON has \"optimal\":false and \"lower_bound\":B (the optimum lies between B and\n"
-        "the value), for max-convex-edges \"upper_bound\":B (the optimum is at most B).\n\n"
+        "fixed then, so only small inputs stay within --max-components). Every measure is\n"
+        "solved exactly there. The regions share the vertices and edges on their sides, which\n"
+        "couples them for min-max-degree and min-local-minima (vertices) and for the measures\n"
+        "of adjacent triangles (the edges between regions): each region is first solved on a\n"
+        "relaxation that bounds the optimum, then improved region by region; when that bound\n"
+        "does not prove the answer, all regions are solved together as one 0/1 program (CBC).\n"
+        "The JSON has \"optimal\":true; only when --time-limit stops that program it has\n"
+        "\"optimal\":false and \"lower_bound\":B (the optimum lies between B and the value),\n"
+        "for a maximised measure \"upper_bound\":B (the optimum is at most B).\n\n"
         "Output (--format):\n"
         "  json  (default) {\"k\":K,\"measure\":M,\"value\":V,\"vertices\":[[x,y] or "
         "[x,y,z],...],\n"
@@ -250,18 +249,10 @@ struct TriangulateCmd {
                        common.input + " was found; raise --time-limit");
     if (r.status != TriangulateStatus::Found)
       throw InternalError("hodt triangulate: the run ended without a result");
-    if (!r.optimal && m.kind == MeasureKind::Decomposable) {
+    if (!r.optimal)
       std::cerr << "hodt: note: --time-limit " << time_limit << " reached: the value "
                 << exact_number(r.value) << " is not proven optimal; the optimum is at "
                 << (r.bound_is_upper ? "most " : "least ") << exact_number(*r.bound) << "\n";
-    } else if (!r.optimal) {
-      const std::string what = domain.is_point_set() ? "point sets" : "polygons with points inside";
-      const bool vertices = m.kind == MeasureKind::MaxDegree || m.kind == MeasureKind::LocalMinima;
-      std::cerr << "hodt: note: " << m.name << " on " << what << ": the value "
-                << exact_number(r.value) << " is not proven optimal; the optimum is at "
-                << (r.bound_is_upper ? "most " : "least ") << exact_number(*r.bound)
-                << " (the regions share " << (vertices ? "vertices" : "edges") << "; see --help)\n";
-    }
     // A value beyond the doubles (lengths or areas of points near 1e308) cannot be written.
     if (!std::isfinite(r.value))
       throw InputError(common.input + ": the " + m.name + " value of its triangulation, " +
@@ -279,6 +270,7 @@ struct TriangulateCmd {
                          {},
                          r.bound};
     info.bound_is_upper = r.bound_is_upper;
+    info.optimal = r.optimal;
     if (m.needs_z) info.marked = local_minima(domain, r.triangulation);
     info.crs = common.read_info.crs;
     if (selecting) {

@@ -339,6 +339,7 @@ void write_triangulation(const std::string& format, const Common& c, const Domai
     h.integral = measure && measure->integral;
     h.bound = info.lower_bound;
     h.bound_is_upper = info.bound_is_upper;
+    h.optimal = info.optimal;
     std::string text = triangulation_json(d, t, h);
     // The terrain fields after the contract's ones (the text ends in "}\n").
     if (!info.extra.empty()) {

@@ -34,6 +34,8 @@ struct TriangulateInfo {
   std::optional<double> lower_bound;
   /// The bound is from above (a maximised measure: max-convex-edges).
   bool bound_is_upper = false;
+  /// JSON "optimal":true when there is no bound (hodt triangulate's answers).
+  bool optimal = false;
   /// Fields written after the contract's ones ("crs", "merged_duplicates", "selection").
   Json extra = Json::object();
   /// The CRS (WKT) of the TIN formats' outputs, "" when unknown.

@@ -87,6 +87,7 @@ TEST_F(CliDomain, NonDecomposableMeasuresOnATerrainPointSet) {
       EXPECT_LE(t.max_order, k) << args;
       EXPECT_EQ(j["value"].get<double>(), hodt::nondecomposable_value(m, d, t)) << args;
       EXPECT_FALSE(j.contains("lower_bound")) << args;
+      EXPECT_EQ(j["optimal"], true) << args;
       EXPECT_FALSE(Contains(r.err, "is not proven optimal")) << args;
       hodt::DomainSolveOptions fast;
       fast.exact = false;
@@ -124,6 +125,7 @@ TEST_F(CliDomain, PairMeasuresOnATerrainPointSetAndAPolygonWithPoints) {
         EXPECT_TRUE(lib.proven_optimal) << args;
         EXPECT_EQ(j["value"].get<double>(), lib.result.value) << args;
         EXPECT_FALSE(j.contains("lower_bound") || j.contains("upper_bound")) << args;
+        EXPECT_EQ(j["optimal"], true) << args;
         EXPECT_FALSE(Contains(r.err, "is not proven optimal")) << args;
         hodt::DomainSolveOptions fast;
         fast.exact = false;

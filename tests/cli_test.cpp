@@ -621,7 +621,8 @@ void check_triangulate_json(const json& j, const std::string& file, const std::s
                             const std::string& measure) {
   const hodt::Domain d = hodt::read_domain(file);
   // (nlohmann::json sorts keys: the order on the wire is checked on the text.)
-  EXPECT_EQ(j.size(), 7u);
+  EXPECT_EQ(j.size(), 8u);
+  EXPECT_EQ(j["optimal"], true);  // the contract's Exactness
   EXPECT_EQ(j["k"], k == "inf" ? json("inf") : json(std::stoi(k)));
   EXPECT_EQ(j["measure"], measure);
   ASSERT_TRUE(j["value"].is_number());
@@ -670,6 +671,7 @@ TEST_F(Cli, TriangulateJsonOfThePolygonExample) {
       EXPECT_TRUE(Contains(r.out, "],\"triangles\":[["));
       EXPECT_TRUE(Contains(r.out, "]],\"orders\":["));
       EXPECT_TRUE(Contains(r.out, "],\"max_order\":"));
+      EXPECT_TRUE(Contains(r.out, ",\"optimal\":true}\n")) << "the contract's Exactness";
       const json j = json::parse(r.out);
       check_triangulate_json(j, file, k, measure);
       // The same optimum as the library.
@@ -938,7 +940,7 @@ TEST_F(Cli, TriangulateInfOnPointSetsAndPolygonsWithPoints) {
       "triangulate " + quote(data("cli-random-30.csv")) + " --measure min-weight";
   json a = run_json(args + " --k inf"), b = run_json(args + " --k 27 --region-solver milp");
   EXPECT_EQ(a["k"], "inf");
-  EXPECT_EQ(a.count("optimal"), 0u);
+  EXPECT_EQ(a["optimal"], true);
   EXPECT_NEAR(a["value"].get<double>(), b["value"].get<double>(), 1e-9 * b["value"].get<double>());
   // Beyond the 0/1 program's limit: refused at once, naming the size and the limit.
   const CliRun gen = run("generate points --n 201 --seed 3");

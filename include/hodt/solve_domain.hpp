@@ -43,7 +43,9 @@ struct DomainSolveOptions {
   ///  - Enumerate: the enumeration always; a region with more than max_components components is
   ///    refused (TooManyComponents);
   ///  - Milp: every region by the 0/1 program.
-  /// The non-decomposable measures always enumerate (and refuse as Enumerate does).
+  /// The non-decomposable measures always enumerate (and refuse as Enumerate does); when their
+  /// regions' bound does not prove the answer, all regions are solved together as one 0/1
+  /// program (`exact`).
   using RegionSolver = hodt::RegionSolver;
   RegionSolver region_solver = RegionSolver::Auto;
   /// Enumerate, and the non-decomposable measures: regions with more components inside are
@@ -93,11 +95,10 @@ struct DomainSolveResult {
   std::size_t regions = 0;         ///< regions solved (1 for a polygon with components)
   std::size_t max_components = 0;  ///< most components inside one region
   /// Found: a proven lower bound on the optimum (for a maximised measure: an upper bound).
-  /// Equal to result.value except for the non-decomposable measures on domains with several
-  /// regions (solve_domain_nondecomposable, solve_domain_pairs).
+  /// Equal to result.value unless time_limit stopped a 0/1 program, or the non-decomposable
+  /// measures ran with exact = false and their regions' bound was not met.
   double lower_bound = 0;
-  /// Found: result.value is the optimum (always, except as said for lower_bound, and when
-  /// time_limit stopped a 0/1 program).
+  /// Found: result.value is the optimum (always, except as said for lower_bound).
   bool proven_optimal = true;
   std::size_t milp_regions = 0;  ///< regions solved by the 0/1 program
   /// TooManyComponents: the region's outer boundary walk (input indices) and its count.
@@ -132,8 +133,11 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
 ///    summed over the regions, plus the shared vertices that are minima in every
 ///    triangulation (every OrderK or fixed edge at them goes up).
 /// result is the joined triangulation of those DPs (for minima the better of it and the one
-/// whose regions count every occurrence), result.value its exact value, lower_bound the bound,
-/// and proven_optimal says whether they meet (then result is optimal).
+/// whose regions count every occurrence), result.value its exact value, lower_bound the bound.
+/// When they differ (and options.exact), every region goes into one 0/1 program with the
+/// coupling written out exactly (src/solve/region_milp.hpp: per vertex, its edges <= D; a 0/1
+/// per vertex for the minima), which finds a better triangulation or proves none exists:
+/// result is then optimal (proven_optimal), except when options.time_limit stops it.
 /// \throws InputError for an unknown measure, a measure needing z without z, k < 0, or an
 ///         OrderK that does not fit
 DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const OrderK& ok, int k,
@@ -161,8 +165,12 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
 /// sides (options.pair_bound_rounds subgradient steps). The joined triangulation is
 /// then improved region by region with the others fixed (a side's term pairs the region's
 /// triangle with its neighbour's), kept while the region's local value improves. result.value
-/// is the exact value of the returned triangulation (pair_measure_value); proven_optimal when
-/// it equals the bound.
+/// is the exact value of the returned triangulation (pair_measure_value). When it is not the
+/// bound (and options.exact), every region goes into one 0/1 program with a column per pair of
+/// triangles across each candidate edge (region_milp.hpp; a Sum as its objective, a min-max
+/// by a threshold search), which finds a better triangulation or proves none exists: result
+/// is then optimal, except when options.time_limit stops it (a max of maxima or a min of
+/// minima, user-defined only, keeps the fast path's bound).
 /// \throws InputError for a measure without cost, a measure needing z without z, k < 0, or an
 ///         OrderK that does not fit
 DomainSolveResult solve_domain_pairs(const Domain& domain, const OrderK& ok, int k,

@@ -54,6 +54,8 @@ struct ResultHeader {
   bool integral = false;        ///< write value and bound as integers (counts)
   std::optional<double> bound;  ///< set when the value is not proven optimal
   bool bound_is_upper = false;  ///< the bound is from above (a maximised measure)
+  /// Without a bound: write "optimal":true (the value is proven optimal: hodt triangulate).
+  bool optimal = false;
 };
 
 /// A number written so that reading it back gives the same double (shortest such text).
@@ -62,8 +64,8 @@ std::string exact_number(double v);
 /// The contract's JSON object on one line, with a final newline:
 /// {"k":K,"measure":M,"value":V,"vertices":[[x,y] or [x,y,z],...],"triangles":[[a,b,c],...],
 ///  "orders":[...],"max_order":m} and, when the header has a bound, "optimal":false and
-/// "lower_bound" (or "upper_bound"). Vertices carry z exactly when the domain has it. The
-/// arrays are formatted in parallel blocks. O(n + T).
+/// "lower_bound" (or "upper_bound"), else "optimal":true when the header says so. Vertices carry z
+/// exactly when the domain has it. The arrays are formatted in parallel blocks. O(n + T).
 std::string triangulation_json(const Domain& d, const Triangulation& t, const ResultHeader& h);
 
 /// An OFF file: "OFF", "<#vertices> <#faces> 0", the vertices "x y z" (z = 0 without

@@ -105,6 +105,8 @@ std::string triangulation_json(const Domain& d, const Triangulation& t, const Re
     out += std::string(",\"optimal\":false,\"") +
            (h.bound_is_upper ? "upper_bound" : "lower_bound") + "\":";
     append_value(out, *h.bound, h.integral);
+  } else if (h.optimal) {
+    out += ",\"optimal\":true";
   }
   out += "}\n";
   return out;
