@@ -7,7 +7,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <string_view>
@@ -52,6 +54,25 @@ class StageProgress {
       } else {
         bar(done, all);
       }
+      return true;
+    };
+  }
+  /// The library's MILP callback: on a terminal (whatever the input's size) the stage line
+  /// "MILP" with the incumbent and the bound, redrawn in place.
+  std::function<bool(double, double)> milp_callback() {
+    return [this](double incumbent, double bound) {
+      if (!terminal_) return true;
+      if (!on_) {
+        on_ = true;
+        begin("MILP");
+      }
+      char buf[96];
+      if (std::isnan(incumbent))
+        std::snprintf(buf, sizeof buf, "bound %.10g", bound);
+      else
+        std::snprintf(buf, sizeof buf, "incumbent %.10g, bound %.10g", incumbent, bound);
+      bar_ = true;
+      std::cerr << "\r\033[K" << stage_ << ": " << buf << std::flush;
       return true;
     };
   }

@@ -223,6 +223,7 @@ struct TriangulateCmd {
     opt.region_solver = rs;
     opt.time_limit = seconds;
     if (progress.on()) opt.progress = progress.callback();
+    opt.milp_progress = progress.milp_callback();
     const TriangulateResult r = triangulate(domain, karg.inf ? kNoLimit : karg.value, m.name, opt);
     progress.end();
     if (r.status == TriangulateStatus::TooManyComponents) {

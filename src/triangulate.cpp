@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <string>
 
 #include "detail/threads.hpp"
@@ -181,6 +182,20 @@ class Run {
     if (o_.progress)
       opt.progress = [this](std::size_t done, std::size_t all) {
         if (!o_.progress("regions", done, all)) throw Cancelled{};
+      };
+    // The first report of a 0/1 program announces its stage; CBC is stopped by the throw
+    // (region_milp.cpp catches it in CBC's event handler and rethrows it after the solve).
+    // Regions' programs run on worker threads: one report at a time.
+    bool milp_stage = false;
+    std::mutex milp_mutex;
+    if (o_.progress || o_.milp_progress)
+      opt.milp_progress = [this, &milp_stage, &milp_mutex](double incumbent, double bound) {
+        const std::lock_guard<std::mutex> lock(milp_mutex);
+        if (!milp_stage) {
+          milp_stage = true;
+          stage("MILP");
+        }
+        if (o_.milp_progress && !o_.milp_progress(incumbent, bound)) throw Cancelled{};
       };
     DomainSolveResult ds;
     switch (m_.kind) {

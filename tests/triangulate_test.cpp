@@ -203,6 +203,49 @@ TEST(Triangulate, ProgressReportsStagesAndCancelStops) {
   EXPECT_EQ(stages, (std::vector<std::string>{"DP (no order limit)"}));
 }
 
+TEST(Triangulate, MilpProgressCarriesTheBoundAndCancelStopsIt) {
+  // The issue-15 polygon (6 boundary vertices, 3 points and a segment inside), min-max-degree,
+  // k = 3: the regions' bound (5) does not prove their triangulation (6), so the coupled 0/1
+  // program runs. Its reports carry the bound; the stage "MILP" is announced; returning false
+  // from the MILP callback cancels the run at once.
+  const std::vector<hodt::Point2> p = {{7.75, 1.5}, {2.75, 8.5},   {-4, 4.5},
+                                       {-7, -0.5},  {-2.75, -7.5}, {4.75, -6.5},
+                                       {-4, 3},     {4, -3},       {1, 1}};
+  std::vector<std::pair<int, int>> segs;
+  for (int i = 0; i < 6; ++i) segs.emplace_back(i, (i + 1) % 6);
+  segs.emplace_back(6, 7);
+  const hodt::Domain d = hodt::Domain::from_segments(p, {}, segs, {});
+  hodt::TriangulateOptions o;
+  std::vector<std::string> stages;
+  std::vector<double> bounds;
+  o.progress = [&](std::string_view stage, std::size_t done, std::size_t all) {
+    if (done == 0 && all == 0) stages.emplace_back(stage);
+    return true;
+  };
+  o.milp_progress = [&](double incumbent, double bound) {
+    (void)incumbent;
+    bounds.push_back(bound);
+    return true;
+  };
+  const auto r = hodt::triangulate(d, 3, "min-max-degree", o);
+  ASSERT_EQ(r.status, hodt::TriangulateStatus::Found);
+  EXPECT_TRUE(r.optimal);
+  EXPECT_EQ(r.value, 5);
+  ASSERT_FALSE(bounds.empty());
+  EXPECT_EQ(bounds.front(), 5);  // the regions' bound
+  EXPECT_NE(std::find(stages.begin(), stages.end(), "MILP"), stages.end());
+  int calls = 0;
+  o.milp_progress = [&](double, double) { return ++calls < 1; };
+  const auto c = hodt::triangulate(d, 3, "min-max-degree", o);
+  EXPECT_EQ(c.status, hodt::TriangulateStatus::Cancelled);
+  EXPECT_EQ(calls, 1);
+  // The main callback's false in the "MILP" stage cancels too.
+  o.milp_progress = nullptr;
+  o.progress = [](std::string_view stage, std::size_t, std::size_t) { return stage != "MILP"; };
+  EXPECT_EQ(hodt::triangulate(d, 3, "min-max-degree", o).status,
+            hodt::TriangulateStatus::Cancelled);
+}
+
 TEST(Triangulate, BadArguments) {
   const hodt::Domain flat = hodt::Domain::point_set({{0, 0}, {1, 0}, {0, 1}, {1, 1}});
   EXPECT_THROW(hodt::triangulate(flat, 1, "no-such-measure"), hodt::InputError);

@@ -33,9 +33,12 @@ inline constexpr int kNoLimit = std::numeric_limits<int>::max();
 
 /// Called at the start of each stage with (stage, 0, 0) and during a stage that counts its work
 /// with (stage, done, total); returning false cancels the run (TriangulateStatus::Cancelled).
-/// Stages: "OrderK (k = K)", "DP", "DP (no order limit)", "regions". Called on the thread that
-/// called triangulate() except for "regions", whose counts may come from worker threads (one at
-/// a time).
+/// Stages: "OrderK (k = K)", "DP", "DP (no order limit)", "regions", "MILP" (the 0/1
+/// programs: a non-decomposable measure whose regions' bound did not prove their
+/// triangulation optimal, or a region solved by the program; their incumbents and bounds go
+/// to TriangulateOptions::milp_progress).
+/// Called on the thread that called triangulate() except for "regions", whose counts may come
+/// from worker threads (one at a time).
 using ProgressCallback =
     std::function<bool(std::string_view stage, std::size_t done, std::size_t total)>;
 
@@ -48,7 +51,8 @@ using ProgressCallback =
 ///  - Enumerate: the enumeration always (a region with more than max_components components is
 ///    refused: TooManyComponents);
 ///  - Milp: every region by the 0/1 program.
-/// The non-decomposable measures always enumerate.
+/// The non-decomposable measures always enumerate (then, when the regions' bound does not
+/// prove the answer, the coupled regions are solved as one 0/1 program).
 enum class RegionSolver { Auto, Enumerate, Milp };
 
 /// No order limit (kNoLimit) on a point set or a polygon with points, decomposable measure: the
@@ -75,6 +79,14 @@ struct TriangulateOptions {
   bool find_lowest_order = true;
   /// May be empty. See ProgressCallback.
   ProgressCallback progress;
+  /// May be empty. Called at the start of the non-decomposable measures' coupled 0/1 program
+  /// and now and then during a branch and bound (at most 5 times a second per program, and at
+  /// each new solution) with the best value found so far (NaN before the program has one) and
+  /// the proven bound on the optimum, in the measure's units (for a region's program of a
+  /// decomposable measure, that region's); returning false cancels the run
+  /// (TriangulateStatus::Cancelled), stopping CBC at its next event. Called on the thread that
+  /// called triangulate(), or for the regions' programs on worker threads, one at a time.
+  std::function<bool(double incumbent, double bound)> milp_progress;
 };
 
 /// Outcome of triangulate().

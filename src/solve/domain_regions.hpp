@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <utility>
@@ -138,6 +139,7 @@ class DecomposableWalks final : public WalkSolver {
   std::size_t max_components = 0;
   double enumerate_limit = 0;
   std::optional<std::chrono::steady_clock::time_point> deadline;  // of the time limit
+  std::function<void(double, double)> milp_progress;  // DomainSolveOptions::milp_progress
 
  private:
   bool force_walk_graph_;

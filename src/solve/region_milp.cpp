@@ -473,10 +473,12 @@ RegionMilpResult solve_region_milp(const std::vector<Point2>& pts, const std::ve
     lp.set_objective(c);
     bool first = true;
     bool stopped = false;
+    RegionMilpOptions quiet = options;  // a feasibility objective is no value to report
+    quiet.progress = nullptr;
     const auto feasible = [&](std::size_t i) -> int {  // 1 yes, 0 no, -1 stopped
       for (std::size_t t = 0; t < T; ++t)
         lp.set_upper(static_cast<int>(t), static_cast<std::size_t>(rank[t]) <= i ? 1.0 : 0.0);
-      const Solve s = lp.run(options, 1.0, seconds_left(), first);
+      const Solve s = lp.run(quiet, 1.0, seconds_left(), first);
       first = false;
       ++res.solves;
       res.nodes += s.nodes;

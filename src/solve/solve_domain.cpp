@@ -157,6 +157,7 @@ DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, co
   walks.region_solver = options.region_solver;
   walks.max_components = options.max_components;
   walks.enumerate_limit = options.enumerate_limit;
+  walks.milp_progress = options.milp_progress;
   if (options.time_limit > 0)
     walks.deadline = std::chrono::steady_clock::now() +
                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -212,6 +213,7 @@ RegionOut DecomposableWalks::solve_whole(const RegionIn& r) const {
         std::chrono::duration<double>(*deadline - std::chrono::steady_clock::now()).count();
     o.time_limit = std::max(left, 1e-3);
   }
+  o.progress = milp_progress;
   RegionMilpResult res = solve_region_milp(
       cx.pts, cx.z, cx.ok, cx.k, m, [&](int a, int b) { return cx.on_boundary(a, b); }, *r.boundary,
       *r.components, o);
