@@ -5,7 +5,11 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <climits>
+#include <cmath>
+#include <cstdlib>
 #include <iterator>
 
 #include "hodt/error.hpp"
@@ -30,6 +34,32 @@ KArg parse_k(const std::string& s) {
   if (s.size() > 9) throw UsageError("--k: " + s + " is too large (use 'inf' for no limit)");
   k.value = std::stoi(s);
   return k;
+}
+
+const MeasureInfo& parse_measure(const std::string& name) {
+  if (const MeasureInfo* m = find_measure(name)) return *m;
+  throw UsageError("--measure: unknown measure '" + name +
+                   "' (expected one of: " + measure_names_joined() + ")");
+}
+
+RegionSolver parse_region_solver(const std::string& s) {
+  if (s == "auto") return RegionSolver::Auto;
+  if (s == "enumerate") return RegionSolver::Enumerate;
+  if (s == "milp") return RegionSolver::Milp;
+  throw UsageError("--region-solver: unknown value '" + s + "' (expected auto, enumerate or milp)");
+}
+
+/// --time-limit: a finite non-negative number of seconds (0: none).
+double parse_time_limit(const std::string& s) {
+  const std::string msg =
+      "--time-limit: expected a non-negative number of seconds, got '" + s + "'";
+  if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) throw UsageError(msg);
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size() || errno != 0 || !std::isfinite(v) || v < 0 || std::signbit(v))
+    throw UsageError(msg);
+  return v;
 }
 
 const char* const kFormatsHelp =

@@ -12,6 +12,8 @@
 
 #include "hodt/domain.hpp"
 #include "hodt/io.hpp"
+#include "hodt/measure.hpp"
+#include "hodt/triangulate.hpp"
 #include "output.hpp"
 
 namespace hodt::cli {
@@ -35,6 +37,15 @@ struct KArg {
 /// Parses --k. \throws UsageError unless `s` is a non-negative integer (at most 9 digits) or
 /// "inf".
 KArg parse_k(const std::string& s);
+
+/// --measure: the registry's entry. \throws UsageError for an unknown name (listing the known).
+const MeasureInfo& parse_measure(const std::string& name);
+
+/// --region-solver: auto, enumerate or milp. \throws UsageError
+RegionSolver parse_region_solver(const std::string& s);
+
+/// --time-limit: a finite non-negative number of seconds (0: none). \throws UsageError
+double parse_time_limit(const std::string& s);
 
 /// Options every computing subcommand takes.
 struct Common {

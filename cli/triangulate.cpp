@@ -4,16 +4,13 @@
 
 #include "hodt/triangulate.hpp"
 
-#include <algorithm>
-#include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "common.hpp"
+#include "help_text.hpp"
 #include "hodt/error.hpp"
 #include "hodt/gis.hpp"
 #include "hodt/measure.hpp"
@@ -28,32 +25,6 @@
 namespace hodt::cli {
 
 namespace {
-
-const MeasureInfo& find_measure_option(const std::string& name) {
-  if (const MeasureInfo* m = find_measure(name)) return *m;
-  throw UsageError("--measure: unknown measure '" + name +
-                   "' (expected one of: " + measure_names_joined() + ")");
-}
-
-RegionSolver parse_region_solver(const std::string& s) {
-  if (s == "auto") return RegionSolver::Auto;
-  if (s == "enumerate") return RegionSolver::Enumerate;
-  if (s == "milp") return RegionSolver::Milp;
-  throw UsageError("--region-solver: unknown value '" + s + "' (expected auto, enumerate or milp)");
-}
-
-/// --time-limit: a finite non-negative number of seconds (0: none).
-double parse_time_limit(const std::string& s) {
-  const std::string msg =
-      "--time-limit: expected a non-negative number of seconds, got '" + s + "'";
-  if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) throw UsageError(msg);
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || errno != 0 || !std::isfinite(v) || v < 0 || std::signbit(v))
-    throw UsageError(msg);
-  return v;
-}
 
 struct TriangulateCmd {
   Common common;
@@ -75,90 +46,24 @@ struct TriangulateCmd {
     sub->add_option("--measure", measure, "What to optimise (the list below)")
         ->required()
         ->type_name("M");
-    sub->add_option("--format", format,
-                    "json (default), off, ele, svg; gpkg, geojson, shp, fgb, ply, obj, stl, 2dm, "
-                    "xml (also by the extension of OUT)")
-        ->type_name("FORMAT");
-    sub->add_option("--max-error", max_error,
-                    "Terrain: choose the vertices first, by greedy insertion, until every input "
-                    "point is within E (vertically) of their Delaunay TIN")
+    sub->add_option("--format", format, triangulate_help::kFormat)->type_name("FORMAT");
+    sub->add_option("--max-error", max_error, triangulate_help::kMaxError)
         ->type_name("E")
         ->check(CLI::NonNegativeNumber);
-    sub->add_option("--max-points", max_points,
-                    "Terrain: choose at most N vertices (with or without --max-error)")
+    sub->add_option("--max-points", max_points, triangulate_help::kMaxPoints)
         ->type_name("N")
         ->check(non_negative_integer());
-    sub->add_option("--max-components", max_components,
-                    "Point sets and polygons with points: the most components inside a region "
-                    "that is enumerated (default 6); more go to the MILP (auto) or are refused "
-                    "(enumerate, and the non-decomposable measures)")
+    sub->add_option("--max-components", max_components, triangulate_help::kMaxComponents)
         ->type_name("N")
         ->check(non_negative_integer());
-    sub->add_option("--region-solver", region_solver,
-                    "auto (default), enumerate or milp: how a region with components inside is "
-                    "solved (decomposable measures; see below)")
+    sub->add_option("--region-solver", region_solver, triangulate_help::kRegionSolver)
         ->type_name("S");
-    sub->add_option("--time-limit", time_limit,
-                    "Seconds for the MILP solves (default 0: none); when reached the answer is "
-                    "the best found, with \"optimal\":false and its bound")
-        ->type_name("SEC");
-    sub->add_option("--threads", threads,
-                    "Threads for the order-k structure and the regions (default 0: all cores; "
-                    "the result does not depend on it)")
+    sub->add_option("--time-limit", time_limit, triangulate_help::kTimeLimit)->type_name("SEC");
+    sub->add_option("--threads", threads, triangulate_help::kThreads)
         ->type_name("T")
         ->check(non_negative_integer());
     add_io_options(sub, common);
-    std::string table;
-    for (const MeasureInfo& m : measures())
-      table += "  " + m.name + std::string(std::max<std::size_t>(22 - m.name.size(), 1), ' ') +
-               m.description + "\n";
-    sub->footer(
-        std::string() +
-        "Computes an optimal order-k triangulation of a simple polygon: among the "
-        "triangulations\nwhose triangles each have at most k input points strictly inside "
-        "their circumcircle,\none that is best for the measure M (min-: smallest value, max-: "
-        "largest). K = inf\nputs no limit on the order (every triangulation of the polygon). "
-        "The dynamic programs\nof Silveira & van Kreveld take, after the order-k structure, "
-        "O(k^2 n) for the\ndecomposable measures and min-local-minima (Theorems 1, 3), "
-        "O(k^3 n) for the measures\nof adjacent triangles (Theorem 4), O(k^2 n D log n) for "
-        "min-max-degree (D the\ndegree found); K = inf takes O(n^3) (decomposable) or builds "
-        "the structure for\nk = n - 3 for the others (seconds at 1000 vertices).\n\n"
-        "Measures (min-/max- say which way is better):\n" +
-        table +
-        "  Elevations (z) come from the first vertex attribute of a .poly; the SVG of a\n"
-        "  measure that needs z marks the local minima (red).\n\n" +
-        kFormatsHelp +
-        "Domains: a simple polygon (.poly); a polygon with points, segments and holes inside\n"
-        "(each face of the segments solved on its own, holes left out; the components inside\n"
-        "a face are joined to its boundary by every combination of candidate edges, at most\n"
-        "--max-components of them per face); a point set (.xyz, .node, ...: its convex hull,\n"
-        "cut by the fixed order-k edges into regions solved in parallel and joined). On the\n"
-        "last two, K = inf is k = n - 3 (no triangle has more points inside; few edges are\n"
-        "fixed then, so only small inputs stay within --max-components). Every measure is\n"
-        "solved exactly there. The regions share the vertices and edges on their sides, which\n"
-        "couples them for min-max-degree and min-local-minima (vertices) and for the measures\n"
-        "of adjacent triangles (the edges between regions): each region is first solved on a\n"
-        "relaxation that bounds the optimum, then improved region by region; when that bound\n"
-        "does not prove the answer, all regions are solved together as one 0/1 program (CBC).\n"
-        "The JSON has \"optimal\":true; only when --time-limit stops that program it has\n"
-        "\"optimal\":false and \"lower_bound\":B (the optimum lies between B and the value),\n"
-        "for a maximised measure \"upper_bound\":B (the optimum is at most B).\n\n"
-        "Output (--format):\n"
-        "  json  (default) {\"k\":K,\"measure\":M,\"value\":V,\"vertices\":[[x,y] or "
-        "[x,y,z],...],\n"
-        "        \"triangles\":[[a,b,c],...],\"orders\":[...],\"max_order\":m}: triangles\n"
-        "        counter-clockwise, orders[i] the order of triangle i; K = inf writes "
-        "\"k\":\"inf\"\n"
-        "  off   OFF mesh: the vertices 'x y z' (z = 0 without elevations), faces '3 a b c'\n"
-        "  ele   Triangle's .ele written to OUT (-o required), with the matching .node beside\n"
-        "        it (OUT with the extension .node); both numbered from 0\n"
-        "  svg   a picture: triangles shaded by order (order 0 white, higher orders darker),\n"
-        "        the boundary heavy, a legend with k, the measure and its value\n"
-        "Exit 3 when the polygon has no order-k triangulation; stderr then names the lowest\n"
-        "order that has one, and nothing is written.\n\n"
-        "Example:\n"
-        "  hodt triangulate polygon.poly --k 2 --measure min-weight -o polygon-k2.json\n"
-        "  hodt triangulate polygon.poly --k 2 --measure max-min-angle --format svg -o k2.svg\n");
+    sub->footer(triangulate_help_footer());
   }
 
   void run() const {
@@ -167,7 +72,7 @@ struct TriangulateCmd {
     if (format.empty()) format = tin_format_of_path(common.output);
     if (format.empty()) format = "json";
     check_triangulation_format(format, common.output);
-    const MeasureInfo& m = find_measure_option(measure);
+    const MeasureInfo& m = parse_measure(measure);
     const bool selecting = max_error >= 0 || max_points > 0;
     if (!std::isfinite(max_error) && max_error >= 0)
       throw UsageError("--max-error: expected a finite number");
@@ -179,40 +84,28 @@ struct TriangulateCmd {
     progress.read_done(input.size());
     // Terrain: the vertices chosen by error first (the JSON's "selection").
     Json extra = input_json(common);
-    std::vector<int> chosen;
-    Domain domain;
+    SelectedDomain sel;
     if (selecting) {
       if (!input.is_point_set())
         throw UsageError("--max-error/--max-points: " + common.input + " is not a point set");
       if (!input.has_z())
         throw UsageError("--max-error/--max-points: " + common.input + " has no elevations (z)");
       progress.begin("selection");
-      SelectionOptions so;
-      so.max_error = max_error;
-      so.max_points = max_points;
-      Selection sel = select_points(input, so);
+      sel = select_domain(input, {max_error, max_points});
       progress.end();
-      std::vector<Point2> pts;
-      std::vector<double> z;
-      for (int i : sel.chosen) {
-        pts.push_back(input.point(i));
-        z.push_back(input.z()[static_cast<std::size_t>(i)]);
-      }
-      extra["selection"] = {{"chosen", sel.chosen.size()},
+      extra["selection"] = {{"chosen", sel.selection.chosen.size()},
                             {"input_points", input.size()},
-                            {"max_error_delaunay", sel.max_error_delaunay},
+                            {"max_error_delaunay", sel.selection.max_error_delaunay},
                             {"max_error", nullptr}};
-      chosen = std::move(sel.chosen);
-      domain = Domain::point_set(std::move(pts), std::move(z));
     } else {
-      domain = std::move(input);
+      sel.domain = std::move(input);
     }
+    const Domain& domain = sel.domain;
     if (m.needs_z && !domain.has_z())
       throw UsageError("--measure: '" + m.name + "' needs elevations (z) and " + common.input +
                        " has none");
-
-    if (karg.inf && m.kind == MeasureKind::Decomposable && !domain.is_simple_polygon() &&
-        rs != RegionSolver::Enumerate && domain.size() > kNoLimitMaxPoints)
+    const int kk = karg.inf ? kNoLimit : karg.value;
+    if (beyond_no_limit_size(domain, kk, m.kind, rs))
       throw UsageError("--k inf: " + common.input + " has " + std::to_string(domain.size()) +
                        " points; the exact solve with no order limit (the minimum-weight "
                        "triangulation problem is NP-hard) is limited to " +
@@ -224,36 +117,10 @@ struct TriangulateCmd {
     opt.time_limit = seconds;
     if (progress.on()) opt.progress = progress.callback();
     opt.milp_progress = progress.milp_callback();
-    const TriangulateResult r = triangulate(domain, karg.inf ? kNoLimit : karg.value, m.name, opt);
+    const TriangulateResult r = triangulate(domain, kk, m.name, opt);
     progress.end();
-    if (r.status == TriangulateStatus::TooManyComponents) {
-      std::string walk;
-      for (std::size_t i = 0; i < r.culprit_boundary.size() && i < 8; ++i)
-        walk += (i ? " " : "") + std::to_string(r.culprit_boundary[i]);
-      if (r.culprit_boundary.size() > 8) walk += " ...";
-      throw UsageError("a region of " + common.input + " (boundary " + walk + ") has " +
-                       std::to_string(r.culprit_components) +
-                       " components inside, more than --max-components " +
-                       std::to_string(max_components) +
-                       " (the work grows like O(k)^components); raise --max-components or "
-                       "lower --k");
-    }
-    if (r.status == TriangulateStatus::NoTriangulation) {
-      std::string lowest = r.lowest_order ? std::to_string(*r.lowest_order) : "unknown";
-      throw NoTriangulationError("no order-" + karg.text() + " triangulation of " + common.input +
-                                 " exists; the lowest order with one is " + lowest);
-    }
-    if (r.status == TriangulateStatus::Stopped)
-      throw UsageError("--time-limit " + time_limit +
-                       " reached before a triangulation of every "
-                       "region of " +
-                       common.input + " was found; raise --time-limit");
-    if (r.status != TriangulateStatus::Found)
-      throw InternalError("hodt triangulate: the run ended without a result");
-    if (!r.optimal)
-      std::cerr << "hodt: note: --time-limit " << time_limit << " reached: the value "
-                << exact_number(r.value) << " is not proven optimal; the optimum is at "
-                << (r.bound_is_upper ? "most " : "least ") << exact_number(*r.bound) << "\n";
+    throw_unless_found(r, common.input, karg.text(), max_components, time_limit);
+    if (!r.optimal) note_not_optimal(r);
     // A value beyond the doubles (lengths or areas of points near 1e308) cannot be written.
     if (!std::isfinite(r.value))
       throw InputError(common.input + ": the " + m.name + " value of its triangulation, " +
@@ -276,7 +143,8 @@ struct TriangulateCmd {
     info.crs = common.read_info.crs;
     if (selecting) {
       progress.begin("error of the returned TIN");
-      extra["selection"]["max_error"] = max_vertical_error(input, chosen, r.triangulation);
+      extra["selection"]["max_error"] =
+          max_vertical_error(input, sel.selection.chosen, r.triangulation);
       progress.end();
     }
     info.extra = std::move(extra);
@@ -285,6 +153,13 @@ struct TriangulateCmd {
                         "hodt triangulate " + common.input + " --k " + karg.text() + " --measure " +
                             m.name + ": value " + exact_number(r.value));
     progress.end();
+  }
+
+  /// The stderr note of a value that --time-limit left not proven optimal, with its bound.
+  void note_not_optimal(const TriangulateResult& r) const {
+    std::cerr << "hodt: note: --time-limit " << time_limit << " reached: the value "
+              << exact_number(r.value) << " is not proven optimal; the optimum is at "
+              << (r.bound_is_upper ? "most " : "least ") << exact_number(*r.bound) << "\n";
   }
 };
 

@@ -13,10 +13,12 @@
 #include <utility>
 #include <vector>
 
+#include "hodt/error.hpp"
 #include "hodt/gis.hpp"
 #include "hodt/measure.hpp"
 #include "hodt/nondecomposable.hpp"
 #include "output.hpp"
+#include "subcommands.hpp"
 
 namespace hodt::cli {
 
@@ -357,6 +359,40 @@ void write_triangulation(const std::string& format, const Common& c, const Domai
     write_outputs(
         {{node_path_of(c.output), domain_node(d, what)}, {c.output, triangulation_ele(t, what)}});
   }
+}
+
+void throw_unless_found(const TriangulateResult& r, const std::string& input,
+                        const std::string& k_text, std::size_t max_components,
+                        const std::string& time_limit) {
+  switch (r.status) {
+    case TriangulateStatus::Found:
+      return;
+    case TriangulateStatus::TooManyComponents: {
+      std::string walk;
+      for (std::size_t i = 0; i < r.culprit_boundary.size() && i < 8; ++i)
+        walk += (i ? " " : "") + std::to_string(r.culprit_boundary[i]);
+      if (r.culprit_boundary.size() > 8) walk += " ...";
+      throw UsageError("a region of " + input + " (boundary " + walk + ") has " +
+                       std::to_string(r.culprit_components) +
+                       " components inside, more than --max-components " +
+                       std::to_string(max_components) +
+                       " (the work grows like O(k)^components); raise --max-components or "
+                       "lower --k");
+    }
+    case TriangulateStatus::NoTriangulation: {
+      std::string lowest = r.lowest_order ? std::to_string(*r.lowest_order) : "unknown";
+      throw NoTriangulationError("no order-" + k_text + " triangulation of " + input +
+                                 " exists; the lowest order with one is " + lowest);
+    }
+    case TriangulateStatus::Stopped:
+      throw UsageError("--time-limit " + time_limit +
+                       " reached before a triangulation of every "
+                       "region of " +
+                       input + " was found; raise --time-limit");
+    case TriangulateStatus::Cancelled:
+      break;
+  }
+  throw InternalError("hodt triangulate: the run ended without a result");
 }
 
 }  // namespace hodt::cli

@@ -12,6 +12,7 @@
 
 #include "common.hpp"
 #include "hodt/domain.hpp"
+#include "hodt/triangulate.hpp"
 #include "hodt/triangulation.hpp"
 #include "hodt/triangulation_io.hpp"
 #include "output.hpp"
@@ -62,5 +63,14 @@ std::vector<std::string> triangulation_outputs(const std::string& format,
 void write_triangulation(const std::string& format, const Common& c, const Domain& d,
                          const Triangulation& t, const TriangulateInfo& info,
                          const std::string& what);
+
+/// `hodt triangulate`'s end for every status but Found: TooManyComponents (naming the region's
+/// boundary and --max-components) and Stopped (--time-limit) throw UsageError (exit 2),
+/// NoTriangulation throws NoTriangulationError (exit 3, naming the lowest order), anything else
+/// InternalError. `input`, `k_text`, `max_components` and `time_limit` as given on the command
+/// line, for the messages (docs/cli.md).
+void throw_unless_found(const TriangulateResult& r, const std::string& input,
+                        const std::string& k_text, std::size_t max_components,
+                        const std::string& time_limit);
 
 }  // namespace hodt::cli

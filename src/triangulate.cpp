@@ -161,8 +161,7 @@ class Run {
   }
 
   void general(TriangulateResult& r) {
-    if (k_ == kNoLimit && m_.kind == MeasureKind::Decomposable &&
-        o_.region_solver != RegionSolver::Enumerate && d_.size() > kNoLimitMaxPoints)
+    if (beyond_no_limit_size(d_, k_, m_.kind, o_.region_solver))
       throw InputError("no order limit on " + std::to_string(d_.size()) +
                        " points: the exact solve (minimum-weight triangulation is NP-hard) is "
                        "limited to " +
@@ -242,6 +241,12 @@ TriangulateResult solve(const Domain& d, int k, const Target& m, const Triangula
 }
 
 }  // namespace
+
+bool beyond_no_limit_size(const Domain& domain, int k, MeasureKind kind,
+                          RegionSolver region_solver) {
+  return k == kNoLimit && kind == MeasureKind::Decomposable && !domain.is_simple_polygon() &&
+         region_solver != RegionSolver::Enumerate && domain.size() > kNoLimitMaxPoints;
+}
 
 TriangulateResult triangulate(const Domain& domain, int k, std::string_view measure,
                               const TriangulateOptions& options) {

@@ -37,4 +37,16 @@ Selection select_points(const Domain& d, const SelectionOptions& options);
 double max_vertical_error(const Domain& all, const std::vector<int>& chosen,
                           const Triangulation& t);
 
+/// The domain that `hodt triangulate --max-error/--max-points` triangulates.
+struct SelectedDomain {
+  Domain domain;        ///< the chosen points, in the order of selection.chosen, with their z
+  Selection selection;  ///< which input points, and the error of their Delaunay TIN
+};
+
+/// select_points(input, options), and the point set of the chosen points with their z (its
+/// indices are positions in selection.chosen: pass them to max_vertical_error).
+/// \pre input is a point set with elevations
+/// \throws InputError when it is not, and as select_points
+SelectedDomain select_domain(const Domain& input, const SelectionOptions& options);
+
 }  // namespace hodt

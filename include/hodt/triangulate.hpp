@@ -61,6 +61,13 @@ enum class RegionSolver { Auto, Enumerate, Milp };
 /// points take about 90 s on a loaded 2-core machine (bench/RESULTS.md).
 inline constexpr std::size_t kNoLimitMaxPoints = 200;
 
+/// Whether triangulate(domain, k, a measure of `kind`, options with `region_solver`) refuses the
+/// domain for its size (the InputError above): k = kNoLimit, a decomposable measure, a point set
+/// or a polygon with points, more than kNoLimitMaxPoints points and not RegionSolver::Enumerate.
+/// O(1). For a caller that wants to say so in its own words before reading more input.
+bool beyond_no_limit_size(const Domain& domain, int k, MeasureKind kind,
+                          RegionSolver region_solver);
+
 /// How triangulate() works; none of it changes the answer (but time_limit may stop it early).
 struct TriangulateOptions {
   /// Worker threads for the order-k structure and the regions (0: all cores).

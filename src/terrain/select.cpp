@@ -325,4 +325,21 @@ double max_vertical_error(const Domain& all, const std::vector<int>& chosen,
   return worst;
 }
 
+SelectedDomain select_domain(const Domain& input, const SelectionOptions& options) {
+  if (!input.is_point_set()) throw InputError("select_domain: the input is not a point set");
+  if (!input.has_z()) throw InputError("select_domain: the input has no elevations (z)");
+  SelectedDomain r;
+  r.selection = select_points(input, options);
+  std::vector<Point2> pts;
+  std::vector<double> z;
+  pts.reserve(r.selection.chosen.size());
+  z.reserve(r.selection.chosen.size());
+  for (int i : r.selection.chosen) {
+    pts.push_back(input.point(i));
+    z.push_back(input.z()[static_cast<std::size_t>(i)]);
+  }
+  r.domain = Domain::point_set(std::move(pts), std::move(z));
+  return r;
+}
+
 }  // namespace hodt
