@@ -11,6 +11,7 @@
 #include <limits>
 #include <numbers>
 
+#include "detail/check_input.hpp"
 #include "hodt/error.hpp"
 
 namespace hodt {
@@ -174,8 +175,7 @@ double combine(const Measure& m, double a, double b) {
 }
 
 double measure_value(const Measure& m, const Domain& domain, const Triangulation& t) {
-  if (m.needs_z && !domain.has_z())
-    throw InputError("measure '" + m.name + "' needs elevations (z) and the input has none");
+  detail::check_measure_input(domain, m.name, m.needs_z);
   if (t.triangles.empty()) throw InputError("measure_value: the triangulation has no triangle");
   const std::size_t nt = t.triangles.size();
   std::vector<int> orders;

@@ -19,6 +19,7 @@
 #include <mutex>
 #include <string>
 
+#include "detail/check_input.hpp"
 #include "detail/threads.hpp"
 #include "hodt/error.hpp"
 #include "hodt/nondecomposable.hpp"
@@ -53,8 +54,7 @@ class Run {
     r.k = k_;
     try {
       if (k_ < 0) throw InputError("k must be >= 0 (or no limit), not " + std::to_string(k_));
-      if (m_.needs_z && !d_.has_z())
-        throw InputError("measure '" + m_.name + "' needs elevations (z) and the input has none");
+      detail::check_measure_input(d_, m_.name, m_.needs_z);
       if (d_.is_simple_polygon())
         polygon(r);
       else
@@ -256,7 +256,7 @@ TriangulateResult triangulate(const Domain& domain, int k, std::string_view meas
 
 TriangulateResult triangulate(const Domain& domain, int k, const Measure& measure,
                               const TriangulateOptions& options) {
-  if (!measure.cost) throw InputError("measure '" + measure.name + "' has no cost function");
+  detail::check_measure_input(domain, measure.name, false, static_cast<bool>(measure.cost));
   return solve(
       domain, k,
       {measure.name, MeasureKind::Decomposable, measure.sense, measure.needs_z, &measure, nullptr},
@@ -265,7 +265,7 @@ TriangulateResult triangulate(const Domain& domain, int k, const Measure& measur
 
 TriangulateResult triangulate(const Domain& domain, int k, const PairMeasure& measure,
                               const TriangulateOptions& options) {
-  if (!measure.cost) throw InputError("measure '" + measure.name + "' has no cost function");
+  detail::check_measure_input(domain, measure.name, false, static_cast<bool>(measure.cost));
   return solve(domain, k,
                {measure.name, MeasureKind::Pair, measure.sense, measure.needs_z, nullptr, &measure},
                options);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Internal: the input check every solver that is given an OrderK makes.
+// Internal: the input checks every solver makes (the measure against the domain, the OrderK
+// against the domain and k).
 #include <algorithm>
 #include <string>
 
@@ -9,6 +10,23 @@
 #include "hodt/order_k.hpp"
 
 namespace hodt::detail {
+
+/// The measure `name` against `domain`: a caller's measure without a cost function (`has_cost`
+/// false), and one that needs elevations on a domain without them, are refused.
+/// \throws InputError "measure 'NAME' has no cost function" or "measure 'NAME' needs elevations
+/// (z) and the input has none"
+inline void check_measure_input(const Domain& domain, const std::string& name, bool needs_z,
+                                bool has_cost = true) {
+  if (!has_cost) throw InputError("measure '" + name + "' has no cost function");
+  if (needs_z && !domain.has_z())
+    throw InputError("measure '" + name + "' needs elevations (z) and the input has none");
+}
+
+/// The same for a Measure or a PairMeasure.
+template <typename M>
+void check_measure_input(const Domain& domain, const M& m) {
+  check_measure_input(domain, m.name, m.needs_z, static_cast<bool>(m.cost));
+}
 
 /// Checks that `ok` can answer an order-k solve of `domain`: k >= 0, built on the domain's
 /// points, max_k >= min(k, n - 3). `what` names the solver and `noun` the domain in the

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "../detail/check_input.hpp"
 #include "../detail/segments.hpp"
 #include "hodt/error.hpp"
 #include "hodt/solve_polygon.hpp"
@@ -64,9 +65,7 @@ SolveResult solve_polygon_unrestricted(const Domain& polygon, const Measure& m) 
   if (!polygon.is_simple_polygon())
     throw InputError(
         "solve_polygon_unrestricted: the domain is not a simple polygon without inner points");
-  if (m.needs_z && !polygon.has_z())
-    throw InputError("measure '" + m.name + "' needs elevations (z) and the input has none");
-  if (!m.cost) throw InputError("measure '" + m.name + "' has no cost function");
+  detail::check_measure_input(polygon, m);
   const std::vector<Point2>& pts = polygon.points();
   const std::vector<int>& bnd = polygon.boundary();
   const int n = static_cast<int>(bnd.size());

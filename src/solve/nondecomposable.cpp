@@ -45,6 +45,7 @@
 #include <utility>
 #include <vector>
 
+#include "../detail/check_input.hpp"
 #include "chord_graph.hpp"
 #include "hodt/error.hpp"
 #include "walk_dp.hpp"
@@ -159,8 +160,7 @@ Sense nondecomposable_sense(const std::string& name) {
 }
 
 std::vector<int> local_minima(const Domain& domain, const Triangulation& t) {
-  if (!domain.has_z())
-    throw InputError("measure 'min-local-minima' needs elevations (z) and the input has none");
+  detail::check_measure_input(domain, "min-local-minima", true);
   need_triangles(t);
   const auto& z = domain.z();
   std::vector<char> used(domain.size(), 0), killed(domain.size(), 0);
@@ -188,8 +188,7 @@ int max_vertex_degree(const Domain& domain, const Triangulation& t) {
 }
 
 double pair_measure_value(const PairMeasure& m, const Domain& domain, const Triangulation& t) {
-  if (m.needs_z && !domain.has_z())
-    throw InputError("measure '" + m.name + "' needs elevations (z) and the input has none");
+  detail::check_measure_input(domain, m.name, m.needs_z);
   need_triangles(t);
   // Directed edge a->b of a counter-clockwise triangle -> its third corner (left of a->b).
   std::vector<std::pair<std::pair<int, int>, int>> dir;
@@ -556,7 +555,7 @@ WalkPairResult pairs_on_walk(const std::vector<Point2>& pts, const std::vector<d
 
 SolveResult solve_polygon_pairs(const Domain& polygon, const OrderK& ok, int k,
                                 const PairMeasure& m, bool find_lowest_order) {
-  if (!m.cost) throw InputError("measure '" + m.name + "' has no cost function");
+  detail::check_measure_input(polygon, m.name, false, static_cast<bool>(m.cost));
   detail::check_solver_input(polygon, ok, k, m.name, m.needs_z);
   const detail::ChordGraph g = graph_for(polygon, ok, k);
   SolveResult res;

@@ -59,8 +59,7 @@ void detail::check_solver_input(const Domain& polygon, const OrderK& ok, int k,
                                 const std::string& name, bool needs_z) {
   if (!polygon.is_simple_polygon())
     throw InputError("solve_polygon: the domain is not a simple polygon without inner points");
-  if (needs_z && !polygon.has_z())
-    throw InputError("measure '" + name + "' needs elevations (z) and the input has none");
+  check_measure_input(polygon, name, needs_z);
   check_order_k_fits(polygon, ok, k, "solve_polygon", "polygon");
   if (ok.restricted() && !same_cycle(ok.polygon_boundary(), polygon.boundary()))
     throw InputError(
@@ -75,7 +74,7 @@ SolveResult solve_impl(const Domain& polygon, const OrderK& ok, int k, const Mea
 }
 
 void check_input(const Domain& polygon, const OrderK& ok, int k, const Measure& m) {
-  if (!m.cost) throw InputError("measure '" + m.name + "' has no cost function");
+  detail::check_measure_input(polygon, m.name, false, static_cast<bool>(m.cost));
   detail::check_solver_input(polygon, ok, k, m.name, m.needs_z);
 }
 

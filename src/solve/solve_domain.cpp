@@ -139,9 +139,7 @@ namespace detail {
 
 DomainSolveResult solve_domain(const Domain& domain, const OrderK& ok, int k, const Measure& m,
                                const DomainSolveOptions& options, const InternalOptions& internal) {
-  if (!m.cost) throw InputError("measure '" + m.name + "' has no cost function");
-  if (m.needs_z && !domain.has_z())
-    throw InputError("measure '" + m.name + "' needs elevations (z) and the input has none");
+  check_measure_input(domain, m);
   k = check_domain_input(domain, ok, k);
   if (domain.is_simple_polygon()) return polygon_result(solve_polygon(domain, ok, k, m));
   DomainSolveResult res;
@@ -243,8 +241,7 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
   const auto names = nondecomposable_measure_names();
   if (std::find(names.begin(), names.end(), measure) == names.end())
     throw InputError("unknown non-decomposable measure '" + measure + "'");
-  if (nondecomposable_needs_z(measure) && !domain.has_z())
-    throw InputError("measure '" + measure + "' needs elevations (z) and the input has none");
+  detail::check_measure_input(domain, measure, nondecomposable_needs_z(measure));
   k = check_domain_input(domain, ok, k);
   DomainSolveResult res;
   if (domain.is_simple_polygon())
@@ -292,9 +289,7 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
 
 DomainSolveResult solve_domain_pairs(const Domain& domain, const OrderK& ok, int k,
                                      const PairMeasure& m, const DomainSolveOptions& options) {
-  if (!m.cost) throw InputError("measure '" + m.name + "' has no cost function");
-  if (m.needs_z && !domain.has_z())
-    throw InputError("measure '" + m.name + "' needs elevations (z) and the input has none");
+  detail::check_measure_input(domain, m);
   k = check_domain_input(domain, ok, k);
   DomainSolveResult res;
   if (domain.is_simple_polygon())
