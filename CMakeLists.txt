@@ -93,6 +93,7 @@ add_library(hodt
   src/triangulation.cpp
   src/measure.cpp
   src/measure_registry.cpp
+  src/threads.cpp
   src/triangulate.cpp
   src/io/triangulation_file.cpp
   src/io/triangulation_writers.cpp

@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "common.hpp"
 
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -92,15 +89,6 @@ void add_threads(CLI::App* sub, unsigned& threads) {
                   "all cores; the result does not depend on it)")
       ->type_name("T")
       ->check(non_negative_integer());
-}
-
-void with_threads(unsigned threads, const std::function<void()>& f) {
-  if (threads == 0) return f();
-  const std::size_t limit =
-      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
-  tbb::task_arena arena(
-      static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(limit, 1))));
-  arena.execute(f);
 }
 
 void add_input(CLI::App* sub, Common& c) {

@@ -13,6 +13,7 @@
 #include "hodt/domain.hpp"
 #include "hodt/io.hpp"
 #include "hodt/measure.hpp"
+#include "hodt/threads.hpp"
 #include "hodt/triangulate.hpp"
 #include "output.hpp"
 
@@ -88,9 +89,6 @@ CLI::Validator non_negative_integer();
 /// Adds --threads T (decimal digits; default 0: all cores) for the order-k structure and the
 /// other parallel steps of a command, whose results do not depend on it.
 void add_threads(CLI::App* sub, unsigned& threads);
-/// Runs `f` with every parallel step on at most `threads` threads (0: all cores; never more
-/// than the process may use).
-void with_threads(unsigned threads, const std::function<void()>& f);
 
 /// Reads and validates the input domain of `c`, then refuses, before any work, the output
 /// c.output when it cannot be written or is one of the files read (check_outputs).

@@ -359,7 +359,7 @@ struct ExperimentCmd {
     sub->add_option("--domain", domain,
                     "Where the points are: square, disk or both, square,disk (default square)")
         ->type_name("D,...");
-    sub->add_option("--threads", threads, "Worker threads (default: all cores)")->type_name("T");
+    sub->add_option("--threads", threads, "Worker threads (default 0: all cores)")->type_name("T");
     sub->add_option("--csv", csv, "Also write the figures as CSV to FILE")->type_name("FILE");
     sub->add_option("--svg", svg, "Also write a plot of the figures against k to FILE")
         ->type_name("FILE");
@@ -398,8 +398,14 @@ struct ExperimentCmd {
     std::uint64_t s = 0;
     if (!parse_uint(seed, s))
       throw UsageError("--seed: expected a non-negative integer, got '" + seed + "'");
-    int t = tbb::info::default_concurrency();
-    if (!threads.empty()) t = static_cast<int>(parse_positive("--threads", threads, kMaxThreads));
+    // --threads 0 (or none): all cores, as every other command.
+    std::uint64_t given = 0;
+    if (!threads.empty() && !parse_uint(threads, given))
+      throw UsageError("--threads: expected a non-negative integer, got '" + threads + "'");
+    if (given > kMaxThreads)
+      throw UsageError("--threads: " + threads + " is too large (at most " +
+                       std::to_string(kMaxThreads) + ")");
+    const int t = given == 0 ? tbb::info::default_concurrency() : static_cast<int>(given);
     const auto domains = parse_domains(domain);
     const bool plain = domains.size() == 1 && domains[0] == "square";  // today's output
     const int kmax = orders.back();

@@ -44,6 +44,21 @@ TEST_F(CliThreads, OutputDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(run(order).out, one.out);
 }
 
+// experiment's --threads 0 is all cores, as on every other command: the same tables as one
+// thread and as the default.
+TEST_F(CliThreads, ExperimentThreadsZeroIsAllCores) {
+  const std::string base = "experiment --n 100,150 --k 1-3 --runs 3 --seed 5";
+  const CliRun one = run(base + " --threads 1");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_FALSE(one.out.empty());
+  for (const char* t : {"0", "00", "2"}) {
+    const CliRun r = run(base + " --threads " + t);
+    EXPECT_EQ(r.status, 0) << t << "\n" << r.err;
+    EXPECT_EQ(r.out, one.out) << "--threads " << t;
+  }
+  EXPECT_EQ(run(base).out, one.out) << "(default: all cores)";
+}
+
 TEST_F(CliThreads, ThreadsTakesDecimalDigitsOnly) {
   for (const std::string& cmd :
        {std::string("edges --k 1"), std::string("triangles --k 1"), std::string("analyze --k 1")}) {

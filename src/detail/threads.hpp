@@ -1,28 +1,25 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Internal: running parallel work on a given number of threads.
+// Internal: the one clamp of a thread count to what the process may use (more would only make
+// oneTBB warn), for every arena hodt makes; with_threads (hodt/threads.hpp, src/threads.cpp)
+// runs work in such an arena.
 #include <tbb/global_control.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cstddef>
 
+#include "hodt/threads.hpp"
+
 namespace hodt::detail {
 
-/// Runs f() in a oneTBB arena of `threads` threads, clamped to what the process may use (more
-/// would only make oneTBB warn); threads == 0: f() in the caller's arena (all cores by
-/// default).
-template <class F>
-void with_threads(unsigned threads, F&& f) {
-  if (threads > 0) {
-    const std::size_t limit =
-        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
-    tbb::task_arena arena(
-        static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(limit, 1))));
-    arena.execute(f);
-  } else {
-    f();
-  }
+/// The size of an arena for `threads` threads: min(threads, max_allowed_parallelism), at least
+/// 1; threads == 0: max_allowed_parallelism (all cores the process may use).
+inline int arena_threads(unsigned threads) {
+  const std::size_t limit = std::max<std::size_t>(
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism), 1);
+  return static_cast<int>(threads == 0 ? limit : std::min<std::size_t>(threads, limit));
 }
+
+using hodt::with_threads;
 
 }  // namespace hodt::detail

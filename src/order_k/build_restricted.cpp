@@ -212,10 +212,7 @@ void OrderKImpl::build_restricted(int K, unsigned threads) {
     }
   };
 
-  const auto limit =
-      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
-  tbb::task_arena arena(
-      static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(limit, 1))));
+  tbb::task_arena arena(arena_threads(threads));
   const auto evaluator = [&](std::size_t slot) -> Evaluator& {
     if (!pool[slot]) pool[slot] = std::make_unique<Evaluator>(*this, K);
     return *pool[slot];

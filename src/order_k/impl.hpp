@@ -91,6 +91,7 @@
 #include <optional>
 #include <vector>
 
+#include "../detail/threads.hpp"
 #include "hodt/error.hpp"
 #include "hodt/order_k.hpp"
 #include "phases.hpp"
@@ -150,14 +151,6 @@ struct NoInit : std::allocator<T> {
 };
 template <class T>
 using Array = std::vector<T, NoInit<T>>;
-
-// The threads of an arena for `threads`: more than the process may use would only make oneTBB
-// warn.
-inline int arena_threads(unsigned threads) {
-  const auto limit =
-      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
-  return static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(limit, 1)));
-}
 
 struct PolygonRestriction;
 
