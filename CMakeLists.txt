@@ -152,7 +152,8 @@ endif()
 
 add_executable(hodt_cli cli/main.cpp cli/commands.cpp cli/common.cpp cli/output.cpp
   cli/triangulate.cpp cli/generate.cpp cli/triangulation_output.cpp cli/complete.cpp
-  cli/experiment.cpp cli/progress.cpp cli/help_text.cpp)
+  cli/experiment.cpp cli/progress.cpp cli/help_text.cpp
+  cli/edges.cpp cli/triangles.cpp cli/order.cpp cli/analyze.cpp)
 set_target_properties(hodt_cli PROPERTIES OUTPUT_NAME hodt)
 target_link_libraries(hodt_cli PRIVATE hodt::hodt CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(hodt_cli PRIVATE HODT_VERSION="${PROJECT_VERSION}")

@@ -424,4 +424,10 @@ std::string edges_svg(const std::vector<Point2>& points,
   return s.str();
 }
 
+Json pairs_json(const std::vector<std::array<int, 2>>& edges) {
+  Json a = Json::array();
+  for (auto [u, v] : edges) a.push_back({u, v});
+  return a;
+}
+
 }  // namespace hodt::cli

@@ -19,6 +19,9 @@ using Json = nlohmann::ordered_json;  ///< keeps keys in the order of the contra
 /// arrays indented by two, arrays of numbers on one line.
 std::string json_text(const Json& j, bool pretty);
 
+/// Edges as the JSON array [[a,b],...].
+Json pairs_json(const std::vector<std::array<int, 2>>& edges);
+
 /// The descriptor a path names: 0, 1, 2 for /dev/stdin, /dev/stdout, /dev/stderr, N for
 /// /dev/fd/N and /proc/self/fd/N; -1 for any other path.
 int named_descriptor(const std::string& path);

@@ -20,6 +20,18 @@ class NoTriangulationError : public std::runtime_error {
 /// `hodt triangulate INPUT --k K --measure M [-o OUT] [--format json|off|ele|svg]`.
 void add_triangulate_command(CLI::App& app);
 
+/// `hodt edges INPUT --k K [--fixed] [--format json|svg]` (cli/edges.cpp).
+void add_edges_command(CLI::App& app);
+
+/// `hodt triangles INPUT --k K` (cli/triangles.cpp).
+void add_triangles_command(CLI::App& app);
+
+/// `hodt order INPUT --triangulation FILE` (cli/order.cpp).
+void add_order_command(CLI::App& app);
+
+/// `hodt analyze INPUT --k K [--regions] [--format json|svg]` (cli/analyze.cpp).
+void add_analyze_command(CLI::App& app);
+
 /// `hodt complete INPUT --diagonals FILE [-o OUT] [--format json|off|ele|svg]`.
 void add_complete_command(CLI::App& app);
 
