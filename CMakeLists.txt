@@ -101,7 +101,11 @@ add_library(hodt
   src/solve/chord_graph.cpp
   src/solve/polygon_dp.cpp
   src/solve/polygon_order_k.cpp
-  src/solve/nondecomposable.cpp
+  src/solve/complete_polygon.cpp
+  src/solve/local_minima_dp.cpp
+  src/solve/max_degree_dp.cpp
+  src/solve/pair_dp.cpp
+  src/solve/pair_measure.cpp
   src/solve/region_walk.cpp
   src/solve/domain_regions.cpp
   src/solve/domain_fixed_edges.cpp

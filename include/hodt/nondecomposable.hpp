@@ -12,6 +12,8 @@
 /// Each solver runs over the same candidates as solve_polygon (order-<=k empty triangles of
 /// the OrderK, diagonals checked exactly) and returns the optimum over all order-k
 /// triangulations of the polygon.
+/// (The methods: src/solve/local_minima_dp.cpp, max_degree_dp.cpp, pair_dp.cpp,
+/// complete_polygon.cpp; the measures' values: pair_measure.cpp.)
 
 #include <array>
 #include <functional>

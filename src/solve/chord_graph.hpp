@@ -143,11 +143,4 @@ GraphOptimum optimum_on_polygon(const std::vector<Point2>& pts, const std::vecto
 ChordGraph build_walk_graph(const OrderK& ok, int k, const std::vector<int>& walk,
                             const std::function<bool(int s, int t)>& is_chord);
 
-/// The decomposable DP (Equation (1)) over a built graph; not found when infeasible.
-SolveResult solve_on_graph(const Domain& polygon, const ChordGraph& g, const Measure& m);
-
-/// The checks every polygon solver makes. \throws InputError
-void check_solver_input(const Domain& polygon, const OrderK& ok, int k, const std::string& name,
-                        bool needs_z);
-
 }  // namespace hodt::detail

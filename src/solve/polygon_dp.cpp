@@ -11,6 +11,8 @@
 // vertex set (a polygon's order-k triangulation may use an edge that no order-k triangulation
 // of its vertex set has). Equation (1) is then one forward pass over the graph in topological
 // order. Ties are broken by the first best split in OrderK's sweep order.
+#include "polygon_dp.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -18,6 +20,7 @@
 #include "../detail/check_input.hpp"
 #include "chord_graph.hpp"
 #include "hodt/error.hpp"
+#include "hodt/nondecomposable.hpp"
 #include "hodt/solve_polygon.hpp"
 
 namespace hodt {
@@ -107,6 +110,22 @@ int lowest_order(const Domain& polygon, const OrderK& ok) {
     r = solve_impl(polygon, bigger, K, mo);
   }
   return r.triangulation.max_order;
+}
+
+SolveResult solve_polygon_by_name(const Domain& polygon, const OrderK& ok, int k,
+                                  const std::string& measure, bool find_lowest_order) {
+  const MeasureInfo& m = measure_info(measure);
+  switch (m.kind) {
+    case MeasureKind::Decomposable:
+      return solve_polygon(polygon, ok, k, *m.decomposable, find_lowest_order);
+    case MeasureKind::MaxDegree:
+      return solve_polygon_max_degree(polygon, ok, k, find_lowest_order);
+    case MeasureKind::LocalMinima:
+      return solve_polygon_local_minima(polygon, ok, k, find_lowest_order);
+    case MeasureKind::Pair:
+      return solve_polygon_pairs(polygon, ok, k, *m.pair, find_lowest_order);
+  }
+  throw InternalError("solve_polygon_by_name: unknown measure kind");
 }
 
 }  // namespace hodt
