@@ -99,6 +99,7 @@ add_library(hodt
   src/io/triangulation_writers.cpp
   src/detail/cdt_faces.cpp
   src/solve/chord_graph.cpp
+  src/solve/diagonal_oracle.cpp
   src/solve/polygon_dp.cpp
   src/solve/polygon_order_k.cpp
   src/solve/complete_polygon.cpp

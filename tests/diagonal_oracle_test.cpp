@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Tests of the diagonal oracle of the polygon DPs (src/solve/chord_graph.hpp, DiagonalOracle):
+// Tests of the diagonal oracle of the polygon DPs (src/solve/diagonal_oracle.hpp):
 // every answer against a brute-force O(n) segment test written here (exact predicates), on
 // random simple polygons, polygons made of Delaunay triangles (the constructor from a Delaunay
 // triangulation), integer-grid polygons with collinear and cocircular vertices (segments
 // through vertices and along edges), both orientations of the boundary, the free-segment
 // constructor with extra points that are not vertices, and concurrent queries.
+#include "../src/solve/diagonal_oracle.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,7 +19,6 @@
 #include <utility>
 #include <vector>
 
-#include "../src/solve/chord_graph.hpp"
 #include "hodt/delaunay.hpp"
 #include "hodt/domain.hpp"
 #include "hodt/generate.hpp"

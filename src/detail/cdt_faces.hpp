@@ -3,7 +3,7 @@
 // Internal: the library's constrained Delaunay triangulation (CGAL, exact predicates, no
 // constructions), with the input index on each vertex and an int label on each face, and the
 // flood that labels the faces of one face of the constraint graph. Included only by the .cpp
-// files that use CGAL (domain.cpp, chord_graph.cpp, domain_regions.cpp).
+// files that use CGAL (domain.cpp, diagonal_oracle.cpp, domain_regions.cpp).
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
