@@ -1,15 +1,40 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Seeded random inputs. See generate.hpp.
 //
-// Simple polygons: space partitioning (Auer & Held 1996), on integer coordinates with exact
-// __int128 predicates. Invariant of a chain task (S, f, l): the chain it emits runs from f to l
-// through every point of S exactly once and lies in conv(S). A task picks s in S \ {f, l} and a
-// line L through s with f strictly on one side and l strictly on the other; the points of L
-// other than s go to the side of their ray from s. Then conv(S') and conv(S'') meet in
-// conv(S' on L) and conv(S'' on L), two segments on opposite rays from s: only s. So the two
-// sub-chains f -> s and s -> l meet only at s and their concatenation is simple.
+// random_simple_polygon: space partitioning (Auer & Held, "Heuristics for the generation
+// of random polygons", 1996). Two random points s1, s2 split the points by the line s1 s2; each
+// side gets a chain s1 -> s2 (resp. s2 -> s1). A chain from f to l through a set S is built by
+// picking a random s in S, a line through s and a random point of the open segment f l, and
+// recursing on the two sides: f -> s and s -> l. Each chain lies in the convex hull of its set, and
+// the hulls of the two sides of a split meet only at s (points on the split line go to the side of
+// their ray from s), so the polygon is simple by induction. Exact integer predicates throughout
+// (coordinates are integers scaled by 2^-53). The polygons are in general neither convex nor
+// star-shaped. O(n log n) expected.
 //
-// Delaunay polygons: peel the Delaunay triangulation (see generate.hpp). The region R (a set of
+// Simple polygons in detail, on integer coordinates with exact __int128 predicates. Invariant of a
+// chain task (S, f, l): the chain it emits runs from f to l through every point of S exactly once
+// and lies in conv(S). A task picks s in S \ {f, l} and a line L through s with f strictly on one
+// side and l strictly on the other; the points of L other than s go to the side of their ray from
+// s. Then conv(S') and conv(S'') meet in conv(S' on L) and conv(S'' on L), two segments on opposite
+// rays from s: only s. So the two sub-chains f -> s and s -> l meet only at s and their
+// concatenation is simple.
+//
+// random_delaunay_polygon: peeling. Start from all Delaunay triangles of P (its convex
+// hull) and repeatedly remove a triangle, picked uniformly at random among the candidates (seeded),
+// that has exactly one edge on the boundary of the current region and whose third vertex is not on
+// it yet: the region stays a triangulated topological disk and that vertex joins its boundary. This
+// can get stuck (every such triangle's third vertex already on the boundary) with points left
+// inside, and for random points it nearly always does beyond a few hundred points, leaving about 1%
+// of them inside. So: for n <= 200, P = random_points(n, seed) is tried first (8 random orders;
+// when one peels every point, the vertices are exactly those points); else, or when all stick, P is
+// those points plus n / 16 + 8 further random points (and again more after two stuck tries), peeled
+// until stuck or done, and then random ears (triangles with two boundary edges) are cut off until
+// exactly n boundary vertices are left. Points left inside are not vertices. Deterministic: the
+// triangles are put in a canonical order before peeling, and the Delaunay triangulation of random
+// points is unique (no four cocircular points, with probability 1). The polygons are in general
+// neither convex nor star-shaped. O(n log n) expected, dominated by the Delaunay triangulation.
+//
+// Delaunay polygons in detail: peel the Delaunay triangulation. The region R (a set of
 // Delaunay triangles) starts as all of them, a triangulated disk (the convex hull). Removing a
 // triangle of R with exactly one edge on the boundary of R and its third vertex w not on it keeps R
 // a disk with a simple boundary cycle (the boundary edge is replaced by the path through w), and it

@@ -32,15 +32,9 @@ std::vector<Point2> random_disk_points(std::size_t n, std::uint64_t seed);
 /// The vertices, counter-clockwise, of a random simple polygon on n random points of the unit
 /// square (random_points(n, seed) in some order).
 ///
-/// Method: space partitioning (Auer & Held, "Heuristics for the generation of random
-/// polygons", 1996). Two random points s1, s2 split the points by the line s1 s2; each side
-/// gets a chain s1 -> s2 (resp. s2 -> s1). A chain from f to l through a set S is built by
-/// picking a random s in S, a line through s and a random point of the open segment f l, and
-/// recursing on the two sides: f -> s and s -> l. Each chain lies in the convex hull of its
-/// set, and the hulls of the two sides of a split meet only at s (points on the split line go
-/// to the side of their ray from s), so the polygon is simple by induction. Exact integer
-/// predicates throughout (coordinates are integers scaled by 2^-53). The polygons are in
-/// general neither convex nor star-shaped. O(n log n) expected; about a second at n = 10^6.
+/// Space partitioning (Auer & Held 1996; the method in generate.cpp), exact integer predicates
+/// (coordinates are integers scaled by 2^-53). The polygons are in general neither convex nor
+/// star-shaped. O(n log n) expected.
 /// \pre n >= 3
 std::vector<Point2> random_simple_polygon(std::size_t n, std::uint64_t seed);
 
@@ -52,21 +46,10 @@ std::vector<Point2> random_simple_polygon(std::size_t n, std::uint64_t seed);
 /// triangulation for every k >= 0 -- unlike the spiky random_simple_polygon, whose lowest order
 /// is typically a large fraction of n.
 ///
-/// Method: peeling. Start from all Delaunay triangles of P (its convex hull) and repeatedly
-/// remove a triangle, picked uniformly at random among the candidates (seeded), that has
-/// exactly one edge on the boundary of the current region and whose third vertex is not on it
-/// yet: the region stays a triangulated topological disk and that vertex joins its boundary.
-/// This can get stuck (every such triangle's third vertex already on the boundary) with points
-/// left inside, and for random points it nearly always does beyond a few hundred points,
-/// leaving about 1% of them inside. So: for n <= 200, P = random_points(n, seed) is tried first
-/// (8 random orders; when one peels every point, the vertices are exactly those points); else,
-/// or when all stick, P is those points plus n / 16 + 8 further random points (and again more
-/// after two stuck tries), peeled until stuck or done, and then random ears (triangles with two
-/// boundary edges) are cut off until exactly n boundary vertices are left. Points left inside
-/// are not vertices. Deterministic: the triangles are put in a canonical order before peeling,
-/// and the Delaunay triangulation of random points is unique (no four cocircular points, with
-/// probability 1). The polygons are in general neither convex nor star-shaped.
-/// O(n log n) expected, dominated by the Delaunay triangulation: about 5 s at n = 10^6.
+/// Peeling the Delaunay triangulation of random points (the method in generate.cpp); for
+/// n <= 200 usually of random_points(n, seed) itself, else of more points, so the vertices are
+/// then not random_points(n, seed). Deterministic. The polygons are in general neither convex
+/// nor star-shaped. O(n log n) expected, dominated by the Delaunay triangulation.
 /// \pre n >= 3
 /// \throws InputError when n < 3.
 std::vector<Point2> random_delaunay_polygon(std::size_t n, std::uint64_t seed);

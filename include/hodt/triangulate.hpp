@@ -57,8 +57,8 @@ enum class RegionSolver { Auto, Enumerate, Milp };
 
 /// No order limit (kNoLimit) on a point set or a polygon with points, decomposable measure: the
 /// 0/1 program over every empty triangle of the whole domain (minimum-weight triangulation is
-/// NP-hard), refused beyond this many points (InputError, before any work): 200 uniform
-/// points take about 90 s on a loaded 2-core machine (bench/RESULTS.md).
+/// NP-hard), refused beyond this many points (InputError, before any work; the times near the
+/// limit are in bench/RESULTS.md).
 inline constexpr std::size_t kNoLimitMaxPoints = 200;
 
 /// Whether triangulate(domain, k, a measure of `kind`, options with `region_solver`) refuses the
