@@ -10,7 +10,9 @@
 #include <tbb/partitioner.h>
 
 #include <atomic>
+#include <bit>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <numeric>
 
@@ -277,6 +279,33 @@ void OrderKImpl::walk_crossings(const DT& dt, const std::vector<DT::Vertex_handl
   }
 }
 
+void OrderKImpl::set_integer_coordinates() {
+  exact_int = false;
+  IP.clear();
+  // q: the least exponent of a coordinate's lowest set bit (every coordinate is then an integer
+  // multiple of 2^q); frexp gives the exact 53-bit significand, also of a subnormal.
+  int q = std::numeric_limits<int>::max();
+  double m = 0;
+  for (const Point2& p : P)
+    for (const double v : {p.x, p.y}) {
+      if (!std::isfinite(v)) return;
+      m = std::max(m, std::fabs(v));
+      if (v == 0) continue;
+      int ex = 0;
+      const double f = std::frexp(std::fabs(v), &ex);  // v = f 2^ex, f in [0.5, 1)
+      const auto sig = static_cast<std::uint64_t>(std::ldexp(f, 53));
+      q = std::min(q, ex - 53 + std::countr_zero(sig));
+    }
+  if (q == std::numeric_limits<int>::max()) return;
+  // every quotient below 2^24 in magnitude (ldexp is exact: the quotients are integers)
+  if (!(std::ldexp(m, -q) < 0x1p24)) return;
+  IP.resize(P.size());
+  for (std::size_t i = 0; i < P.size(); ++i)
+    IP[i] = {static_cast<std::int32_t>(std::ldexp(P[i].x, -q)),
+             static_cast<std::int32_t>(std::ldexp(P[i].y, -q))};
+  exact_int = true;
+}
+
 void OrderKImpl::build(const std::vector<Point2>& points, int K, unsigned threads,
                        bool restricted_build) {
   HODT_PHASE(kPhaseOther);
@@ -308,6 +337,7 @@ void OrderKImpl::build(const std::vector<Point2>& points, int K, unsigned thread
       P[i] = {items[i].x * s, items[i].y * s};
       CP[i] = CPoint(P[i].x, P[i].y);
     }
+    set_integer_coordinates();
   }
 
   DT dt;
@@ -362,6 +392,7 @@ void OrderKImpl::build(const std::vector<Point2>& points, int K, unsigned thread
   std::vector<int>().swap(adj);
   std::vector<CPoint>().swap(CP);
   std::vector<Point2>().swap(P);
+  std::vector<std::array<std::int32_t, 2>>().swap(IP);
   // Memory in use (reserved but untouched capacity is not resident, so sizes, not capacities).
   stats.bytes = input_points.size() * sizeof(Point2) + P.size() * sizeof(Point2) +
                 CP.size() * sizeof(CPoint) + (to_input.size() + to_internal.size()) * sizeof(int) +

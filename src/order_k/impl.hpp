@@ -192,14 +192,43 @@ struct OrderKImpl {
   std::vector<int> polygon_boundary;  // restricted: the cycle it was built for
   std::unique_ptr<PolygonRestriction> poly;
 
+  // Integer inputs (grids, terrains): when every coordinate is an integer multiple of one
+  // power of two 2^q with a quotient below 2^24 in magnitude, IP holds the quotients (internal
+  // order, during the build only) and the exact predicates below are decided in 64- and
+  // 128-bit integers on them (set_integer_coordinates): the same signs as CGAL's, without its
+  // multiprecision fallback on the many exactly cocircular quadruples of a grid.
+  bool exact_int = false;
+  std::vector<std::array<std::int32_t, 2>> IP;
+  void set_integer_coordinates();
+
   // ---- exact predicates on internal indices ----
   int orient_exact(int i, int j, int l) const {
+    if (exact_int) {
+      const auto &p = IP[i], &q = IP[j], &r = IP[l];
+      // differences below 2^25, products below 2^50: exact in int64
+      const std::int64_t d =
+          std::int64_t{q[0] - p[0]} * (r[1] - p[1]) - std::int64_t{q[1] - p[1]} * (r[0] - p[0]);
+      return (d > 0) - (d < 0);
+    }
     return static_cast<int>(CGAL::orientation(CP[i], CP[j], CP[l]));
   }
   // Sign of w against the circle through a, b, x (x off line ab): +1 strictly inside.
   int inside_exact(int a, int b, int x, int w) const {
     const int o = orient_exact(a, b, x);
+    if (exact_int) return o * side_of_oriented_circle_int(a, b, x, w);
     return o * static_cast<int>(CGAL::side_of_oriented_circle(CP[a], CP[b], CP[x], CP[w]));
+  }
+  // CGAL::side_of_oriented_circle (side_of_oriented_circleC2's formula) exactly on IP: the
+  // 2 x 2 entries are below 2^52 in magnitude, the determinant below 2^104.
+  int side_of_oriented_circle_int(int pi, int qi, int ri, int ti) const {
+    const std::int64_t px = IP[pi][0], py = IP[pi][1], qx = IP[qi][0], qy = IP[qi][1];
+    const std::int64_t rx = IP[ri][0], ry = IP[ri][1], tx = IP[ti][0], ty = IP[ti][1];
+    const std::int64_t qpx = qx - px, qpy = qy - py, rpx = rx - px, rpy = ry - py;
+    const std::int64_t tpx = tx - px, tpy = ty - py;
+    const std::int64_t m00 = qpx * tpy - qpy * tpx, m01 = tpx * (tx - qx) + tpy * (ty - qy);
+    const std::int64_t m10 = qpx * rpy - qpy * rpx, m11 = rpx * (rx - qx) + rpy * (ry - qy);
+    const __int128 d = static_cast<__int128>(m00) * m11 - static_cast<__int128>(m01) * m10;
+    return (d > 0) - (d < 0);
   }
   // Orientation with a floating-point filter first.
   [[gnu::noinline]] int orient_exact_cold(int i, int j, int l) const {
