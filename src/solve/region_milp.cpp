@@ -311,12 +311,31 @@ class Lp {
   void set_lower(int col, double l) { si_.setColLower(col, l); }
 
   Solve run(const RegionMilpOptions& opt, double sign, double seconds_left, bool first) {
+    const auto start = std::chrono::steady_clock::now();
+    Solve out = run_unchecked(opt, sign, seconds_left, first);
+    // Past the time limit CLP and CBC may report anything (an unsolved relaxation as
+    // infeasible): nothing they say then is proven.
+    if (seconds_left > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
+            0.99 * seconds_left)
+      out.status = Solve::Status::Stopped;
+    return out;
+  }
+
+ private:
+  Solve run_unchecked(const RegionMilpOptions& opt, double sign, double seconds_left, bool first) {
     Solve out;
+    // The time limit bounds the relaxation too (a large coupled program's LP takes long).
+    if (seconds_left > 0) si_.getModelPtr()->setMaximumSeconds(seconds_left);
     if (first)
       si_.initialSolve();
     else
       si_.resolve();
-    if (si_.isProvenPrimalInfeasible()) return out;
+    if (si_.isProvenPrimalInfeasible() && si_.getModelPtr()->status() == 1) return out;
+    if (!si_.isProvenOptimal() && seconds_left > 0) {
+      out.status = Solve::Status::Stopped;  // the relaxation ran out of time: nothing proven
+      return out;
+    }
     if (!si_.isProvenOptimal()) {
       // CLP gave up (should not happen on these bounded programs): let CBC decide.
     } else {
@@ -340,6 +359,7 @@ class Lp {
     model.setAllowableGap(0);
     model.setIntegerTolerance(1e-9);
     if (seconds_left > 0) model.setMaximumSeconds(seconds_left);
+    model.setUseElapsedTime(true);  // --time-limit is wall-clock seconds (CBC counts CPU time)
     std::exception_ptr error;
     Events ev(opt, sign, &error);
     model.passInEventHandler(&ev);
@@ -354,14 +374,13 @@ class Lp {
     out.bound = model.getBestPossibleObjValue();
     if (model.isProvenOptimal() && !model.isSecondsLimitReached() && model.status() == 0)
       out.status = out.has_solution ? Solve::Status::Optimal : Solve::Status::Infeasible;
-    else if (model.isProvenInfeasible())
+    else if (model.isProvenInfeasible() && !model.isSecondsLimitReached() && model.status() == 0)
       out.status = Solve::Status::Infeasible;
     else
       out.status = Solve::Status::Stopped;
     return out;
   }
 
- private:
   OsiClpSolverInterface si_;
   int n_ = 0;
 };
@@ -695,8 +714,8 @@ CoupledMilpResult solve_coupled_milp(const std::vector<Point2>& pts, const std::
     } else if (sv.status == Solve::Status::Optimal) {
       res.optimal = true;
       res.bound = std::round(sv.objective);
-    } else {
-      res.bound = std::max(in.bound, std::ceil(sv.bound - 1e-6));
+    } else if (std::fabs(sv.bound) < 1e40) {  // (CBC's 1e50: no bound)
+      res.bound = std::min(std::max(in.bound, std::ceil(sv.bound - 1e-6)), in.incumbent);
     }
     return res;
   }
@@ -777,10 +796,12 @@ CoupledMilpResult solve_coupled_milp(const std::vector<Point2>& pts, const std::
     } else if (sv.status == Solve::Status::Optimal) {
       res.optimal = true;
       res.bound = best;
-    } else {
+    } else if (std::fabs(sv.bound) < 1e40) {  // (CBC's 1e50: no bound)
       double b = sign * sv.bound;
       if (m.integral) b = m.sense == Sense::Minimize ? std::ceil(b - 1e-6) : std::floor(b + 1e-6);
-      res.bound = better(b, in.bound) ? in.bound : b;  // the tighter of the two
+      if (better(b, in.bound)) b = in.bound;  // the tighter of the two
+      if (better(best, b)) b = best;          // never past the best known
+      res.bound = b;
     }
     return res;
   }
