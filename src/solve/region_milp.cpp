@@ -299,8 +299,8 @@ class Lp {
     si_.setDblParam(OsiPrimalTolerance, 1e-9);
     si_.setDblParam(OsiDualTolerance, 1e-9);
     // The dual simplex from the start: these programs are very degenerate (most rows are
-    // left = right with right-hand side 0), where CLP's primal stalls (100 points, no order
-    // limit, min-weight: 98 s primal, 4 s dual on the loaded 2-core machine).
+    // left = right with right-hand side 0), where CLP's primal stalls (measured in
+    // bench/RESULTS.md, issue 15: "CLP primal simplex ... dual simplex").
     si_.setHintParam(OsiDoDualInInitial, true, OsiHintDo);
     si_.setHintParam(OsiDoReducePrint, true, OsiHintTry);
     n_ = n;
