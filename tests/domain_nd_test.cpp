@@ -43,7 +43,8 @@ using hodt::reference::BruteDomain;
 struct Tally {
   std::size_t cases = 0, found = 0, proven = 0, multi_region = 0, gap = 0;
   std::size_t proven_degree = 0, proven_minima = 0;
-  std::size_t coupled = 0;  // exact answers that needed the coupled program
+  std::size_t coupled = 0;       // exact answers that needed the coupled program
+  std::size_t from_scratch = 0;  // max_components 0: answers by the coupled program alone
 };
 
 std::string code(const std::vector<Point2>& p, const std::vector<double>& z,
@@ -87,15 +88,22 @@ void compare(const std::vector<Point2>& p, const std::vector<double>& z,
         if (!any || v < opt) opt = v;
         any = true;
       }
-      for (const bool exact : {false, true}) {
-        SCOPED_TRACE(exact ? "exact (the coupled program when unproven)" : "fast path only");
+      // Modes: 0 the fast path alone; 1 exact; 2 exact with max_components 0, so that a
+      // region with any component goes to the coupled program from scratch (what a region
+      // beyond the enumeration gets).
+      for (const int mode : {0, 1, 2}) {
+        const bool exact = mode > 0;
+        SCOPED_TRACE(mode == 0   ? "fast path only"
+                     : mode == 1 ? "exact (the coupled program when unproven)"
+                                 : "exact, every region with components in the coupled program");
         hodt::DomainSolveOptions options;
         options.threads = 1;
         options.exact = exact;
+        if (mode == 2) options.max_components = 0;
         const hodt::DomainSolveResult r =
             hodt::solve_domain_nondecomposable(domain, ok, k, measure, options);
-        if (exact) ++tally.cases;
-        if (exact) tally.multi_region += r.regions > 1;
+        if (mode == 1) ++tally.cases;
+        if (mode == 1) tally.multi_region += r.regions > 1;
         ASSERT_EQ(r.status == hodt::DomainSolveResult::Status::Found, any);
         if (!any) continue;
         const auto& t = r.result.triangulation;
@@ -116,10 +124,11 @@ void compare(const std::vector<Point2>& p, const std::vector<double>& z,
         }
         if (exact) {
           // Every answer proven optimal.
-          ++tally.found;
           EXPECT_TRUE(r.proven_optimal);
           EXPECT_EQ(r.result.value, opt);
-          tally.coupled += r.milp_regions > 0;
+          if (mode == 1) ++tally.found;
+          if (mode == 1) tally.coupled += r.milp_regions > 0;
+          if (mode == 2) tally.from_scratch += r.milp_regions > 0;
         } else {
           tally.proven += r.proven_optimal;
           if (r.proven_optimal)
@@ -143,9 +152,10 @@ std::vector<double> elevations(std::size_t n, std::uint64_t seed) {
 void report(const char* what, const Tally& t) {
   std::printf(
       "[domain nd] %s: %zu cases, %zu found, fast path: %zu proven optimal (%zu degree, %zu "
-      "minima), %zu not optimal; %zu in several regions, %zu solved by the coupled program\n",
+      "minima), %zu not optimal; %zu in several regions, %zu solved by the coupled program; "
+      "%zu by it from scratch\n",
       what, t.cases, t.found, t.proven, t.proven_degree, t.proven_minima, t.gap, t.multi_region,
-      t.coupled);
+      t.coupled, t.from_scratch);
 }
 
 TEST(DomainNdTest, RandomPointSets) {
@@ -158,6 +168,7 @@ TEST(DomainNdTest, RandomPointSets) {
   }
   report("random point sets", tally);
   EXPECT_GT(tally.multi_region, tally.cases / 4);
+  EXPECT_GT(tally.from_scratch, tally.cases / 40);  // measured: 70 of 1600
   EXPECT_GT(tally.proven, tally.found * 19 / 20);
 }
 

@@ -133,6 +133,38 @@ void prove_coupled(const Domain& domain, const Context& cx, const std::vector<Re
   res.proven_optimal = c.optimal;
 }
 
+/// min-max-degree or min-local-minima on a domain with a region of more components than the
+/// fast path enumerates: the coupled program over every region from the incumbent of a
+/// min-max-order triangulation (the decomposable solver, whose regions go to their own 0/1
+/// program), with the bound 0 (no vertex has a negative degree, no domain negative minima).
+DomainSolveResult coupled_from_scratch(const Domain& domain, const OrderK& ok, int k,
+                                       const std::string& measure,
+                                       const DomainSolveOptions& options) {
+  DomainSolveOptions o = options;
+  o.region_solver = RegionSolver::Auto;
+  o.max_components = std::numeric_limits<std::size_t>::max();
+  DomainSolveResult res =
+      detail::solve_domain(domain, ok, k, decomposable_measure("min-max-order"), o, {});
+  if (res.status == DomainSolveResult::Status::Stopped) return res;
+  res.milp_regions = 0;
+  if (!res.result.found) return no_triangulation(std::move(res), domain, k, options);
+  Context cx(domain.points(), domain.z(), ok, k);
+  std::vector<Region> regions;
+  std::vector<RegionIn> in;
+  DomainSolveResult prep;
+  if (!detail::prepare_regions(domain, cx, regions, in, prep, o))
+    throw InternalError("solve_domain: the regions could not be prepared twice");
+  res.result.value = nondecomposable_value(measure, domain, res.result.triangulation);
+  res.lower_bound = 0;
+  res.proven_optimal = false;
+  res.status = DomainSolveResult::Status::Found;
+  prove_coupled(domain, cx, regions,
+                measure == "min-max-degree" ? detail::CoupledMeasure::MaxDegree
+                                            : detail::CoupledMeasure::LocalMinima,
+                nullptr, measure, fixed_edges(regions), res, options);
+  return res;
+}
+
 }  // namespace
 
 namespace detail {
@@ -250,7 +282,12 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
   Context cx(domain.points(), domain.z(), ok, k);
   std::vector<Region> regions;
   std::vector<RegionIn> in;
-  if (!detail::prepare_regions(domain, cx, regions, in, res, options)) return res;
+  if (!detail::prepare_regions(domain, cx, regions, in, res, options)) {
+    if (res.status != DomainSolveResult::Status::TooManyComponents || !options.exact ||
+        options.region_solver == RegionSolver::Enumerate)
+      return res;
+    return coupled_from_scratch(domain, ok, k, measure, options);
+  }
   // Vertices of more than one region, and the edges every triangulation has (region sides and
   // component edges).
   const std::size_t n = domain.size();
