@@ -43,12 +43,13 @@ struct DomainSolveOptions {
   ///  - Enumerate: the enumeration always; a region with more than max_components components is
   ///    refused (TooManyComponents);
   ///  - Milp: every region by the 0/1 program.
-  /// The non-decomposable measures always enumerate (and refuse as Enumerate does); when their
-  /// regions' bound does not prove the answer, all regions are solved together as one 0/1
-  /// program (`exact`).
+  /// The non-decomposable measures enumerate; when their regions' bound does not prove the
+  /// answer, all regions are solved together as one 0/1 program (`exact`). A region beyond
+  /// max_components: min-max-degree and min-local-minima go to that program at once (with
+  /// `exact`, not under Enumerate); the measures of adjacent triangles refuse it.
   using RegionSolver = hodt::RegionSolver;
   RegionSolver region_solver = RegionSolver::Auto;
-  /// Enumerate, and the non-decomposable measures: regions with more components inside are
+  /// Enumerate, and the measures of adjacent triangles: regions with more components inside are
   /// refused (the enumeration is exponential in them): TooManyComponents. Auto: regions with
   /// more go to the 0/1 program.
   std::size_t max_components = 6;
