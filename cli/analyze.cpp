@@ -252,10 +252,7 @@ struct AnalyzeCmd {
 }  // namespace
 
 void add_analyze_command(CLI::App& app) {
-  auto cmd = std::make_shared<AnalyzeCmd>();
-  cmd->add(app);
-  // The callback owns the command, whose members the options write to.
-  app.get_subcommand("analyze")->callback([cmd] { cmd->run(); });
+  add_command<AnalyzeCmd>(app, "analyze");
 }
 
 }  // namespace hodt::cli

@@ -105,9 +105,7 @@ struct CompleteCmd {
 }  // namespace
 
 void add_complete_command(CLI::App& app) {
-  auto cmd = std::make_shared<CompleteCmd>();
-  cmd->add(app);
-  app.get_subcommand("complete")->callback([cmd] { cmd->run(); });
+  add_command<CompleteCmd>(app, "complete");
 }
 
 }  // namespace hodt::cli

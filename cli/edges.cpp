@@ -76,10 +76,7 @@ struct EdgesCmd {
 }  // namespace
 
 void add_edges_command(CLI::App& app) {
-  auto cmd = std::make_shared<EdgesCmd>();
-  cmd->add(app);
-  // The callback owns the command, whose members the options write to.
-  app.get_subcommand("edges")->callback([cmd] { cmd->run(); });
+  add_command<EdgesCmd>(app, "edges");
 }
 
 }  // namespace hodt::cli

@@ -559,10 +559,7 @@ struct ExperimentCmd {
 }  // namespace
 
 void add_experiment_command(CLI::App& app) {
-  auto cmd = std::make_shared<ExperimentCmd>();
-  cmd->add(app);
-  // The callback owns the command, whose members the options write to.
-  app.get_subcommand("experiment")->callback([cmd] { cmd->run(); });
+  add_command<ExperimentCmd>(app, "experiment");
 }
 
 }  // namespace hodt::cli

@@ -153,10 +153,7 @@ struct GenerateCmd {
 }  // namespace
 
 void add_generate_command(CLI::App& app) {
-  auto cmd = std::make_shared<GenerateCmd>();
-  cmd->add(app);
-  // The callback owns the command, whose members the options write to.
-  app.get_subcommand("generate")->callback([cmd] { cmd->run(); });
+  add_command<GenerateCmd>(app, "generate");
 }
 
 }  // namespace hodt::cli

@@ -66,10 +66,7 @@ struct OrderCmd {
 }  // namespace
 
 void add_order_command(CLI::App& app) {
-  auto cmd = std::make_shared<OrderCmd>();
-  cmd->add(app);
-  // The callback owns the command, whose members the options write to.
-  app.get_subcommand("order")->callback([cmd] { cmd->run(); });
+  add_command<OrderCmd>(app, "order");
 }
 
 }  // namespace hodt::cli

@@ -5,10 +5,20 @@
 /// its state lives as long as the app's callbacks need it.
 
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 namespace hodt::cli {
+
+/// Adds the command Cmd (its add(app) makes the subcommand `name`) with run() as its
+/// callback; the callback owns the command, whose members the options write to.
+template <class Cmd>
+void add_command(CLI::App& app, const char* name) {
+  auto cmd = std::make_shared<Cmd>();
+  cmd->add(app);
+  app.get_subcommand(name)->callback([cmd] { cmd->run(); });
+}
 
 /// Thrown by a command to end with exit 3 ("no order-k triangulation exists"); what() is the
 /// whole stderr line after "hodt: ".

@@ -55,10 +55,7 @@ struct TrianglesCmd {
 }  // namespace
 
 void add_triangles_command(CLI::App& app) {
-  auto cmd = std::make_shared<TrianglesCmd>();
-  cmd->add(app);
-  // The callback owns the command, whose members the options write to.
-  app.get_subcommand("triangles")->callback([cmd] { cmd->run(); });
+  add_command<TrianglesCmd>(app, "triangles");
 }
 
 }  // namespace hodt::cli

@@ -166,10 +166,7 @@ struct TriangulateCmd {
 }  // namespace
 
 void add_triangulate_command(CLI::App& app) {
-  auto cmd = std::make_shared<TriangulateCmd>();
-  cmd->add(app);
-  // The callback owns the command, whose members the options write to.
-  app.get_subcommand("triangulate")->callback([cmd] { cmd->run(); });
+  add_command<TriangulateCmd>(app, "triangulate");
 }
 
 }  // namespace hodt::cli

@@ -404,6 +404,14 @@ std::vector<std::size_t> chosen(const Program& pg, const std::vector<double>& x)
   return out;
 }
 
+/// Seconds left of a time limit (0: none, then 0) counted from `start`, at least 1 ms.
+double time_left(double limit, std::chrono::steady_clock::time_point start) {
+  if (limit <= 0) return 0;
+  const double used =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return std::max(1e-3, limit - used);
+}
+
 bool first_better(const Measure& m, double a, double b) {
   return m.sense == Sense::Minimize ? a < b : a > b;
 }
@@ -418,12 +426,7 @@ RegionMilpResult solve_region_milp(const std::vector<Point2>& pts, const std::ve
                                    const RegionMilpOptions& options) {
   RegionMilpResult res;
   const auto start = std::chrono::steady_clock::now();
-  const auto seconds_left = [&]() -> double {
-    if (options.time_limit <= 0) return 0;
-    const double used =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return std::max(1e-3, options.time_limit - used);
-  };
+  const auto seconds_left = [&] { return time_left(options.time_limit, start); };
   const Program pg = build_program(pts, z, ok, k, m, on_boundary, boundary, components);
   res.candidates = pg.tri.size();
   res.rows = pg.rows.size();
@@ -564,12 +567,7 @@ CoupledMilpResult solve_coupled_milp(const std::vector<Point2>& pts, const std::
   CoupledMilpResult res;
   res.bound = in.bound;
   const auto start = std::chrono::steady_clock::now();
-  const auto seconds_left = [&]() -> double {
-    if (options.time_limit <= 0) return 0;
-    const double used =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return std::max(1e-3, options.time_limit - used);
-  };
+  const auto seconds_left = [&] { return time_left(options.time_limit, start); };
   const auto out_of_time = [&] {
     return (options.cancel && options.cancel->load()) ||
            (options.time_limit > 0 &&
