@@ -21,7 +21,7 @@ const char* const kMaxPoints = "Terrain: choose at most N vertices (with or with
 const char* const kMaxComponents =
     "Point sets and polygons with points: the most components inside a region "
     "that is enumerated (default 6); more go to the MILP (auto) or are refused "
-    "(enumerate, and the measures of adjacent triangles)";
+    "(enumerate)";
 const char* const kRegionSolver =
     "auto (default), enumerate or milp: how a region with components inside is "
     "solved (decomposable measures; see below)";

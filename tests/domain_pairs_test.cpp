@@ -88,6 +88,7 @@ double value_here(const std::string& name, const std::vector<Point2>& p,
 
 struct Tally {
   std::size_t cases = 0, found = 0, proven = 0, multi_region = 0, not_optimal = 0;
+  std::size_t from_scratch = 0;  // max_components 0: answers by the coupled program alone
   std::size_t per_found[3] = {0, 0, 0}, per_proven[3] = {0, 0, 0};
   double worst_gap[3] = {0, 0, 0};  // value vs optimum (ratio: relative)
 };
@@ -148,6 +149,27 @@ void compare(const std::vector<Point2>& p, const std::vector<double>& z,
       ++tally.cases;
       tally.multi_region += r.regions > 1;
       ASSERT_EQ(r.status == hodt::DomainSolveResult::Status::Found, any);
+      {
+        // With max_components 0 a region with any component sends the domain to the coupled
+        // program from scratch (what a region beyond the enumeration gets): proven optimal.
+        hodt::DomainSolveOptions scratch = options;
+        scratch.max_components = 0;
+        const hodt::DomainSolveResult r2 =
+            name == "min-total-jump"
+                ? hodt::solve_domain_pairs(domain, ok, k, jump_measure(), scratch)
+                : hodt::solve_domain_nondecomposable(domain, ok, k, name, scratch);
+        ASSERT_EQ(r2.status == hodt::DomainSolveResult::Status::Found, any);
+        if (any) {
+          ASSERT_NO_THROW(hodt::validate_triangulation(domain, r2.result.triangulation.triangles));
+          const auto i2 = brute.find(r2.result.triangulation.triangles);
+          ASSERT_TRUE(i2.has_value()) << "not one of the brute force's triangulations";
+          EXPECT_LE(brute.max_order(*i2), kk);
+          EXPECT_LE(std::fabs(values[mi][*i2] - opt), tol(opt)) << "from scratch, not the optimum";
+          EXPECT_LE(std::fabs(values[mi][*i2] - r2.result.value), tol(opt));
+          EXPECT_TRUE(r2.proven_optimal);
+          tally.from_scratch += r2.milp_regions > 0;
+        }
+      }
       if (!any) continue;
       ++tally.found;
       ++tally.per_found[mi];
@@ -210,6 +232,7 @@ TEST(DomainPairsTest, RandomPointSets) {
   }
   report("random point sets", tally);
   EXPECT_GT(tally.multi_region, tally.cases / 4);
+  EXPECT_GT(tally.from_scratch, 0u);
   EXPECT_GE(tally.proven, tally.found * 97 / 100);
   EXPECT_LE(tally.not_optimal, tally.found / 100);
 }

@@ -45,11 +45,11 @@ struct DomainSolveOptions {
   ///  - Milp: every region by the 0/1 program.
   /// The non-decomposable measures enumerate; when their regions' bound does not prove the
   /// answer, all regions are solved together as one 0/1 program (`exact`). A region beyond
-  /// max_components: min-max-degree and min-local-minima go to that program at once (with
-  /// `exact`, not under Enumerate); the measures of adjacent triangles refuse it.
+  /// max_components goes to that program at once (with `exact`, not under Enumerate), except
+  /// for a pair measure that is a max of maxima or a min of minima, which refuses it.
   using RegionSolver = hodt::RegionSolver;
   RegionSolver region_solver = RegionSolver::Auto;
-  /// Enumerate, and the measures of adjacent triangles: regions with more components inside are
+  /// Enumerate, and a pair measure that is a max of maxima: regions with more components inside are
   /// refused (the enumeration is exponential in them): TooManyComponents. Auto: regions with
   /// more go to the 0/1 program.
   std::size_t max_components = 6;

@@ -54,7 +54,8 @@ using ProgressCallback =
 /// The non-decomposable measures enumerate (then, when the regions' bound does not prove the
 /// answer, the coupled regions are solved as one 0/1 program); min-max-degree and
 /// min-local-minima with a region beyond max_components go to that program at once (not
-/// under Enumerate), the measures of adjacent triangles refuse it (TooManyComponents).
+/// under Enumerate), and so do the measures of adjacent triangles except a max of maxima (or
+/// min of minima), which refuse it (TooManyComponents).
 enum class RegionSolver { Auto, Enumerate, Milp };
 
 /// No order limit (kNoLimit) on a point set or a polygon with points, decomposable measure: the
@@ -77,7 +78,7 @@ struct TriangulateOptions {
   /// Point sets and polygons with points inside: the most components inside a region that the
   /// enumeration of Lemma 4 (exponential in them) takes; a region with more goes to the 0/1
   /// program under RegionSolver::Auto and is refused (TriangulateStatus::TooManyComponents)
-  /// under Enumerate and for the measures of adjacent triangles.
+  /// under Enumerate (and for a pair measure that is a max of maxima or a min of minima).
   std::size_t max_components = 6;
   RegionSolver region_solver = RegionSolver::Auto;
   /// Seconds for the 0/1 programs (0: no limit). When it runs out the best triangulation found

@@ -133,12 +133,13 @@ void prove_coupled(const Domain& domain, const Context& cx, const std::vector<Re
   res.proven_optimal = c.optimal;
 }
 
-/// min-max-degree or min-local-minima on a domain with a region of more components than the
-/// fast path enumerates: the coupled program over every region from the incumbent of a
-/// min-max-order triangulation (the decomposable solver, whose regions go to their own 0/1
-/// program), with the bound 0 (no vertex has a negative degree, no domain negative minima).
+/// A non-decomposable measure on a domain with a region of more components than the fast path
+/// enumerates: the coupled program over every region from the incumbent of a min-max-order
+/// triangulation (the decomposable solver, whose large regions go to their own program), with
+/// a bound that holds for every triangulation (0 for degree and minima; none, an infinity, for
+/// a pair measure). Status Stopped when a time limit leaves no finite bound.
 DomainSolveResult coupled_from_scratch(const Domain& domain, const OrderK& ok, int k,
-                                       const std::string& measure,
+                                       const std::string& measure, const PairMeasure* pair,
                                        const DomainSolveOptions& options) {
   DomainSolveOptions o = options;
   o.region_solver = RegionSolver::Auto;
@@ -154,14 +155,22 @@ DomainSolveResult coupled_from_scratch(const Domain& domain, const OrderK& ok, i
   DomainSolveResult prep;
   if (!detail::prepare_regions(domain, cx, regions, in, prep, o))
     throw InternalError("solve_domain: the regions could not be prepared twice");
-  res.result.value = nondecomposable_value(measure, domain, res.result.triangulation);
-  res.lower_bound = 0;
+  const Triangulation& t = res.result.triangulation;
+  res.result.value =
+      pair ? pair_measure_value(*pair, domain, t) : nondecomposable_value(measure, domain, t);
+  const double inf = std::numeric_limits<double>::infinity();
+  res.lower_bound = !pair ? 0 : pair->sense == Sense::Minimize ? -inf : inf;
   res.proven_optimal = false;
   res.status = DomainSolveResult::Status::Found;
-  prove_coupled(domain, cx, regions,
-                measure == "min-max-degree" ? detail::CoupledMeasure::MaxDegree
-                                            : detail::CoupledMeasure::LocalMinima,
-                nullptr, measure, fixed_edges(regions), res, options);
+  const detail::CoupledMeasure kind = pair ? detail::CoupledMeasure::Pair
+                                      : measure == "min-max-degree"
+                                          ? detail::CoupledMeasure::MaxDegree
+                                          : detail::CoupledMeasure::LocalMinima;
+  prove_coupled(domain, cx, regions, kind, pair, measure, fixed_edges(regions), res, options);
+  if (!res.proven_optimal && !std::isfinite(res.lower_bound)) {
+    res.status = DomainSolveResult::Status::Stopped;
+    res.result = {};
+  }
   return res;
 }
 
@@ -286,7 +295,7 @@ DomainSolveResult solve_domain_nondecomposable(const Domain& domain, const Order
     if (res.status != DomainSolveResult::Status::TooManyComponents || !options.exact ||
         options.region_solver == RegionSolver::Enumerate)
       return res;
-    return coupled_from_scratch(domain, ok, k, measure, options);
+    return coupled_from_scratch(domain, ok, k, measure, nullptr, options);
   }
   // Vertices of more than one region, and the edges every triangulation has (region sides and
   // component edges).
@@ -334,7 +343,15 @@ DomainSolveResult solve_domain_pairs(const Domain& domain, const OrderK& ok, int
   Context cx(domain.points(), domain.z(), ok, k);
   std::vector<Region> regions;
   std::vector<RegionIn> in;
-  if (!detail::prepare_regions(domain, cx, regions, in, res, options)) return res;
+  if (!detail::prepare_regions(domain, cx, regions, in, res, options)) {
+    // A max of maxima (or min of minima) has no coupled program (region_milp.hpp).
+    const bool coupled =
+        m.combine == Combine::Sum || (m.combine == Combine::Max) == (m.sense == Sense::Minimize);
+    if (res.status != DomainSolveResult::Status::TooManyComponents || !options.exact ||
+        options.region_solver == RegionSolver::Enumerate || !coupled)
+      return res;
+    return coupled_from_scratch(domain, ok, k, m.name, &m, options);
+  }
   if (!detail::solve_regions_pairs(domain, cx, m, in, res, options))
     return no_triangulation(std::move(res), domain, k, options);
   if (options.exact)
