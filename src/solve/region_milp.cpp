@@ -728,7 +728,9 @@ CoupledMilpResult solve_coupled_milp(const std::vector<Point2>& pts, const std::
   std::vector<Lp::ExtraRow> extra;
   for (const auto& [kk, sd] : edges) {
     if (sd.side[0].empty() || sd.side[1].empty()) continue;
-    const auto [a, b] = ends(kk);
+    // Named ends, not a structured binding: clang 14 does not capture bindings in lambdas.
+    const auto ab = ends(kk);
+    const int a = ab.first, b = ab.second;
     const auto apex = [&](int t) {
       for (const int v : pg.tri[static_cast<std::size_t>(t)])
         if (v != a && v != b) return v;
