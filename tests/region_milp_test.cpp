@@ -316,6 +316,25 @@ TEST(RegionMilp, SolveDomainMilpMatchesTheBruteForce) {
   EXPECT_GT(milp_regions, 800u);
 }
 
+/// Whether {a, b} is an edge of the convex hull of an OrderK's points (its Delaunay hull walk):
+/// the domain boundary of a point set.
+class HullEdges {
+ public:
+  explicit HullEdges(const hodt::OrderK& ok) {
+    const auto& hv = ok.delaunay().hull;
+    for (std::size_t j = 0; j < hv.size(); ++j)
+      edges_.push_back(
+          {std::min(hv[j], hv[(j + 1) % hv.size()]), std::max(hv[j], hv[(j + 1) % hv.size()])});
+    std::sort(edges_.begin(), edges_.end());
+  }
+  bool operator()(int a, int b) const {
+    return std::binary_search(edges_.begin(), edges_.end(), Seg{std::min(a, b), std::max(a, b)});
+  }
+
+ private:
+  std::vector<Seg> edges_;
+};
+
 /// The fixed-edge regions of a point set, each solved by the MILP, joined.
 TEST(RegionMilp, FixedEdgeRegionsMatchTheEnumeration) {
   std::mt19937_64 rng(715);
@@ -328,15 +347,7 @@ TEST(RegionMilp, FixedEdgeRegionsMatchTheEnumeration) {
     const hodt::Domain dom = hodt::Domain::point_set(pts);
     const hodt::OrderK ok(pts, 7);
     const hodt::FixedEdgePartition part(ok);
-    std::vector<Seg> hull;
-    const auto& hv = ok.delaunay().hull;
-    for (std::size_t j = 0; j < hv.size(); ++j)
-      hull.push_back(
-          {std::min(hv[j], hv[(j + 1) % hv.size()]), std::max(hv[j], hv[(j + 1) % hv.size()])});
-    std::sort(hull.begin(), hull.end());
-    const auto on_boundary = [&](int a, int b) {
-      return std::binary_search(hull.begin(), hull.end(), Seg{std::min(a, b), std::max(a, b)});
-    };
+    const HullEdges on_boundary(ok);
     for (int k = 1; k <= 7; ++k) {
       const std::vector<hodt::Region> rs = part.regions(k);
       const std::string& name = names[static_cast<std::size_t>(i * 7 + k) % names.size()];
@@ -515,15 +526,7 @@ TEST(RegionMilp, EveryRegionOfLargeSetsAtHighOrderIsSolved) {
     const int k = 10;
     const hodt::OrderK ok(pts, k);
     const hodt::FixedEdgePartition part(ok);
-    std::vector<Seg> hull;
-    const auto& hv = ok.delaunay().hull;
-    for (std::size_t j = 0; j < hv.size(); ++j)
-      hull.push_back(
-          {std::min(hv[j], hv[(j + 1) % hv.size()]), std::max(hv[j], hv[(j + 1) % hv.size()])});
-    std::sort(hull.begin(), hull.end());
-    const auto on_boundary = [&](int a, int b) {
-      return std::binary_search(hull.begin(), hull.end(), Seg{std::min(a, b), std::max(a, b)});
-    };
+    const HullEdges on_boundary(ok);
     const hodt::Measure& m = hodt::decomposable_measure("min-weight");
     hodt::Triangulation t;
     for (const auto& r : part.regions(k)) {
