@@ -24,6 +24,7 @@
 #include "hodt/error.hpp"
 #include "hodt/order_k.hpp"
 #include "hodt/solve_polygon.hpp"
+#include "test_util.hpp"
 
 namespace {
 
@@ -163,16 +164,6 @@ TEST(GenerateDisk, UniformInAreaChiSquareOnRingsAndSectors) {
 
 // ---- polygons ----
 
-double signed_area(const std::vector<Point2>& p) {
-  long double a = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Point2& u = p[i];
-    const Point2& v = p[(i + 1) % p.size()];
-    a += static_cast<long double>(u.x) * v.y - static_cast<long double>(u.y) * v.x;
-  }
-  return static_cast<double>(a / 2);
-}
-
 // Kernel of a counter-clockwise polygon: intersection of the closed left half-planes of its
 // edges, clipped exactly from a large box. True when it is not empty (star-shaped).
 bool star_shaped(const std::vector<Point2>& p) {
@@ -209,7 +200,7 @@ void expect_simple_ccw(const std::vector<Point2>& p, const std::string& what) {
   } catch (const hodt::InputError& e) {
     ADD_FAILURE() << what << ": " << e.what();
   }
-  EXPECT_GT(signed_area(p), 0) << what << ": not counter-clockwise";
+  EXPECT_GT(hodt::test::signed_area(p), 0) << what << ": not counter-clockwise";
 }
 
 TEST(GenerateTest, RandomPointsDistinctInUnitSquare) {

@@ -21,6 +21,7 @@
 #include "hodt/order_k.hpp"
 #include "hodt/solve_polygon.hpp"
 #include "reference/polygon_brute_force.hpp"
+#include "test_util.hpp"
 
 namespace {
 
@@ -29,16 +30,6 @@ using hodt::reference::BrutePolygon;
 using hodt::reference::reference_measure;
 using hodt::reference::reference_measures;
 using hodt::reference::RefTriangle;
-
-double signed_area(const std::vector<Point2>& p) {
-  long double a = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Point2& u = p[i];
-    const Point2& v = p[(i + 1) % p.size()];
-    a += static_cast<long double>(u.x) * v.y - static_cast<long double>(u.y) * v.x;
-  }
-  return static_cast<double>(a / 2);
-}
 
 double tri_area(const std::vector<Point2>& p, const RefTriangle& t) {
   const Point2 &a = p[t.a], &b = p[t.b], &c = p[t.c];
@@ -49,7 +40,7 @@ double tri_area(const std::vector<Point2>& p, const RefTriangle& t) {
 // areas add up to the polygon's, all distinct as triangle sets.
 void expect_well_formed(const BrutePolygon& b) {
   const auto& p = b.points();
-  const double area = std::fabs(signed_area(p));
+  const double area = std::fabs(hodt::test::signed_area(p));
   std::set<std::vector<std::array<int, 3>>> seen;
   for (const auto& t : b.triangulations()) {
     ASSERT_EQ(t.size(), p.size() - 2);

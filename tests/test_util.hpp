@@ -6,11 +6,24 @@
 
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "hodt/error.hpp"
 #include "hodt/solve_polygon.hpp"
 
 namespace hodt::test {
+
+/// The signed area of the polygon p (positive when counter-clockwise), in long
+/// double.
+inline double signed_area(const std::vector<Point2>& p) {
+  long double a = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Point2& u = p[i];
+    const Point2& v = p[(i + 1) % p.size()];
+    a += static_cast<long double>(u.x) * v.y - static_cast<long double>(u.y) * v.x;
+  }
+  return static_cast<double>(a / 2);
+}
 
 /// Runs f, expects it to throw hodt::InputError, and returns the error (a dummy after
 /// recording a failure when nothing is thrown).
